@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.22)
+project(manip VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(MANIP_WERROR "Treat warnings as errors" OFF)
+option(MANIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANIP_BUILD_TESTS "Build the tests" ON)
+option(MANIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MANIP_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MANIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+# Installed programs and plugins find libmanip relative to themselves: the prefix can move.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# Where plugins land: one folder for the build tree, one below the install prefix.
+set(MANIP_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins_out)
+set(MANIP_INSTALL_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/manip/plugins)
+include(cmake/ManipPlugin.cmake)
+
+if(MANIP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+if(MANIP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(MANIP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
+
+# The CMake package for out-of-tree plugins: find_package(manip) gives manip::manip and
+# manip_add_plugin().
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/manipConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/manipConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manip)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/manipConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/manipConfig.cmake ${PROJECT_BINARY_DIR}/manipConfigVersion.cmake
+  cmake/ManipPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manip)
+install(EXPORT manipTargets NAMESPACE manip:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manip)

@@ -1,0 +1,52 @@
+// Role `collision_world`: objects on the table and the arm's own links; answers whether a
+// joint vector collides and, when asked, explains which bodies touch.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "manip/plugin.hpp"
+#include "manip/types.hpp"
+
+namespace manip {
+
+struct ObjectSpec {
+  std::string name;
+  Shape shape;
+  PlanarPose pose;       // it rests on the table (z = 0 at its bottom)
+  double padding = 0.0;  // inflation in metres
+};
+
+// How an object takes part in checks. An attached object moves rigidly with the tool frame
+// (a carried piece) and is checked against the other objects and the arm's non-tool links.
+enum class ObjectMode { obstacle, ignored, attached };
+
+struct Contact {
+  std::string first;   // a link name, or "object:<name>"
+  std::string second;
+  std::string describe() const { return first + " touches " + second; }
+};
+
+class MANIP_API CollisionWorld : public Plugin {
+ public:
+  static constexpr const char* kRole = "collision_world";
+
+  // Throws Error on a duplicate or empty name, a non-positive size, a NaN pose, or a shape
+  // the plugin cannot represent.
+  virtual void addObject(const ObjectSpec& object) = 0;
+  virtual void moveObject(const std::string& name, const PlanarPose& pose) = 0;
+  virtual void removeObject(const std::string& name) = 0;
+  // For `attached`, `q` is the arm configuration at which the object is held; the object
+  // keeps its pose relative to the tool frame from then on.
+  virtual void setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) = 0;
+  virtual PlanarPose objectPose(const std::string& name, const JointVector& q) const = 0;
+
+  virtual bool inCollision(const JointVector& q) const = 0;
+  virtual std::optional<Contact> explain(const JointVector& q) const = 0;
+
+  // An independent copy, so each thread can own one.
+  virtual std::unique_ptr<CollisionWorld> clone() const = 0;
+};
+
+}  // namespace manip

@@ -1,0 +1,56 @@
+// A plugin's own parameters: the YAML mapping of its role entry, read by name.
+//
+// Each getter marks its key as used; after the factory returns, the loader calls
+// rejectUnknown(), so a misspelt key is an error with file:line:column, never ignored.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+#include "manip/types.hpp"
+
+namespace manip {
+
+class MANIP_API PluginParams {
+ public:
+  // `node` is the role's mapping; `file` names the config for messages; `ignored_keys` are
+  // keys the framework itself reads (such as `plugin`).
+  PluginParams(YAML::Node node, std::string file, std::string owner,
+               std::set<std::string> ignored_keys = {});
+
+  double number(const std::string& key, double fallback);
+  double requiredNumber(const std::string& key);
+  int integer(const std::string& key, int fallback);
+  bool flag(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+  // A sub-mapping or sequence for structured parameters; null when absent.
+  YAML::Node node(const std::string& key);
+
+  // A ConfigError that points at `key` (or at the whole entry if absent).
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // Throws for the first key no getter asked for.
+  void rejectUnknown() const;
+
+  const std::string& file() const { return file_; }
+  // Resolves a path relative to the config file's folder.
+  std::string resolvePath(const std::string& path) const;
+
+ private:
+  YAML::Node lookup(const std::string& key);
+  template <typename T>
+  T convert(const std::string& key, const YAML::Node& value, const char* type_name) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string owner_;
+  std::set<std::string> used_;
+};
+
+// "file:line:column: " for a node (yaml-cpp counts from zero; people count from one).
+std::string where(const std::string& file, const YAML::Node& node);
+[[noreturn]] void failAt(const std::string& file, const YAML::Node& node, const std::string& what);
+
+}  // namespace manip

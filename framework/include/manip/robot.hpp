@@ -1,0 +1,44 @@
+// A Robot is the set of plugin instances one config names, created in dependency order.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "manip/actuator.hpp"
+#include "manip/arm_model.hpp"
+#include "manip/collision_world.hpp"
+#include "manip/config.hpp"
+#include "manip/ik_solver.hpp"
+#include "manip/motion_constraint.hpp"
+#include "manip/planner.hpp"
+
+namespace manip {
+
+class MANIP_API Robot {
+ public:
+  // Loads the config and every plugin it names. Throws ConfigError pointing at the entry that
+  // failed (file:line:column), with the loader's explanation.
+  static std::unique_ptr<Robot> load(const std::string& config_path);
+
+  const RobotConfig& config() const { return config_; }
+  const ArmModel& arm() const { return *arm_; }
+  const IkSolver& ik() const { return *ik_; }
+  CollisionWorld& world() { return *world_; }
+  Planner& planner() { return *planner_; }
+  const MotionConstraint* constraint() const { return constraint_.get(); }  // may be null
+  Actuator* actuator() { return actuator_.get(); }                          // may be null
+
+  // Which plugin plays `role` ("" if none), as the config named it.
+  std::string pluginName(const std::string& role) const;
+
+ private:
+  RobotConfig config_;
+  std::unique_ptr<ArmModel> arm_;
+  std::unique_ptr<IkSolver> ik_;
+  std::unique_ptr<CollisionWorld> world_;
+  std::unique_ptr<MotionConstraint> constraint_;
+  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<Actuator> actuator_;
+};
+
+}  // namespace manip

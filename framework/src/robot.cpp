@@ -1,0 +1,53 @@
+#include "manip/robot.hpp"
+
+#include "manip/plugin_loader.hpp"
+#include "manip/plugin_params.hpp"
+
+namespace manip {
+namespace {
+
+template <typename Role>
+std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& config,
+                                 PluginContext base) {
+  const auto found = config.roles.find(Role::kRole);
+  if (found == config.roles.end()) return nullptr;
+  const RoleEntry& entry = found->second;
+  PluginParams params(entry.node, config.file,
+                      std::string(Role::kRole) + " '" + entry.plugin + "'", {"plugin"});
+  PluginContext context{params, base.robot, base.arm, base.ik};
+  try {
+    return loader.create<Role>(entry.plugin, context);
+  } catch (const ConfigError&) {
+    throw;  // already points at the offending key
+  } catch (const Error& e) {
+    failAt(config.file, entry.node["plugin"], std::string(Role::kRole) + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Robot> Robot::load(const std::string& config_path) {
+  auto robot = std::make_unique<Robot>();
+  robot->config_ = RobotConfig::load(config_path);
+  const RobotConfig& config = robot->config_;
+  const PluginLoader loader(config.plugin_paths);
+
+  PluginParams no_params(YAML::Node(), config.file, "");
+  PluginContext context{no_params, &config.robot, nullptr, nullptr};
+  robot->arm_ = createRole<ArmModel>(loader, config, context);
+  context.arm = robot->arm_.get();
+  robot->ik_ = createRole<IkSolver>(loader, config, context);
+  context.ik = robot->ik_.get();
+  robot->world_ = createRole<CollisionWorld>(loader, config, context);
+  robot->constraint_ = createRole<MotionConstraint>(loader, config, context);
+  robot->planner_ = createRole<Planner>(loader, config, context);
+  robot->actuator_ = createRole<Actuator>(loader, config, context);
+  return robot;
+}
+
+std::string Robot::pluginName(const std::string& role) const {
+  const auto found = config_.roles.find(role);
+  return found == config_.roles.end() ? "" : found->second.plugin;
+}
+
+}  // namespace manip

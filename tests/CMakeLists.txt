@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+# Test plugins go to their own folder, found through MANIP_PLUGIN_PATH, so that the real
+# plugin folder lists only real plugins.
+set(MANIP_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
+foreach(kind ARM IK WORLD PLANNER OLD_API NOT_A_PLUGIN)
+  string(TOLOWER ${kind} lower)
+  add_library(test_${lower} MODULE plugins/test_plugins.cpp)
+  target_link_libraries(test_${lower} PRIVATE manip)
+  target_compile_definitions(test_${lower} PRIVATE TEST_PLUGIN_${kind})
+  set_target_properties(test_${lower} PROPERTIES PREFIX "libmanip_plugin_"
+    LIBRARY_OUTPUT_DIRECTORY ${MANIP_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+  list(APPEND MANIP_TEST_PLUGINS test_${lower})
+endforeach()
+
+
+# manip_add_test(<name> SOURCES ... [LIBRARIES ...])
+function(manip_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp)
+  target_link_libraries(${name} PRIVATE manip GTest::gtest_main GTest::gmock ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(${name} ${MANIP_TEST_PLUGINS})
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "MANIP_PLUGIN_PATH=${MANIP_TEST_PLUGIN_DIR}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+manip_add_test(test_plugin_loader SOURCES test_plugin_loader.cpp)
+manip_add_test(test_config SOURCES test_config.cpp)
+manip_add_test(test_cli SOURCES test_cli.cpp)
+add_dependencies(test_cli manip_cli)
+
+# Installs into a temporary prefix and builds an out-of-tree plugin with find_package(manip).
+add_test(NAME out_of_tree_plugin
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/out_of_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run.cmake)
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
