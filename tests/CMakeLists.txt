@@ -36,3 +36,5 @@ add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${PROJECT_BINARY_DIR}/out_of_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run.cmake)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+manip_add_test(test_urdf_arm SOURCES test_urdf_arm.cpp)
+manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)

@@ -49,3 +49,32 @@ struct CommandResult {
 CommandResult runCommand(const std::string& command);
 
 }  // namespace manip::test
+
+#include "manip/arm_model.hpp"
+#include "manip/config.hpp"
+#include "manip/ik_solver.hpp"
+#include "manip/plugin_loader.hpp"
+
+namespace manip::test {
+
+inline std::string handEyeUrdf() { return (sourceDir() / "robots/handeye/handeye.urdf").string(); }
+
+// Creates one plugin the way a Robot would, with `yaml` as its own parameters.
+template <typename Role>
+std::unique_ptr<Role> makePlugin(const std::string& name, const std::string& yaml,
+                                 const RobotDescription* robot = nullptr,
+                                 const ArmModel* arm = nullptr, const IkSolver* ik = nullptr) {
+  PluginParams params(YAML::Load(yaml), "test.yaml", name);
+  PluginContext context{params, robot, arm, ik};
+  return PluginLoader().create<Role>(name, context);
+}
+
+inline std::unique_ptr<ArmModel> loadArm(const std::string& urdf = handEyeUrdf(),
+                                         const std::string& base = "base",
+                                         const std::string& tool = "gripper",
+                                         const std::string& yaml = "{}") {
+  const RobotDescription robot{urdf, base, tool};
+  return makePlugin<ArmModel>("urdf_arm", yaml, &robot);
+}
+
+}  // namespace manip::test

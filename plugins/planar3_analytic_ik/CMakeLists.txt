@@ -1,0 +1,1 @@
+manip_add_plugin(planar3_analytic_ik SOURCES src/planar3_analytic_ik.cpp)

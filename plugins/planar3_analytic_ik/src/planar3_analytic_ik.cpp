@@ -1,0 +1,127 @@
+// Role `ik_solver`: closed-form inverse kinematics of a planar 3R arm, after the four steps of
+// the seed thesis (after Spong, Hutchinson and Vidyasagar, "Robot Modeling and Control"):
+//   I   wrist position = tool position - L3 * (cos phi, sin phi)
+//   II  elbow angle from the law of cosines, both signs (elbow-up and elbow-down)
+//   III shoulder angle from the wrist direction and the elbow triangle
+//   IV  wrist angle = phi - (shoulder + elbow)
+// Link lengths, zero-angle offsets, axis signs and limits come from the arm model, so any
+// planar 3R arm described by a URDF works. Each angle is also tried 2*pi away, since a
+// solution outside (-pi, pi] may still fit wide joint limits.
+#include <cmath>
+#include <numbers>
+
+#include "manip/arm_model.hpp"
+#include "manip/ik_solver.hpp"
+
+namespace manip::planar3_ik {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+class Planar3AnalyticIk : public IkSolver {
+ public:
+  explicit Planar3AnalyticIk(PluginContext& context) {
+    if (!context.arm) throw Error("planar3_analytic_ik needs an arm_model");
+    const ArmModel& arm = *context.arm;
+    if (arm.dof() != 3)
+      throw Error("planar3_analytic_ik solves arms with exactly 3 joints; this arm has " + std::to_string(arm.dof()));
+    std::vector<Eigen::Isometry3d> frames;
+    JointVector zero = JointVector::Zero(3);
+    arm.linkFrames(zero, frames);
+    Eigen::Vector2d p[4];
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d axis = frames[j + 1].linear() * arm.joints()[j].axis;
+      if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
+        throw Error("planar3_analytic_ik: joint '" + arm.joints()[j].name +
+                    "' does not turn about the base z axis; the arm is not planar");
+      sign_[j] = axis.z() > 0 ? 1.0 : -1.0;
+      p[j] = frames[j + 1].translation().head<2>();
+      lower_[j] = arm.joints()[j].lower;
+      upper_[j] = arm.joints()[j].upper;
+    }
+    const Eigen::Isometry3d tool = arm.toolFrame(zero);
+    p[3] = tool.translation().head<2>();
+    base_ = p[0];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d d = p[k + 1] - p[k];
+      length_[k] = d.norm();
+      direction_[k] = std::atan2(d.y(), d.x());
+    }
+    if (length_[0] < 1e-6 || length_[1] < 1e-6)
+      throw Error("planar3_analytic_ik: the first two links must have length (got " +
+                  std::to_string(length_[0]) + " m and " + std::to_string(length_[1]) + " m)");
+    heading_offset_ = std::atan2(tool.linear()(1, 0), tool.linear()(0, 0));
+  }
+
+  void solve(const PlanarPose& target, IkSolutions& out) const override {
+    out.count = 0;
+    out.failure = IkFailure::none;
+    if (!std::isfinite(target.x) || !std::isfinite(target.y) || !std::isfinite(target.heading)) {
+      out.failure = IkFailure::invalid_target;
+      return;
+    }
+    const double sum = target.heading - heading_offset_;  // sum of the geometric joint angles
+    const double last = direction_[2] + sum;
+    const Eigen::Vector2d wrist(target.x - length_[2] * std::cos(last) - base_.x(),
+                                target.y - length_[2] * std::sin(last) - base_.y());
+    const double l1 = length_[0], l2 = length_[1];
+    double cos_elbow = (wrist.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+    constexpr double kSlack = 1e-12;
+    if (cos_elbow > 1.0 + kSlack) {
+      out.failure = IkFailure::too_far;
+      return;
+    }
+    if (cos_elbow < -1.0 - kSlack) {
+      out.failure = IkFailure::too_close;
+      return;
+    }
+    cos_elbow = std::clamp(cos_elbow, -1.0, 1.0);
+    const double elbow = std::acos(cos_elbow);
+    const bool single = elbow < 1e-12 || std::numbers::pi - elbow < 1e-12;
+    const double wrist_direction = std::atan2(wrist.y(), wrist.x());
+    for (int branch : {1, -1}) {
+      const double beta = branch * elbow;  // angle between link 1 and link 2
+      const double alpha = wrist_direction - std::atan2(l2 * std::sin(beta), l1 + l2 * std::cos(beta));
+      const double g1 = alpha - direction_[0];
+      const double g2 = beta - (direction_[1] - direction_[0]);
+      const double g3 = sum - g1 - g2;
+      addWithinLimits({sign_[0] * g1, sign_[1] * g2, sign_[2] * g3}, single ? 0 : branch, out);
+      if (single) break;
+    }
+    if (out.count == 0) out.failure = IkFailure::joint_limits;
+  }
+
+ private:
+  // Adds every 2*pi-equivalent of `q` that lies inside the limits.
+  void addWithinLimits(const std::array<double, 3>& q, int branch, IkSolutions& out) const {
+    std::array<double, 3> options[3];
+    int option_count[3] = {0, 0, 0};
+    for (int j = 0; j < 3; ++j) {
+      const double wrapped = wrapAngle(q[j]);
+      for (double candidate : {wrapped, wrapped - kTwoPi, wrapped + kTwoPi})
+        if (candidate >= lower_[j] - 1e-12 && candidate <= upper_[j] + 1e-12)
+          options[j][option_count[j]++] = std::clamp(candidate, lower_[j], upper_[j]);
+    }
+    for (int a = 0; a < option_count[0]; ++a)
+      for (int b = 0; b < option_count[1]; ++b)
+        for (int c = 0; c < option_count[2]; ++c) {
+          if (out.count == IkSolutions::kCapacity) return;
+          JointVector& solution = out.q[out.count];
+          solution.resize(3);
+          solution << options[0][a], options[1][b], options[2][c];
+          out.branch[out.count++] = branch;
+        }
+  }
+
+  double length_[3] = {};     // shoulder->elbow, elbow->wrist, wrist->tool, in the plane
+  double direction_[3] = {};  // direction of each link at q = 0
+  double sign_[3] = {};       // +1 for an axis along +z, -1 along -z
+  double lower_[3] = {}, upper_[3] = {};
+  double heading_offset_ = 0.0;  // tool heading at q = 0
+  Eigen::Vector2d base_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace
+}  // namespace manip::planar3_ik
+
+MANIP_PLUGIN(manip::IkSolver, "planar3_analytic_ik", manip::planar3_ik::Planar3AnalyticIk)

@@ -1,0 +1,161 @@
+// The urdf_arm plugin: the Hand/Eye description read as the data sheet gives it, other chains,
+// meshes through assimp, and every kind of broken description.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+using ::testing::HasSubstr;
+
+namespace manip {
+namespace {
+
+TEST(UrdfArm, HandEyeJointsAndLimitsMatchTheDataSheet) {
+  const auto arm = test::loadArm();
+  ASSERT_EQ(arm->dof(), 3);
+  const double deg = M_PI / 180.0;
+  EXPECT_EQ(arm->joints()[0].name, "shoulder");
+  EXPECT_NEAR(arm->joints()[0].upper, 125 * deg, 1e-5);
+  EXPECT_NEAR(arm->joints()[1].lower, -150 * deg, 1e-5);
+  EXPECT_NEAR(arm->joints()[2].upper, 150 * deg, 1e-5);
+  ASSERT_EQ(arm->links().size(), 4u);
+  EXPECT_EQ(arm->links()[0].bodies.size(), 1u);  // mast
+  EXPECT_EQ(arm->links()[3].bodies.size(), 4u);  // palm, back plate, two fingers
+}
+
+TEST(UrdfArm, ForwardKinematicsMatchesLinkLengths) {
+  const auto arm = test::loadArm();
+  JointVector q = JointVector::Zero(3);
+  Eigen::Vector3d tool = arm->toolFrame(q).translation();
+  EXPECT_NEAR(tool.x(), 0.217 + 0.186 + 0.0797, 1e-12);
+  EXPECT_NEAR(tool.y(), 0.0, 1e-12);
+  EXPECT_NEAR(tool.z(), 0.024 - 0.008, 1e-12);
+  q << M_PI / 2, -M_PI / 2, M_PI / 2;  // up, then right, then up again
+  tool = arm->toolFrame(q).translation();
+  EXPECT_NEAR(tool.x(), 0.186, 1e-12);
+  EXPECT_NEAR(tool.y(), 0.217 + 0.0797, 1e-12);
+  std::vector<Eigen::Isometry3d> frames;
+  arm->linkFrames(q, frames);
+  ASSERT_EQ(frames.size(), 4u);
+  EXPECT_NEAR(frames[2].translation().y(), 0.217, 1e-12);  // the elbow
+  EXPECT_TRUE(frames[3].linear().isApprox(arm->toolFrame(q).linear()));
+}
+
+TEST(UrdfArm, SelfCollisionPairsAreTheNonAdjacentOnes) {
+  const auto arm = test::loadArm();
+  // Data sheet: link 3 (with the c-bracket) against link 1; links 2 and 3 against the mast.
+  const std::vector<std::pair<int, int>> expected = {{0, 2}, {0, 3}, {1, 3}};
+  EXPECT_EQ(arm->selfCollisionPairs(), expected);
+  const auto relaxed = test::loadArm(test::handEyeUrdf(), "base", "gripper",
+                                     "{disabled_collisions: [[forearm, base]]}");
+  const std::vector<std::pair<int, int>> fewer = {{0, 3}, {1, 3}};
+  EXPECT_EQ(relaxed->selfCollisionPairs(), fewer);
+  // The fixed gripper link is folded into the hand, so it names the hand too.
+  const auto by_folded = test::loadArm(test::handEyeUrdf(), "base", "gripper",
+                                       "{disabled_collisions: [[gripper, upper_arm]]}");
+  const std::vector<std::pair<int, int>> without_hand = {{0, 2}, {0, 3}};
+  EXPECT_EQ(by_folded->selfCollisionPairs(), without_hand);
+}
+
+TEST(UrdfArm, UnknownLinkInDisabledCollisions) {
+  try {
+    test::loadArm(test::handEyeUrdf(), "base", "gripper", "disabled_collisions:\n  - [forearm, elbow]\n");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("test.yaml:2:15: disabled_collisions: no link 'elbow' on the chain"));
+  }
+}
+
+// A two-joint arm written for the error cases; `joint2` and `extra` are spliced in.
+std::string smallUrdf(const std::string& joint2_type = "revolute", const std::string& extra = "") {
+  return R"(<?xml version="1.0"?>
+<robot name="small">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <link name="l1">)" + extra + R"(</link>
+  <joint name="j2" type=")" + joint2_type + R"(">
+    <parent link="l1"/><child link="l2"/><origin xyz="0.1 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <link name="l2"/>
+</robot>
+)";
+}
+
+std::string loadError(const std::string& urdf_text, const std::string& base = "base",
+                      const std::string& tool = "l2") {
+  test::TempDir dir;
+  const std::string file = dir.write("arm.urdf", urdf_text);
+  try {
+    test::loadArm(file, base, tool);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(UrdfArm, ReadsOtherChains) {
+  test::TempDir dir;
+  const auto arm = test::loadArm(dir.write("arm.urdf", smallUrdf()), "base", "l2");
+  EXPECT_EQ(arm->dof(), 2);
+  EXPECT_EQ(arm->joints()[1].name, "j2");
+}
+
+TEST(UrdfArm, MissingFile) {
+  EXPECT_THAT([] {
+    try { test::loadArm("/nonexistent/arm.urdf"); } catch (const Error& e) { return std::string(e.what()); }
+    return std::string();
+  }(), HasSubstr("/nonexistent/arm.urdf: robot description not found"));
+}
+TEST(UrdfArm, NotXml) { EXPECT_THAT(loadError("<robot name='x'>\n<link name='a'>\n</robot>"), HasSubstr("arm.urdf:3: not valid XML")); }
+TEST(UrdfArm, NotARobot) { EXPECT_THAT(loadError("<world/>"), HasSubstr("not a URDF: the root element must be <robot>")); }
+TEST(UrdfArm, UrdfdomRejection) {
+  EXPECT_THAT(loadError("<robot name='x'><link name='a'/><joint name='j' type='revolute'><parent link='a'/><child link='missing'/></joint></robot>"),
+              HasSubstr("urdfdom rejected the robot description"));
+}
+TEST(UrdfArm, NoSuchLink) { EXPECT_THAT(loadError(smallUrdf(), "base", "hand"), HasSubstr("no link named 'hand' (links: base l1 l2)")); }
+TEST(UrdfArm, ChainBroken) { EXPECT_THAT(loadError(smallUrdf(), "l2", "l1"), HasSubstr("the chain is broken: link 'l1' is not below link 'l2'")); }
+TEST(UrdfArm, ContinuousJoint) { EXPECT_THAT(loadError(smallUrdf("continuous")), HasSubstr("arm.urdf:9: joint 'j2' is continuous")); }
+TEST(UrdfArm, PrismaticJoint) { EXPECT_THAT(loadError(smallUrdf("prismatic")), HasSubstr("arm.urdf:9: joint 'j2' is prismatic")); }
+TEST(UrdfArm, UnreadableMesh) {
+  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
+              HasSubstr("cannot read mesh"));
+  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
+              HasSubstr("missing.stl"));
+}
+TEST(UrdfArm, PackageUriMesh) {
+  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='package://arm/m.stl'/></geometry></collision>")),
+              HasSubstr("uses package://"));
+}
+
+TEST(UrdfArm, MeshBecomesHullPointsScaledAndPlaced) {
+  test::TempDir dir;
+  std::string cube = "";
+  for (int i = 0; i < 8; ++i)
+    cube += "v " + std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+  cube += "f 1 2 4 3\nf 5 6 8 7\nf 1 2 6 5\nf 3 4 8 7\nf 1 3 7 5\nf 2 4 8 6\n";
+  dir.write("meshes/cube.obj", cube);
+  const std::string file = dir.write("arm.urdf", smallUrdf("revolute",
+      "<collision><origin xyz='0.5 0 0'/><geometry><mesh filename='meshes/cube.obj' scale='0.1 0.2 0.3'/></geometry></collision>"));
+  const auto arm = test::loadArm(file, "base", "l2");
+  ASSERT_EQ(arm->links()[1].bodies.size(), 1u);
+  const CollisionBody& body = arm->links()[1].bodies[0];
+  ASSERT_EQ(body.shape.kind, Shape::Kind::mesh);
+  ASSERT_EQ(body.shape.hull_points.size(), 8u);
+  Eigen::Vector3d high = Eigen::Vector3d::Constant(-1);
+  for (const auto& p : body.shape.hull_points) high = high.cwiseMax(p);
+  EXPECT_TRUE(high.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_NEAR(body.origin.translation().x(), 0.5, 1e-12);
+}
+
+TEST(UrdfArm, HandEyeUrdfPassesCheckUrdf) {
+  const auto result = test::runCommand("check_urdf " + test::handEyeUrdf());
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("Successfully Parsed XML"));
+}
+
+}  // namespace
+}  // namespace manip
