@@ -1,3 +1,5 @@
 # First-party plugins: one folder each.
 add_subdirectory(urdf_arm)
 add_subdirectory(planar3_analytic_ik)
+add_subdirectory(sat2d_collision)
+add_subdirectory(bullet_collision)

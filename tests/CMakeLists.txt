@@ -38,3 +38,4 @@ add_test(NAME out_of_tree_plugin
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
 manip_add_test(test_urdf_arm SOURCES test_urdf_arm.cpp)
 manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)
+manip_add_test(test_collision SOURCES test_collision.cpp)

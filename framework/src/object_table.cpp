@@ -1,0 +1,110 @@
+#include "manip/object_table.hpp"
+
+#include <cmath>
+
+namespace manip {
+namespace {
+
+void requirePositive(const ObjectSpec& object, const char* field, double value) {
+  if (!(std::isfinite(value) && value > 0.0))
+    throw Error("object '" + object.name + "': " + field + " must be a positive number (got " +
+                std::to_string(value) + ")");
+}
+
+}  // namespace
+
+void validateObject(const ObjectSpec& object) {
+  if (object.name.empty()) throw Error("an object needs a non-empty name");
+  switch (object.shape.kind) {
+    case Shape::Kind::box:
+      for (int i = 0; i < 3; ++i) requirePositive(object, "box size", object.shape.box_size[i]);
+      break;
+    case Shape::Kind::cylinder:
+      requirePositive(object, "radius", object.shape.radius);
+      requirePositive(object, "height", object.shape.height);
+      break;
+    case Shape::Kind::sphere:
+      requirePositive(object, "radius", object.shape.radius);
+      break;
+    case Shape::Kind::mesh:
+      if (object.shape.hull_points.size() < 4)
+        throw Error("object '" + object.name + "': a mesh needs at least 4 points");
+      break;
+  }
+  if (!std::isfinite(object.pose.x) || !std::isfinite(object.pose.y) || !std::isfinite(object.pose.heading))
+    throw Error("object '" + object.name + "': the pose must be finite (got x=" + std::to_string(object.pose.x) +
+                ", y=" + std::to_string(object.pose.y) + ", yaw=" + std::to_string(object.pose.heading) + ")");
+  if (!(std::isfinite(object.padding) && object.padding >= 0.0))
+    throw Error("object '" + object.name + "': padding must be zero or positive");
+}
+
+int ObjectTable::add(const ObjectSpec& object) {
+  validateObject(object);
+  if (by_name_.contains(object.name)) throw Error("duplicate object name '" + object.name + "'");
+  entries_.push_back({object, ObjectMode::obstacle, Eigen::Isometry2d::Identity()});
+  const int index = static_cast<int>(entries_.size()) - 1;
+  by_name_[object.name] = index;
+  return index;
+}
+
+int ObjectTable::remove(const std::string& name) {
+  const int removed = index(name);
+  entries_.erase(entries_.begin() + removed);
+  by_name_.clear();
+  for (int i = 0; i < static_cast<int>(entries_.size()); ++i) by_name_[entries_[i].spec.name] = i;
+  return removed;
+}
+
+int ObjectTable::index(const std::string& name) const {
+  const auto found = by_name_.find(name);
+  if (found != by_name_.end()) return found->second;
+  std::string known;
+  for (const auto& entry : entries_) known += (known.empty() ? "" : ", ") + entry.spec.name;
+  throw Error("unknown object '" + name + "' (objects: " + (known.empty() ? "none" : known) + ")");
+}
+
+void ObjectTable::move(int index, const PlanarPose& pose) {
+  ObjectSpec moved = entries_[index].spec;
+  moved.pose = pose;
+  validateObject(moved);
+  entries_[index].spec.pose = pose;
+}
+
+void ObjectTable::setMode(int index, ObjectMode mode, const ArmModel& arm, const JointVector& q) {
+  ObjectEntry& entry = entries_[index];
+  if (mode == ObjectMode::attached) {
+    if (q.size() != arm.dof()) throw Error("attaching '" + entry.spec.name + "' needs a joint vector of the arm's size");
+    entry.in_tool = planarPart(arm.toolFrame(q)).inverse() * toIsometry(entry.spec.pose);
+  } else if (entry.mode == ObjectMode::attached) {
+    // Released where it is now carried to.
+    entry.spec.pose = pose(index, arm, q);
+  }
+  entry.mode = mode;
+}
+
+PlanarPose ObjectTable::pose(int index, const ArmModel& arm, const JointVector& q) const {
+  const ObjectEntry& entry = entries_[index];
+  if (entry.mode != ObjectMode::attached) return entry.spec.pose;
+  return toPose(planarPart(arm.toolFrame(q)) * entry.in_tool);
+}
+
+Eigen::Isometry2d toIsometry(const PlanarPose& pose) {
+  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
+  t.translation() = Eigen::Vector2d(pose.x, pose.y);
+  t.linear() = Eigen::Rotation2Dd(pose.heading).toRotationMatrix();
+  return t;
+}
+
+PlanarPose toPose(const Eigen::Isometry2d& t) {
+  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+}
+
+Eigen::Isometry2d planarPart(const Eigen::Isometry3d& frame) {
+  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
+  t.translation() = frame.translation().head<2>();
+  const double heading = std::atan2(frame.linear()(1, 0), frame.linear()(0, 0));
+  t.linear() = Eigen::Rotation2Dd(heading).toRotationMatrix();
+  return t;
+}
+
+}  // namespace manip

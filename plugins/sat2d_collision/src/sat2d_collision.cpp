@@ -1,0 +1,190 @@
+// Role `collision_world` in the arm's plane: links and objects as oriented rectangles and
+// circles, compared pair by pair with the separating axis test (sat2d_geometry.hpp). A bounding
+// circle per link and per object rejects far pairs first, so many objects stay cheap. Queries
+// allocate nothing: all shapes live in vectors sized when the world changes.
+#include <optional>
+
+#include "manip/arm_model.hpp"
+#include "manip/collision_world.hpp"
+#include "manip/object_table.hpp"
+#include "sat2d_geometry.hpp"
+
+namespace manip::sat2d {
+namespace {
+
+bool isUpright(const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-9; }
+
+Frame2 toFrame2(const Eigen::Isometry3d& t) {
+  const double angle = std::atan2(t.linear()(1, 0), t.linear()(0, 0));
+  return Frame2::fromAngle(angle, t.translation().head<2>());
+}
+
+struct LinkGeometry {
+  std::string name;
+  std::vector<Shape2> bodies;       // in the link frame
+  Eigen::Vector2d bound_centre = Eigen::Vector2d::Zero();
+  double bound = 0.0;
+};
+
+class Sat2dCollision : public CollisionWorld {
+ public:
+  explicit Sat2dCollision(PluginContext& context) : arm_(context.arm) {
+    if (!arm_) throw Error("sat2d_collision needs an arm_model");
+    const int dof = arm_->dof();
+    std::vector<Eigen::Isometry3d> frames;
+    arm_->linkFrames(JointVector::Zero(dof), frames);
+    for (int j = 0; j < dof; ++j) {
+      const Eigen::Vector3d axis = frames[j + 1].linear() * arm_->joints()[j].axis;
+      if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
+        throw Error("sat2d_collision: joint '" + arm_->joints()[j].name +
+                    "' does not turn about z; the plane test needs parallel vertical joints (use bullet_collision)");
+      if (!isUpright(frames[j].linear()) || !isUpright(frames[j + 1].linear()))
+        throw Error("sat2d_collision: the frames around joint '" + arm_->joints()[j].name + "' are not upright");
+      axis_sign_.push_back(axis.z() > 0 ? 1.0 : -1.0);
+      joint_origin_.push_back(toFrame2(frames[j].inverse() * frames[j + 1]));
+    }
+    for (const LinkInfo& link : arm_->links()) links_.push_back(toLinkGeometry(link));
+    link_frames_.resize(links_.size());
+    world_bodies_.resize(links_.size());
+    for (size_t i = 0; i < links_.size(); ++i) world_bodies_[i].resize(links_[i].bodies.size());
+    tool_offset_ = toFrame2(arm_->toolOffset());
+  }
+
+  void addObject(const ObjectSpec& object) override {
+    const Shape2 shape = toShape(object);  // refuses meshes before the table takes the name
+    table_.add(object);
+    local_shapes_.push_back(shape);
+    world_shapes_.push_back(shape.placed(Frame2::fromAngle(object.pose.heading, {object.pose.x, object.pose.y})));
+  }
+
+  void moveObject(const std::string& name, const PlanarPose& pose) override {
+    const int i = table_.index(name);
+    table_.move(i, pose);
+    world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
+  }
+
+  void removeObject(const std::string& name) override {
+    const int i = table_.remove(name);
+    local_shapes_.erase(local_shapes_.begin() + i);
+    world_shapes_.erase(world_shapes_.begin() + i);
+  }
+
+  void setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) override {
+    const int i = table_.index(name);
+    table_.setMode(i, mode, *arm_, q);
+    const PlanarPose pose = table_[i].spec.pose;
+    world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
+  }
+
+  PlanarPose objectPose(const std::string& name, const JointVector& q) const override {
+    return table_.pose(table_.index(name), *arm_, q);
+  }
+
+  bool inCollision(const JointVector& q) const override { return check(q, nullptr); }
+
+  std::optional<Contact> explain(const JointVector& q) const override {
+    Contact contact;
+    if (!check(q, &contact)) return std::nullopt;
+    return contact;
+  }
+
+  std::unique_ptr<CollisionWorld> clone() const override { return std::make_unique<Sat2dCollision>(*this); }
+
+ private:
+  Shape2 toShape2(const Shape& shape, const Eigen::Isometry3d& origin, const std::string& owner, double padding) const {
+    if (shape.kind == Shape::Kind::mesh)
+      throw Error("sat2d_collision cannot represent the mesh of " + owner + " in the plane (use bullet_collision)");
+    if (shape.kind == Shape::Kind::sphere) return Shape2::circle(shape.radius + padding, toFrame2(origin));
+    if (!isUpright(origin.linear()) && !(shape.kind == Shape::Kind::cylinder && std::abs(origin.linear()(2, 2) + 1.0) < 1e-9))
+      throw Error("sat2d_collision: the " + std::string(toString(shape.kind)) + " of " + owner +
+                  " is tilted out of the plane (use bullet_collision)");
+    if (shape.kind == Shape::Kind::cylinder) return Shape2::circle(shape.radius + padding, toFrame2(origin));
+    return Shape2::rectangle(shape.box_size.x() / 2 + padding, shape.box_size.y() / 2 + padding, toFrame2(origin));
+  }
+
+  Shape2 toShape(const ObjectSpec& object) const {
+    return toShape2(object.shape, Eigen::Isometry3d::Identity(), "object '" + object.name + "'", object.padding);
+  }
+
+  LinkGeometry toLinkGeometry(const LinkInfo& link) const {
+    LinkGeometry geometry{link.name, {}, Eigen::Vector2d::Zero(), 0.0};
+    for (const CollisionBody& body : link.bodies)
+      geometry.bodies.push_back(toShape2(body.shape, body.origin, "link '" + link.name + "'", 0.0));
+    if (geometry.bodies.empty()) return geometry;
+    for (const Shape2& body : geometry.bodies) geometry.bound_centre += body.pose.t;
+    geometry.bound_centre /= static_cast<double>(geometry.bodies.size());
+    for (const Shape2& body : geometry.bodies)
+      geometry.bound = std::max(geometry.bound, (body.pose.t - geometry.bound_centre).norm() + body.bound);
+    return geometry;
+  }
+
+  // Places every link body for `q` (planar forward kinematics).
+  void placeArm(const JointVector& q) const {
+    link_frames_[0] = Frame2{};
+    for (size_t j = 0; j < joint_origin_.size(); ++j)
+      link_frames_[j + 1] = link_frames_[j] * joint_origin_[j] * Frame2::fromAngle(axis_sign_[j] * q[static_cast<int>(j)]);
+    for (size_t i = 0; i < links_.size(); ++i)
+      for (size_t b = 0; b < links_[i].bodies.size(); ++b) world_bodies_[i][b] = links_[i].bodies[b].placed(link_frames_[i]);
+  }
+
+  bool linkTouches(size_t link, const Shape2& shape) const {
+    const LinkGeometry& geometry = links_[link];
+    if (geometry.bodies.empty()) return false;
+    const double reach = geometry.bound + shape.bound;
+    if ((link_frames_[link].apply(geometry.bound_centre) - shape.pose.t).squaredNorm() > reach * reach) return false;
+    for (const Shape2& body : world_bodies_[link])
+      if (overlap(body, shape)) return true;
+    return false;
+  }
+
+  bool report(Contact* contact, const std::string& first, const std::string& second) const {
+    if (contact) *contact = Contact{first, second};
+    return true;
+  }
+
+  bool check(const JointVector& q, Contact* contact) const {
+    placeArm(q);
+    const size_t tool_link = links_.size() - 1;
+    for (const auto& [a, b] : arm_->selfCollisionPairs())
+      for (const Shape2& body : world_bodies_[b])
+        if (linkTouches(a, body)) return report(contact, links_[a].name, links_[b].name);
+
+    const auto& entries = table_.entries();
+    for (size_t i = 0; i < entries.size(); ++i) {
+      if (entries[i].mode != ObjectMode::obstacle) continue;
+      for (size_t link = 0; link < links_.size(); ++link)
+        if (linkTouches(link, world_shapes_[i])) return report(contact, links_[link].name, "object:" + entries[i].spec.name);
+    }
+    // A carried object moves with the tool; it may touch the hand that carries it, nothing else.
+    for (size_t i = 0; i < entries.size(); ++i) {
+      if (entries[i].mode != ObjectMode::attached) continue;
+      const Eigen::Isometry2d& in_tool = entries[i].in_tool;
+      const Frame2 carried = link_frames_[tool_link] * tool_offset_ *
+                             Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0), in_tool.translation()};
+      const Shape2 shape = local_shapes_[i].placed(carried);
+      for (size_t link = 0; link < tool_link; ++link)
+        if (linkTouches(link, shape)) return report(contact, "object:" + entries[i].spec.name, links_[link].name);
+      for (size_t k = 0; k < entries.size(); ++k)
+        if (k != i && entries[k].mode == ObjectMode::obstacle && overlap(shape, world_shapes_[k]))
+          return report(contact, "object:" + entries[i].spec.name, "object:" + entries[k].spec.name);
+    }
+    return false;
+  }
+
+  const ArmModel* arm_;
+  std::vector<LinkGeometry> links_;
+  std::vector<Frame2> joint_origin_;  // joint j's frame in link j's frame
+  std::vector<double> axis_sign_;
+  Frame2 tool_offset_;
+  ObjectTable table_;
+  std::vector<Shape2> local_shapes_;  // objects in their own frame, padding included
+  std::vector<Shape2> world_shapes_;  // objects where they rest
+  // Scratch for one query, sized once: queries allocate nothing.
+  mutable std::vector<Frame2> link_frames_;
+  mutable std::vector<std::vector<Shape2>> world_bodies_;
+};
+
+}  // namespace
+}  // namespace manip::sat2d
+
+MANIP_PLUGIN(manip::CollisionWorld, "sat2d_collision", manip::sat2d::Sat2dCollision)
