@@ -2,8 +2,12 @@
 // as Bullet shapes (meshes as convex hulls), a dynamic AABB tree as the broad phase, and a
 // pair filter that encodes which bodies may meet (self-collision pairs from the arm model,
 // obstacles, attached and ignored objects). A query moves the arm's bodies, updates the broad
-// phase and decides each proposed pair with GJK (see touching()).
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+// phase and decides each proposed pair with GJK (see touching()). Built on Bullet's double
+// precision library: the single-precision GJK stops 0.1 mm short on curved shapes.
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletCollisionCommon.h>
 #include <deque>
 #include <memory>
@@ -250,17 +254,20 @@ class BulletCollision : public CollisionWorld {
     return false;
   }
 
-  // Bullet's own contact generation (GJK with EPA through persistent manifolds) misjudges
-  // shallow penetrations of a cylinder by up to a third of their depth, so each pair is decided
-  // by GJK alone: btGjkEpaSolver2 measures the distance between the shapes' cores (the shapes
-  // shrunk by their margins); they touch when the cores overlap or are closer than the margins.
-  static bool touching(const btCollisionObject& a, const btCollisionObject& b) {
+  // Each proposed pair is decided by Bullet's GJK pair detector (with EPA for penetration),
+  // the same one its convex-convex narrow phase uses, measuring the distance between the
+  // shapes including their margins. (btGjkEpaSolver2::Distance alone was tried first: with a
+  // fixed initial direction it reports some overlapping thin boxes as apart.)
+  bool touching(const btCollisionObject& a, const btCollisionObject& b) const {
     const auto* shape_a = static_cast<const btConvexShape*>(a.getCollisionShape());
     const auto* shape_b = static_cast<const btConvexShape*>(b.getCollisionShape());
-    btGjkEpaSolver2::sResults result;
-    const bool separated = btGjkEpaSolver2::Distance(shape_a, a.getWorldTransform(), shape_b, b.getWorldTransform(),
-                                                     btVector3(1, 0, 0), result);
-    return !separated || result.distance < shape_a->getMargin() + shape_b->getMargin();
+    btGjkPairDetector detector(shape_a, shape_b, &simplex_, &penetration_);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = a.getWorldTransform();
+    input.m_transformB = b.getWorldTransform();
+    btPointCollector result;
+    detector.getClosestPoints(input, result, nullptr);
+    return result.m_hasResult && result.m_distance < 0;
   }
 
   std::string name(const Tag& tag) const {
@@ -284,6 +291,8 @@ class BulletCollision : public CollisionWorld {
   std::vector<std::unique_ptr<btCollisionObject>> objects_;
   std::vector<std::unique_ptr<Tag>> object_tags_;
   mutable std::vector<Eigen::Isometry3d> frames_;
+  mutable btVoronoiSimplexSolver simplex_;
+  mutable btGjkEpaPenetrationDepthSolver penetration_;
 };
 
 bool PairFilter::needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const {
