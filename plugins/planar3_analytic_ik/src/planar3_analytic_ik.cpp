@@ -38,6 +38,8 @@ class Planar3AnalyticIk : public IkSolver {
       p[j] = frames[j + 1].translation().head<2>();
       lower_[j] = arm.joints()[j].lower;
       upper_[j] = arm.joints()[j].upper;
+      wraps_[j] = lower_[j] < -std::numbers::pi || upper_[j] > std::numbers::pi;
+      any_wraps_ = any_wraps_ || wraps_[j];
     }
     const Eigen::Isometry3d tool = arm.toolFrame(zero);
     p[3] = tool.translation().head<2>();
@@ -64,6 +66,10 @@ class Planar3AnalyticIk : public IkSolver {
     const double last = direction_[2] + sum;
     const Eigen::Vector2d wrist(target.x - length_[2] * std::cos(last) - base_.x(),
                                 target.y - length_[2] * std::sin(last) - base_.y());
+    if (std::abs(sum) > 100.0) {  // a heading this far from (-pi, pi] is a caller's mistake
+      out.failure = IkFailure::invalid_target;
+      return;
+    }
     const double l1 = length_[0], l2 = length_[1];
     double cos_elbow = (wrist.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     constexpr double kSlack = 1e-12;
@@ -76,12 +82,16 @@ class Planar3AnalyticIk : public IkSolver {
       return;
     }
     cos_elbow = std::clamp(cos_elbow, -1.0, 1.0);
+    const double sin_elbow = std::sqrt(1.0 - cos_elbow * cos_elbow);
     const double elbow = std::acos(cos_elbow);
-    const bool single = elbow < 1e-12 || std::numbers::pi - elbow < 1e-12;
-    const double wrist_direction = std::atan2(wrist.y(), wrist.x());
+    const bool single = sin_elbow < 1e-12;
+    // Step III for both branches with one atan2 each: the shoulder direction is the wrist
+    // direction turned back by the elbow triangle's angle, atan2(l2 sin b, l1 + l2 cos b).
+    const double k1 = l1 + l2 * cos_elbow;
     for (int branch : {1, -1}) {
+      const double k2 = branch * l2 * sin_elbow;
+      const double alpha = std::atan2(k1 * wrist.y() - k2 * wrist.x(), k1 * wrist.x() + k2 * wrist.y());
       const double beta = branch * elbow;  // angle between link 1 and link 2
-      const double alpha = wrist_direction - std::atan2(l2 * std::sin(beta), l1 + l2 * std::cos(beta));
       const double g1 = alpha - direction_[0];
       const double g2 = beta - (direction_[1] - direction_[0]);
       const double g3 = sum - g1 - g2;
@@ -92,15 +102,34 @@ class Planar3AnalyticIk : public IkSolver {
   }
 
  private:
-  // Adds every 2*pi-equivalent of `q` that lies inside the limits.
+  // Adds every 2*pi-equivalent of `q` that lies inside the limits. Only arms whose limits
+  // reach past +-pi can have more than one; the common case is one comparison per joint.
   void addWithinLimits(const std::array<double, 3>& q, int branch, IkSolutions& out) const {
+    if (!any_wraps_) {
+      JointVector& solution = out.q[out.count];
+      solution.resize(3);
+      for (int j = 0; j < 3; ++j) {
+        const double wrapped = wrapNear(q[j]);
+        if (wrapped < lower_[j] - 1e-12 || wrapped > upper_[j] + 1e-12) return;
+        solution[j] = std::clamp(wrapped, lower_[j], upper_[j]);
+      }
+      out.branch[out.count++] = branch;
+      return;
+    }
     std::array<double, 3> options[3];
     int option_count[3] = {0, 0, 0};
     for (int j = 0; j < 3; ++j) {
-      const double wrapped = wrapAngle(q[j]);
-      for (double candidate : {wrapped, wrapped - kTwoPi, wrapped + kTwoPi})
+      const double wrapped = wrapNear(q[j]);
+      auto consider = [&](double candidate) {
         if (candidate >= lower_[j] - 1e-12 && candidate <= upper_[j] + 1e-12)
           options[j][option_count[j]++] = std::clamp(candidate, lower_[j], upper_[j]);
+      };
+      consider(wrapped);
+      if (wraps_[j]) {
+        consider(wrapped - kTwoPi);
+        consider(wrapped + kTwoPi);
+      }
+      if (option_count[j] == 0) return;
     }
     for (int a = 0; a < option_count[0]; ++a)
       for (int b = 0; b < option_count[1]; ++b)
@@ -108,15 +137,26 @@ class Planar3AnalyticIk : public IkSolver {
           if (out.count == IkSolutions::kCapacity) return;
           JointVector& solution = out.q[out.count];
           solution.resize(3);
-          solution << options[0][a], options[1][b], options[2][c];
+          solution[0] = options[0][a];
+          solution[1] = options[1][b];
+          solution[2] = options[2][c];
           out.branch[out.count++] = branch;
         }
+  }
+
+  // Into (-pi, pi]; the angles here are within a few turns of zero, so no fmod is needed.
+  static double wrapNear(double angle) {
+    while (angle > std::numbers::pi) angle -= kTwoPi;
+    while (angle <= -std::numbers::pi) angle += kTwoPi;
+    return angle;
   }
 
   double length_[3] = {};     // shoulder->elbow, elbow->wrist, wrist->tool, in the plane
   double direction_[3] = {};  // direction of each link at q = 0
   double sign_[3] = {};       // +1 for an axis along +z, -1 along -z
   double lower_[3] = {}, upper_[3] = {};
+  bool wraps_[3] = {};  // limits wider than (-pi, pi]: 2*pi-equivalents may fit
+  bool any_wraps_ = false;
   double heading_offset_ = 0.0;  // tool heading at q = 0
   Eigen::Vector2d base_ = Eigen::Vector2d::Zero();
 };

@@ -2,6 +2,7 @@
 // circles, compared pair by pair with the separating axis test (sat2d_geometry.hpp). A bounding
 // circle per link and per object rejects far pairs first, so many objects stay cheap. Queries
 // allocate nothing: all shapes live in vectors sized when the world changes.
+#include <limits>
 #include <optional>
 
 #include "manip/arm_model.hpp"
@@ -45,6 +46,8 @@ class Sat2dCollision : public CollisionWorld {
     }
     for (const LinkInfo& link : arm_->links()) links_.push_back(toLinkGeometry(link));
     link_frames_.resize(links_.size());
+    bound_centres_.resize(links_.size());
+    placed_.resize(links_.size());
     world_bodies_.resize(links_.size());
     for (size_t i = 0; i < links_.size(); ++i) world_bodies_[i].resize(links_[i].bodies.size());
     tool_offset_ = toFrame2(arm_->toolOffset());
@@ -54,26 +57,34 @@ class Sat2dCollision : public CollisionWorld {
     const Shape2 shape = toShape(object);  // refuses meshes before the table takes the name
     table_.add(object);
     local_shapes_.push_back(shape);
-    world_shapes_.push_back(shape.placed(Frame2::fromAngle(object.pose.heading, {object.pose.x, object.pose.y})));
+    world_shapes_.push_back(shape);
+    touches_base_.push_back(false);
+    obstacle_x_.push_back(0.0);
+    obstacle_y_.push_back(0.0);
+    obstacle_bound_.push_back(0.0);
+    placeResting(static_cast<int>(world_shapes_.size()) - 1);
   }
 
   void moveObject(const std::string& name, const PlanarPose& pose) override {
     const int i = table_.index(name);
     table_.move(i, pose);
-    world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
+    placeResting(i);
   }
 
   void removeObject(const std::string& name) override {
     const int i = table_.remove(name);
     local_shapes_.erase(local_shapes_.begin() + i);
     world_shapes_.erase(world_shapes_.begin() + i);
+    touches_base_.erase(touches_base_.begin() + i);
+    obstacle_x_.erase(obstacle_x_.begin() + i);
+    obstacle_y_.erase(obstacle_y_.begin() + i);
+    obstacle_bound_.erase(obstacle_bound_.begin() + i);
   }
 
   void setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) override {
     const int i = table_.index(name);
     table_.setMode(i, mode, *arm_, q);
-    const PlanarPose pose = table_[i].spec.pose;
-    world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
+    placeResting(i);
   }
 
   PlanarPose objectPose(const std::string& name, const JointVector& q) const override {
@@ -118,42 +129,88 @@ class Sat2dCollision : public CollisionWorld {
     return geometry;
   }
 
-  // Places every link body for `q` (planar forward kinematics).
+  // Planar forward kinematics for `q`: link frames and bounding circles. Bodies are placed
+  // lazily, only for links whose bounding circle meets something.
   void placeArm(const JointVector& q) const {
     link_frames_[0] = Frame2{};
     for (size_t j = 0; j < joint_origin_.size(); ++j)
       link_frames_[j + 1] = link_frames_[j] * joint_origin_[j] * Frame2::fromAngle(axis_sign_[j] * q[static_cast<int>(j)]);
-    for (size_t i = 0; i < links_.size(); ++i)
-      for (size_t b = 0; b < links_[i].bodies.size(); ++b) world_bodies_[i][b] = links_[i].bodies[b].placed(link_frames_[i]);
+    for (size_t i = 0; i < links_.size(); ++i) {
+      bound_centres_[i] = link_frames_[i].apply(links_[i].bound_centre);
+      placed_[i] = false;
+    }
+  }
+
+  const std::vector<Shape2>& bodiesOf(size_t link) const {
+    if (!placed_[link]) {
+      for (size_t b = 0; b < links_[link].bodies.size(); ++b) world_bodies_[link][b] = links_[link].bodies[b].placed(link_frames_[link]);
+      placed_[link] = true;
+    }
+    return world_bodies_[link];
   }
 
   bool linkTouches(size_t link, const Shape2& shape) const {
     const LinkGeometry& geometry = links_[link];
     if (geometry.bodies.empty()) return false;
     const double reach = geometry.bound + shape.bound;
-    if ((link_frames_[link].apply(geometry.bound_centre) - shape.pose.t).squaredNorm() > reach * reach) return false;
-    for (const Shape2& body : world_bodies_[link])
+    if ((bound_centres_[link] - shape.pose.t).squaredNorm() > reach * reach) return false;
+    for (const Shape2& body : bodiesOf(link))
       if (overlap(body, shape)) return true;
     return false;
   }
 
-  bool report(Contact* contact, const std::string& first, const std::string& second) const {
-    if (contact) *contact = Contact{first, second};
+  // Names are only built when a caller asked why: plain queries allocate nothing.
+  template <typename First, typename Second>
+  static bool report(Contact* contact, First first, Second second) {
+    if (contact) *contact = Contact{first(), second()};
     return true;
+  }
+  auto linkOf(size_t link) const {
+    return [this, link] { return links_[link].name; };
+  }
+  auto objectOf(size_t i) const {
+    return [this, i] { return "object:" + table_[static_cast<int>(i)].spec.name; };
+  }
+
+  // The base (link 0) never moves, so whether a resting object touches it is decided once.
+  // Objects that are not obstacles get a NaN position in the flat arrays: no circle meets it.
+  void placeResting(int i) {
+    const PlanarPose& pose = table_[i].spec.pose;
+    world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
+    const bool obstacle = table_[i].mode == ObjectMode::obstacle;
+    obstacle_x_[i] = obstacle ? world_shapes_[i].pose.t.x() : std::numeric_limits<double>::quiet_NaN();
+    obstacle_y_[i] = world_shapes_[i].pose.t.y();
+    obstacle_bound_[i] = world_shapes_[i].bound;
+    link_frames_[0] = Frame2{};
+    bound_centres_[0] = links_[0].bound_centre;
+    placed_[0] = false;
+    touches_base_[i] = linkTouches(0, world_shapes_[i]);
   }
 
   bool check(const JointVector& q, Contact* contact) const {
     placeArm(q);
     const size_t tool_link = links_.size() - 1;
-    for (const auto& [a, b] : arm_->selfCollisionPairs())
-      for (const Shape2& body : world_bodies_[b])
-        if (linkTouches(a, body)) return report(contact, links_[a].name, links_[b].name);
-
+    for (const auto& [a, b] : arm_->selfCollisionPairs()) {
+      const double reach = links_[a].bound + links_[b].bound;
+      if ((bound_centres_[a] - bound_centres_[b]).squaredNorm() > reach * reach) continue;
+      for (const Shape2& body : bodiesOf(b))
+        if (linkTouches(a, body)) return report(contact, linkOf(a), linkOf(b));
+    }
     const auto& entries = table_.entries();
-    for (size_t i = 0; i < entries.size(); ++i) {
-      if (entries[i].mode != ObjectMode::obstacle) continue;
-      for (size_t link = 0; link < links_.size(); ++link)
-        if (linkTouches(link, world_shapes_[i])) return report(contact, links_[link].name, "object:" + entries[i].spec.name);
+    for (size_t i = 0; i < entries.size(); ++i)
+      if (entries[i].mode == ObjectMode::obstacle && touches_base_[i]) return report(contact, linkOf(0), objectOf(i));
+    // Bounding circles first, over flat arrays the compiler can vectorise; the exact test only
+    // for the few pairs that pass.
+    const size_t count = obstacle_x_.size();
+    for (size_t link = 1; link < links_.size(); ++link) {
+      if (links_[link].bodies.empty()) continue;
+      const double cx = bound_centres_[link].x(), cy = bound_centres_[link].y(), r = links_[link].bound;
+      for (size_t i = 0; i < count; ++i) {
+        const double dx = obstacle_x_[i] - cx, dy = obstacle_y_[i] - cy, reach = r + obstacle_bound_[i];
+        if (dx * dx + dy * dy > reach * reach || !(dx == dx)) continue;
+        for (const Shape2& body : bodiesOf(link))
+          if (overlap(body, world_shapes_[i])) return report(contact, linkOf(link), objectOf(i));
+      }
     }
     // A carried object moves with the tool; it may touch the hand that carries it, nothing else.
     for (size_t i = 0; i < entries.size(); ++i) {
@@ -163,10 +220,10 @@ class Sat2dCollision : public CollisionWorld {
                              Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0), in_tool.translation()};
       const Shape2 shape = local_shapes_[i].placed(carried);
       for (size_t link = 0; link < tool_link; ++link)
-        if (linkTouches(link, shape)) return report(contact, "object:" + entries[i].spec.name, links_[link].name);
+        if (linkTouches(link, shape)) return report(contact, objectOf(i), linkOf(link));
       for (size_t k = 0; k < entries.size(); ++k)
         if (k != i && entries[k].mode == ObjectMode::obstacle && overlap(shape, world_shapes_[k]))
-          return report(contact, "object:" + entries[i].spec.name, "object:" + entries[k].spec.name);
+          return report(contact, objectOf(i), objectOf(k));
     }
     return false;
   }
@@ -182,6 +239,11 @@ class Sat2dCollision : public CollisionWorld {
   // Scratch for one query, sized once: queries allocate nothing.
   mutable std::vector<Frame2> link_frames_;
   mutable std::vector<std::vector<Shape2>> world_bodies_;
+  mutable std::vector<Eigen::Vector2d> bound_centres_;
+  mutable std::vector<char> placed_;
+  // Parallel to the objects.
+  std::vector<char> touches_base_;
+  std::vector<double> obstacle_x_, obstacle_y_, obstacle_bound_;
 };
 
 }  // namespace

@@ -1,0 +1,100 @@
+// Micro benchmarks: kinematics, IK, collision checks. Run with --benchmark_filter to pick some;
+// each reports median and spread over repetitions, so plugins compare side by side in one run:
+//   build/bin/manip_benchmarks --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <random>
+
+#include "manip/collision_world.hpp"
+#include "scenes.hpp"
+#include "test_support.hpp"
+
+namespace manip {
+namespace {
+
+const ArmModel& handEye() {
+  static const auto arm = test::loadArm();
+  return *arm;
+}
+
+const IkSolver& handEyeIk() {
+  static const auto ik = test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, &handEye());
+  return *ik;
+}
+
+// A fixed set of configurations inside the limits, cycled through so branch prediction and
+// caches see a realistic mix.
+const std::vector<JointVector>& configurations() {
+  static const std::vector<JointVector> all = [] {
+    std::mt19937 rng(42);
+    std::vector<JointVector> qs;
+    for (int i = 0; i < 1024; ++i) {
+      JointVector q(3);
+      for (int j = 0; j < 3; ++j)
+        q[j] = std::uniform_real_distribution<double>(handEye().joints()[j].lower, handEye().joints()[j].upper)(rng);
+      qs.push_back(q);
+    }
+    return qs;
+  }();
+  return all;
+}
+
+void BM_ForwardKinematicsAllLinks(benchmark::State& state) {
+  std::vector<Eigen::Isometry3d> frames;
+  size_t i = 0;
+  for (auto _ : state) {
+    handEye().linkFrames(configurations()[i++ & 1023], frames);
+    benchmark::DoNotOptimize(frames.data());
+  }
+}
+BENCHMARK(BM_ForwardKinematicsAllLinks);
+
+void BM_ToolFrame(benchmark::State& state) {
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(handEye().toolFrame(configurations()[i++ & 1023]));
+}
+BENCHMARK(BM_ToolFrame);
+
+void BM_IkSolve(benchmark::State& state) {
+  std::vector<PlanarPose> targets;
+  for (const auto& q : configurations()) {
+    const Eigen::Isometry3d t = handEye().toolFrame(q);
+    targets.push_back({t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))});
+  }
+  IkSolutions solutions;
+  size_t i = 0;
+  for (auto _ : state) {
+    handEyeIk().solve(targets[i++ & 1023], solutions);
+    benchmark::DoNotOptimize(solutions.count);
+  }
+}
+BENCHMARK(BM_IkSolve);
+
+std::unique_ptr<CollisionWorld> world(const std::string& plugin, const std::vector<ObjectSpec>& scene) {
+  auto w = test::makePlugin<CollisionWorld>(plugin, "{}", nullptr, &handEye());
+  for (const auto& object : scene) w->addObject(object);
+  return w;
+}
+
+void collisionCheck(benchmark::State& state, const std::string& plugin, const std::vector<ObjectSpec>& scene) {
+  const auto w = world(plugin, scene);
+  size_t i = 0, hits = 0;
+  for (auto _ : state) hits += w->inCollision(configurations()[i++ & 1023]);
+  state.counters["colliding"] = benchmark::Counter(static_cast<double>(hits) / static_cast<double>(i));
+}
+
+void BM_CollisionTicTacToe_Sat(benchmark::State& state) { collisionCheck(state, "sat2d_collision", test::fullBoardScene()); }
+void BM_CollisionTicTacToe_Bullet(benchmark::State& state) { collisionCheck(state, "bullet_collision", test::fullBoardScene()); }
+BENCHMARK(BM_CollisionTicTacToe_Sat);
+BENCHMARK(BM_CollisionTicTacToe_Bullet);
+
+void BM_CollisionScaling_Sat(benchmark::State& state) {
+  collisionCheck(state, "sat2d_collision", test::clutterScene(static_cast<int>(state.range(0)), 5));
+}
+void BM_CollisionScaling_Bullet(benchmark::State& state) {
+  collisionCheck(state, "bullet_collision", test::clutterScene(static_cast<int>(state.range(0)), 5));
+}
+BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
+BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
+
+}  // namespace
+}  // namespace manip
