@@ -1,5 +1,6 @@
 add_library(manip SHARED
   src/config.cpp
+  src/motion_validator.cpp
   src/object_table.cpp
   src/plugin_loader.cpp
   src/plugin_params.cpp

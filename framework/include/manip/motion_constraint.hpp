@@ -7,15 +7,21 @@
 
 namespace manip {
 
+// Which way a step will be executed. A tree grown from the goal adds steps that the robot
+// will later run backwards, from the new node to the node it grew from.
+enum class Motion { forward, backward };
+
 class MANIP_API MotionConstraint : public Plugin {
  public:
   static constexpr const char* kRole = "motion_constraint";
 
-  // Is moving from `from` to `to` (a short step) admissible?
+  // Is executing the short step from `from` to `to` admissible?
   virtual bool admissible(const JointVector& from, const JointVector& to) const = 0;
-  // A replacement for an inadmissible step from `from` towards `goal`. Returns false when no
-  // repair exists (for example no IK solution on the same branch); `repaired` is then unused.
-  virtual bool repair(const JointVector& from, const JointVector& goal,
+  // A replacement for an inadmissible step that grows from `from` towards `goal` (CreateNewQ).
+  // For Motion::forward the robot will run from -> repaired, for backward repaired -> from;
+  // the repair must be admissible that way. Returns false when there is none (no IK solution
+  // near `from`, say); `repaired` is then unspecified.
+  virtual bool repair(const JointVector& from, const JointVector& goal, Motion motion,
                       JointVector& repaired) const = 0;
 };
 

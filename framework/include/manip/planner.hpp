@@ -2,6 +2,7 @@
 // when given, obeying a motion constraint on every step.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct PlanningProblem {
   const CollisionWorld* world = nullptr;
   const MotionConstraint* constraint = nullptr;  // null: unconstrained
   PlanningParameters parameters;
+  const std::atomic<bool>* cancel = nullptr;     // set to true from another thread to stop
 };
 
 enum class PlanStatus { solved, start_invalid, goals_invalid, iteration_limit, time_limit, cancelled };
@@ -45,7 +47,7 @@ struct PlanningStatistics {
 
 struct PlanningResult {
   PlanStatus status = PlanStatus::cancelled;
-  Path path;  // start first; consecutive waypoints at most step_size apart
+  Path path;  // start first, a goal last; every straight segment valid at check_resolution
   PlanningStatistics statistics;
   std::string message;
 

@@ -1,0 +1,1 @@
+manip_add_plugin(cbracket SOURCES src/cbracket.cpp)

@@ -1,0 +1,266 @@
+// Role `planner` through OMPL: any of its geometric planners by name (RRTConnect by default),
+// held to the same checks as the native planner. The state validity checker and the motion
+// validator are the framework's MotionValidator (limits, collisions at the same resolution,
+// the motion constraint on every sub-step), the goal set is a GoalStates, and OMPL's path
+// simplifier runs through the same validator, so a simplified path stays constraint-valid.
+//
+// Used as OMPL's best users do: one SimpleSetup and one planner for the plugin's lifetime,
+// cleared (not rebuilt) between queries, and a plain termination condition instead of
+// solve(seconds), which starts a polling thread on every call.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/util/Console.h>
+
+#include "manip/arm_model.hpp"
+#include "manip/motion_validator.hpp"
+#include "manip/planner.hpp"
+
+namespace manip::ompl_planner {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+template <typename P>
+PlannerFactory factory() {
+  return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
+}
+
+const std::map<std::string, PlannerFactory>& planners() {
+  static const std::map<std::string, PlannerFactory> all = {
+      {"RRTConnect", factory<og::RRTConnect>()}, {"RRT", factory<og::RRT>()},
+      {"RRTstar", factory<og::RRTstar>()},       {"BiTRRT", factory<og::BiTRRT>()},
+      {"TRRT", factory<og::TRRT>()},             {"LazyRRT", factory<og::LazyRRT>()},
+      {"PRM", factory<og::PRM>()},               {"PRMstar", factory<og::PRMstar>()},
+      {"LazyPRM", factory<og::LazyPRM>()},       {"KPIECE1", factory<og::KPIECE1>()},
+      {"BKPIECE1", factory<og::BKPIECE1>()},     {"LBKPIECE1", factory<og::LBKPIECE1>()},
+      {"EST", factory<og::EST>()},               {"SBL", factory<og::SBL>()},
+  };
+  return all;
+}
+
+// OMPL's uniform sampler with a per-query seed, so the same seed gives the same samples.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, unsigned seed) : RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
+};
+
+class OmplPlanner;
+
+// Checks motions with the framework's validator, in the order OMPL asks for them: its
+// bidirectional planners ask for goal-tree motions from the new state towards the tree.
+class SharedMotionValidator : public ob::MotionValidator {
+ public:
+  SharedMotionValidator(const ob::SpaceInformationPtr& si, const manip::MotionValidator* const* current, int dof)
+      : ob::MotionValidator(si), current_(current), dof_(dof) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    toJoints(s1, a_);
+    toJoints(s2, b_);
+    const bool valid = (*current_)->motionValid(a_, b_);
+    valid ? ++valid_ : ++invalid_;
+    return valid;
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    toJoints(s1, a_);
+    toJoints(s2, b_);
+    const double longest = (b_ - a_).cwiseAbs().maxCoeff();
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / (*current_)->resolution())));
+    JointVector previous = a_;
+    for (int k = 1; k <= steps; ++k) {
+      const JointVector next = a_ + (b_ - a_) * (static_cast<double>(k) / steps);
+      if (!(*current_)->motionValid(previous, next)) {
+        last_valid.second = static_cast<double>(k - 1) / steps;
+        if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+        ++invalid_;
+        return false;
+      }
+      previous = next;
+    }
+    ++valid_;
+    return true;
+  }
+
+  void toJoints(const ob::State* state, JointVector& q) const {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    q.resize(dof_);
+    for (int j = 0; j < dof_; ++j) q[j] = values[j];
+  }
+
+ private:
+  const manip::MotionValidator* const* current_;
+  int dof_;
+  mutable JointVector a_, b_;
+};
+
+class OmplPlanner : public Planner {
+ public:
+  explicit OmplPlanner(PluginContext& context) : arm_(context.arm) {
+    if (!arm_) throw Error("ompl needs an arm_model");
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    name_ = context.params.text("planner", "RRTConnect");
+    simplify_ = context.params.flag("simplify", true);
+    const auto found = planners().find(name_);
+    if (found == planners().end()) {
+      std::string known;
+      for (const auto& [name, make] : planners()) known += (known.empty() ? "" : ", ") + name;
+      context.params.fail("planner", "unknown OMPL planner '" + name_ + "' (known: " + known + ")");
+    }
+    const int dof = arm_->dof();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+    ob::RealVectorBounds bounds(dof);
+    for (int j = 0; j < dof; ++j) {
+      bounds.setLow(j, arm_->joints()[j].lower);
+      bounds.setHigh(j, arm_->joints()[j].upper);
+    }
+    space->setBounds(bounds);
+    space->setStateSamplerAllocator([this](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed_); });
+    setup_ = std::make_unique<og::SimpleSetup>(space);
+    const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
+    setup_->setStateValidityChecker([this](const ob::State* state) {
+      motion_validator_->toJoints(state, state_);
+      return current_->stateValid(state_);
+    });
+    motion_validator_ = std::make_shared<SharedMotionValidator>(si, &current_, dof);
+    si->setMotionValidator(motion_validator_);
+    planner_ = found->second(si);
+    // Planner parameters pass through by name, as OMPL's own benchmark configs do.
+    if (const YAML::Node extra = context.params.node("parameters")) {
+      if (!extra.IsMap()) context.params.fail("parameters", "'parameters' must be a mapping of OMPL planner parameters");
+      for (const auto& entry : extra) {
+        const std::string key = entry.first.Scalar();
+        if (!planner_->params().hasParam(key)) {
+          std::string known;
+          for (const auto& [param, unused] : planner_->params().getParams()) known += (known.empty() ? "" : ", ") + param;
+          failAt(context.params.file(), entry.first, "OMPL " + name_ + " has no parameter '" + key + "' (it has: " + known + ")");
+        }
+        explicit_parameters_.insert(key);
+        if (!planner_->params().setParam(key, entry.second.Scalar()))
+          failAt(context.params.file(), entry.second, "OMPL " + name_ + " rejected " + key + " = " + entry.second.Scalar());
+      }
+    }
+    setup_->setPlanner(planner_);
+  }
+
+  PlanningResult plan(const PlanningProblem& problem) override {
+    const auto started = Clock::now();
+    PlanningResult result;
+    if (!problem.world) throw Error("ompl: the planning problem has no collision world");
+    const PlanningParameters& parameters = problem.parameters;
+    const MotionValidator validator(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    current_ = &validator;
+    seed_ = parameters.seed;
+    setup_->clear();
+    if (!explicit_parameters_.contains("range") && planner_->params().hasParam("range"))
+      planner_->params().setParam("range", std::to_string(parameters.step_size));
+    setup_->setup();
+
+    const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
+    if (!validator.stateValid(problem.start)) return finish(result, validator, started, PlanStatus::start_invalid, "the start configuration is outside the limits or in collision");
+    ob::ScopedState<> start(si);
+    toState(problem.start, start.get());
+    setup_->setStartState(start);
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    for (const JointVector& goal : problem.goals) {
+      if (goal.size() != arm_->dof() || !validator.stateValid(goal)) continue;
+      ob::ScopedState<> state(si);
+      toState(goal, state.get());
+      goals->addState(state);
+    }
+    if (goals->getStateCount() == 0) return finish(result, validator, started, PlanStatus::goals_invalid, "none of the goals is inside the limits and collision-free");
+    setup_->setGoal(goals);
+
+    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(parameters.time_limit));
+    int evaluations = 0;
+    bool out_of_iterations = false;
+    const ob::PlannerTerminationCondition stop([&] {
+      if (++evaluations > parameters.max_iterations) out_of_iterations = true;
+      return out_of_iterations || Clock::now() > deadline || (problem.cancel && problem.cancel->load());
+    });
+    const ob::PlannerStatus status = setup_->solve(stop);
+    result.statistics.iterations = evaluations;
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+      if (problem.cancel && problem.cancel->load()) return finish(result, validator, started, PlanStatus::cancelled, "cancelled");
+      if (out_of_iterations) return finish(result, validator, started, PlanStatus::iteration_limit, "OMPL " + name_ + " found no path within the iteration limit");
+      return finish(result, validator, started, PlanStatus::time_limit, "OMPL " + name_ + " found no path within the time limit (" + status.asString() + ")");
+    }
+    if (parameters.smooth && simplify_) {
+      const auto smoothing_started = Clock::now();
+      setup_->simplifySolution(ob::PlannerTerminationCondition([&] { return Clock::now() > deadline; }));
+      result.statistics.smoothing_time = std::chrono::duration<double>(Clock::now() - smoothing_started).count();
+    }
+    const og::PathGeometric& path = setup_->getSolutionPath();
+    for (size_t k = 0; k < path.getStateCount(); ++k) {
+      motion_validator_->toJoints(path.getState(static_cast<unsigned>(k)), state_);
+      result.path.push_back(state_);
+    }
+    // Planners that grow undirected roadmaps (PRM and kin) may return motions the constraint
+    // only allows the other way round: check the path the way it will be executed.
+    for (size_t k = 1; k < result.path.size(); ++k) {
+      if (!validator.motionValid(result.path[k - 1], result.path[k])) {
+        result.path.clear();
+        return finish(result, validator, started, PlanStatus::iteration_limit, "OMPL " + name_ + " returned a path that breaks the motion constraint when run forwards");
+      }
+    }
+    return finish(result, validator, started, PlanStatus::solved, "");
+  }
+
+ private:
+  PlanningResult& finish(PlanningResult& result, const MotionValidator& validator, Clock::time_point started,
+                         PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.statistics.collision_checks = validator.collisionChecks();
+    result.statistics.planning_time = std::chrono::duration<double>(Clock::now() - started).count() - result.statistics.smoothing_time;
+    ob::PlannerData data(setup_->getSpaceInformation());
+    setup_->getPlannerData(data);
+    result.statistics.start_tree_size = static_cast<int>(data.numVertices());
+    current_ = nullptr;
+    return result;
+  }
+
+  void toState(const JointVector& q, ob::State* state) const {
+    auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (int j = 0; j < arm_->dof(); ++j) values[j] = q[j];
+  }
+
+  const ArmModel* arm_;
+  std::string name_;
+  bool simplify_ = true;
+  std::set<std::string> explicit_parameters_;
+  std::unique_ptr<og::SimpleSetup> setup_;
+  ob::PlannerPtr planner_;
+  std::shared_ptr<SharedMotionValidator> motion_validator_;
+  const manip::MotionValidator* current_ = nullptr;
+  unsigned seed_ = 1;
+  JointVector state_;
+};
+
+}  // namespace
+}  // namespace manip::ompl_planner
+
+MANIP_PLUGIN(manip::Planner, "ompl", manip::ompl_planner::OmplPlanner)

@@ -1,0 +1,239 @@
+// Role `planner`: RRT-Connect (J. Kuffner and S. LaValle, "RRT-Connect: An Efficient Approach
+// to Single-Query Path Planning", ICRA 2000), as the seed thesis uses it for the Grasper:
+//  - one tree grows from the start, one from the goal set (every valid goal is a root of the
+//    goal tree, so any of them will do; the seed used a temporary shared root instead);
+//  - a motion constraint is obeyed in extend, in connect and in smoothing: an inadmissible
+//    step is replaced by the constraint's repair (the seed's CreateNewQ), and the goal tree's
+//    steps are checked in the direction the robot will run them;
+//  - random shortcut smoothing, 2N attempts for an N-point path, then redundant waypoints go.
+// The search loop allocates nothing once the trees have grown to their size: trees are flat
+// arrays kept between queries, joint vectors have fixed capacity.
+#include <atomic>
+#include <chrono>
+#include <random>
+
+#include "manip/arm_model.hpp"
+#include "manip/motion_validator.hpp"
+#include "manip/planner.hpp"
+#include "tree.hpp"
+
+namespace manip::rrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum class Growth { trapped, advanced, reached };
+
+class RrtConnect : public Planner {
+ public:
+  explicit RrtConnect(PluginContext& context) : arm_(context.arm) {
+    if (!arm_) throw Error("rrt_connect needs an arm_model");
+    initial_capacity_ = context.params.integer("initial_capacity", 4096);
+    if (initial_capacity_ < 16) context.params.fail("initial_capacity", "'initial_capacity' must be at least 16");
+  }
+
+  PlanningResult plan(const PlanningProblem& problem) override {
+    const auto started = Clock::now();
+    PlanningResult result;
+    const PlanningParameters& parameters = problem.parameters;
+    if (!problem.world) throw Error("rrt_connect: the planning problem has no collision world");
+    if (!(parameters.step_size > 0.0)) throw Error("rrt_connect: step_size must be positive");
+    if (problem.start.size() != arm_->dof()) throw Error("rrt_connect: the start has the wrong number of joints");
+    const MotionValidator validator(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    validator_ = &validator;
+    constraint_ = problem.constraint;
+    step_ = parameters.step_size;
+    statistics_ = PlanningStatistics{};
+    rng_.seed(parameters.seed);
+
+    const size_t capacity = std::max<size_t>(static_cast<size_t>(initial_capacity_), 2 * static_cast<size_t>(parameters.max_iterations));
+    start_tree_.reset(arm_->dof(), capacity);
+    goal_tree_.reset(arm_->dof(), capacity);
+    result.status = search(problem, started, result.message);
+    statistics_.start_tree_size = start_tree_.size();
+    statistics_.goal_tree_size = goal_tree_.size();
+    statistics_.planning_time = std::chrono::duration<double>(Clock::now() - started).count();
+    if (result.status == PlanStatus::solved) {
+      result.path = path_;
+      if (parameters.smooth) {
+        const auto smoothing_started = Clock::now();
+        smooth(result.path);
+        statistics_.smoothing_time = std::chrono::duration<double>(Clock::now() - smoothing_started).count();
+      }
+    }
+    statistics_.collision_checks = validator.collisionChecks();
+    result.statistics = statistics_;
+    validator_ = nullptr;
+    return result;
+  }
+
+ private:
+  PlanStatus search(const PlanningProblem& problem, Clock::time_point started, std::string& message) {
+    const PlanningParameters& parameters = problem.parameters;
+    if (!validator_->stateValid(problem.start)) {
+      message = "the start configuration is outside the limits or in collision";
+      return PlanStatus::start_invalid;
+    }
+    start_tree_.add(problem.start, -1);
+    for (const JointVector& goal : problem.goals)
+      if (goal.size() == arm_->dof() && validator_->stateValid(goal)) goal_tree_.add(goal, -1);
+    if (goal_tree_.size() == 0) {
+      message = "none of the " + std::to_string(problem.goals.size()) + " goals is inside the limits and collision-free";
+      return PlanStatus::goals_invalid;
+    }
+
+    Tree* a = &start_tree_;
+    Tree* b = &goal_tree_;
+    for (int iteration = 1; iteration <= parameters.max_iterations; ++iteration) {
+      statistics_.iterations = iteration;
+      if ((iteration & 31) == 0) {
+        if (problem.cancel && problem.cancel->load()) {
+          message = "cancelled";
+          return PlanStatus::cancelled;
+        }
+        if (std::chrono::duration<double>(Clock::now() - started).count() > parameters.time_limit) {
+          message = "no path within the time limit of " + std::to_string(parameters.time_limit) + " s";
+          return PlanStatus::time_limit;
+        }
+      }
+      sample(random_);
+      int added = -1;
+      if (extend(*a, a->nearest(random_), random_, added) != Growth::trapped) {
+        a->get(added, reached_);
+        int met = -1;
+        if (connect(*b, reached_, met) == Growth::reached) {
+          if (a == &start_tree_) extractPath(added, met);
+          else extractPath(met, added);
+          return PlanStatus::solved;
+        }
+      }
+      std::swap(a, b);
+    }
+    message = "no path within " + std::to_string(parameters.max_iterations) + " iterations";
+    return PlanStatus::iteration_limit;
+  }
+
+  Motion motionOf(const Tree& tree) const { return &tree == &start_tree_ ? Motion::forward : Motion::backward; }
+
+  void sample(JointVector& q) {
+    q.resize(arm_->dof());
+    for (int j = 0; j < arm_->dof(); ++j)
+      q[j] = std::uniform_real_distribution<double>(arm_->joints()[j].lower, arm_->joints()[j].upper)(rng_);
+  }
+
+  // One step of at most step_size from node `from` towards `target`, repaired by the
+  // constraint when inadmissible. The step is checked the way it will be executed.
+  Growth extend(Tree& tree, int from, const JointVector& target, int& added) {
+    tree.get(from, from_);
+    const Motion motion = motionOf(tree);
+    Growth growth = step(from_, target, motion, to_);
+    if (growth == Growth::trapped) return growth;
+    added = tree.add(to_, from);
+    return growth;
+  }
+
+  // Computes the step from `from` towards `target` into `to`, validated. Returns reached when
+  // `to` is the target, advanced when it got closer, trapped when no valid step exists.
+  Growth step(const JointVector& from, const JointVector& target, Motion motion, JointVector& to) {
+    const double distance = (target - from).norm();
+    bool reaches = distance <= step_;
+    to = reaches ? target : JointVector(from + (target - from) * (step_ / distance));
+    bool repaired = false;
+    if (constraint_ && !(motion == Motion::forward ? constraint_->admissible(from, to) : constraint_->admissible(to, from))) {
+      if (!constraint_->repair(from, target, motion, to)) return Growth::trapped;
+      ++statistics_.constraint_repairs;
+      repaired = true;
+      reaches = false;
+    }
+    const bool valid = motion == Motion::forward ? validator_->motionValid(from, to)
+                                                 : validator_->stateValid(to) && validator_->motionValid(to, from);
+    if (!valid) return Growth::trapped;
+    if (reaches) return Growth::reached;
+    // A repair turns the bracket in place; it counts as progress only if it brings the arm
+    // closer to the target in joint space (the seed's step vii), else growth stops here.
+    if (repaired && (target - to).norm() >= distance) return Growth::trapped;
+    return Growth::advanced;
+  }
+
+  Growth connect(Tree& tree, const JointVector& target, int& last) {
+    int node = tree.nearest(target);
+    for (;;) {
+      int added = -1;
+      const Growth growth = extend(tree, node, target, added);
+      if (added >= 0) last = added;
+      if (growth != Growth::advanced) return added >= 0 ? growth : Growth::trapped;
+      node = added;
+    }
+  }
+
+  // The path from the start tree's root to `in_start`, then from `in_goal` (the same
+  // configuration) down to its goal root.
+  void extractPath(int in_start, int in_goal) {
+    path_.clear();
+    for (int node = in_start; node >= 0; node = start_tree_.parent(node)) {
+      start_tree_.get(node, from_);
+      path_.push_back(from_);
+    }
+    std::reverse(path_.begin(), path_.end());
+    for (int node = goal_tree_.parent(in_goal); node >= 0; node = goal_tree_.parent(node)) {
+      goal_tree_.get(node, from_);
+      path_.push_back(from_);
+    }
+  }
+
+  // Random shortcuts (the seed's smoothing): a segment is replaced when extending its first
+  // configuration straight towards its last, with the constraint, reaches it along a shorter
+  // way. Then waypoints whose neighbours connect directly are dropped.
+  void smooth(Path& path) {
+    const int attempts = 2 * static_cast<int>(path.size());
+    for (int attempt = 0; attempt < attempts && path.size() > 2; ++attempt) {
+      const int last = static_cast<int>(path.size()) - 1;
+      int i = std::uniform_int_distribution<int>(0, last - 2)(rng_);
+      int j = std::uniform_int_distribution<int>(i + 2, last)(rng_);
+      double old_length = 0.0;
+      for (int k = i; k < j; ++k) old_length += (path[k + 1] - path[k]).norm();
+      if (!shortcut(path[i], path[j], old_length)) continue;
+      path.erase(path.begin() + i + 1, path.begin() + j);
+      path.insert(path.begin() + i + 1, segment_.begin(), segment_.end());
+    }
+    for (size_t k = 1; k + 1 < path.size();) {
+      if (validator_->motionValid(path[k - 1], path[k + 1])) path.erase(path.begin() + static_cast<long>(k));
+      else ++k;
+    }
+  }
+
+  // The interior points of a constrained straight extension from `from` to `to` into segment_,
+  // if it reaches `to` and is shorter than `limit`.
+  bool shortcut(const JointVector& from, const JointVector& to, double limit) {
+    segment_.clear();
+    current_ = from;
+    double length = 0.0;
+    for (;;) {
+      const Growth growth = step(current_, to, Motion::forward, next_);
+      if (growth == Growth::trapped) return false;
+      length += (next_ - current_).norm();
+      if (length >= limit) return false;
+      if (growth == Growth::reached) return true;
+      segment_.push_back(next_);
+      current_ = next_;
+    }
+  }
+
+  const ArmModel* arm_;
+  int initial_capacity_;
+  // Per query.
+  const MotionValidator* validator_ = nullptr;
+  const MotionConstraint* constraint_ = nullptr;
+  double step_ = 0.1;
+  PlanningStatistics statistics_;
+  std::mt19937 rng_;
+  // Kept between queries so a warm planner does not allocate.
+  Tree start_tree_, goal_tree_;
+  Path path_, segment_;
+  JointVector random_, reached_, from_, to_, current_, next_;
+};
+
+}  // namespace
+}  // namespace manip::rrt
+
+MANIP_PLUGIN(manip::Planner, "rrt_connect", manip::rrt::RrtConnect)
