@@ -40,3 +40,8 @@ manip_add_test(test_urdf_arm SOURCES test_urdf_arm.cpp)
 manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)
 manip_add_test(test_collision SOURCES test_collision.cpp)
 manip_add_test(test_collision_crosscheck SOURCES test_collision_crosscheck.cpp)
+manip_add_test(test_cbracket SOURCES test_cbracket.cpp)
+manip_add_test(test_planners SOURCES test_planners.cpp)
+manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
+# Replacing the global operator new does not mix with the sanitizers' allocator.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/label_allocation_test.cmake)

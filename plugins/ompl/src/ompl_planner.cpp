@@ -175,7 +175,9 @@ class OmplPlanner : public Planner {
     current_ = &validator;
     seed_ = parameters.seed;
     setup_->clear();
-    if (!explicit_parameters_.contains("range") && planner_->params().hasParam("range"))
+    // RRT-family planners take the native planner's step as their range; EST, KPIECE and
+    // SBL read `range` as a sampling radius and keep OMPL's default unless configured.
+    if (name_.find("RRT") != std::string::npos && !explicit_parameters_.contains("range") && planner_->params().hasParam("range"))
       planner_->params().setParam("range", std::to_string(parameters.step_size));
     setup_->setup();
 

@@ -46,9 +46,9 @@ class RrtConnect : public Planner {
     statistics_ = PlanningStatistics{};
     rng_.seed(parameters.seed);
 
-    const size_t capacity = std::max<size_t>(static_cast<size_t>(initial_capacity_), 2 * static_cast<size_t>(parameters.max_iterations));
-    start_tree_.reset(arm_->dof(), capacity);
-    goal_tree_.reset(arm_->dof(), capacity);
+    // Trees keep what they grew to in earlier queries; they only allocate beyond that.
+    start_tree_.reset(arm_->dof(), static_cast<size_t>(initial_capacity_));
+    goal_tree_.reset(arm_->dof(), static_cast<size_t>(initial_capacity_));
     result.status = search(problem, started, result.message);
     statistics_.start_tree_size = start_tree_.size();
     statistics_.goal_tree_size = goal_tree_.size();
