@@ -5,6 +5,8 @@
 #include <random>
 
 #include "manip/collision_world.hpp"
+#include "manip/motion_constraint.hpp"
+#include "manip/planner.hpp"
 #include "scenes.hpp"
 #include "test_support.hpp"
 
@@ -95,6 +97,75 @@ void BM_CollisionScaling_Bullet(benchmark::State& state) {
 }
 BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
+
+// One planning phase per planner on a game scene: the arm at rest reaches the spawn point
+// (unconstrained), and the pushed piece goes from the spawn point to the centre square with
+// the c-bracket constraint, five pieces already on the board.
+struct PhaseScene {
+  std::unique_ptr<IkSolver> ik;
+  std::unique_ptr<MotionConstraint> constraint;
+  std::unique_ptr<CollisionWorld> world;
+  PlanningProblem grasp, deliver;
+};
+
+const PhaseScene& phaseScene() {
+  static const PhaseScene scene = [] {
+    PhaseScene s;
+    s.constraint = test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
+    s.world = world("sat2d_collision", {});
+    for (int square : {0, 2, 6, 8, 1}) {
+      ObjectSpec piece = test::gamePiece("square" + std::to_string(square), test::kSquareX[square], test::kSquareY[square]);
+      piece.padding = 0.002;
+      s.world->addObject(piece);
+    }
+    auto ring = [&](double x, double y) {
+      std::vector<JointVector> goals;
+      IkSolutions solutions;
+      for (int k = 0; k < 72; ++k) {
+        handEyeIk().solve({x, y, -M_PI + k * 5 * M_PI / 180}, solutions);
+        for (int i = 0; i < solutions.count; ++i)
+          if (!s.world->inCollision(solutions.q[i])) goals.push_back(solutions.q[i]);
+      }
+      return goals;
+    };
+    for (PlanningProblem* p : {&s.grasp, &s.deliver}) {
+      p->world = s.world.get();
+      p->parameters.check_resolution = 0.005;
+      p->parameters.step_size = 0.1;
+    }
+    s.grasp.start = JointVector::Zero(3);
+    s.grasp.goals = ring(test::kSpawnX, test::kSpawnY);
+    IkSolutions at_spawn;
+    handEyeIk().solve({test::kSpawnX, test::kSpawnY, -M_PI / 2}, at_spawn);
+    s.deliver.start = at_spawn.q[0];
+    s.deliver.goals = ring(test::kSquareX[4], test::kSquareY[4]);
+    s.deliver.constraint = s.constraint.get();
+    return s;
+  }();
+  return scene;
+}
+
+void planPhase(benchmark::State& state, const std::string& plugin, const std::string& yaml, bool deliver) {
+  const auto planner = test::makePlugin<Planner>(plugin, yaml, nullptr, &handEye(), &handEyeIk());
+  PlanningProblem problem = deliver ? phaseScene().deliver : phaseScene().grasp;
+  unsigned seed = 0;
+  int solved = 0, runs = 0;
+  for (auto _ : state) {
+    problem.parameters.seed = ++seed;
+    solved += planner->plan(problem).solved();
+    ++runs;
+  }
+  state.counters["solved"] = benchmark::Counter(static_cast<double>(solved) / runs);
+}
+
+void BM_PlanGrasp_Native(benchmark::State& s) { planPhase(s, "rrt_connect", "{}", false); }
+void BM_PlanGrasp_OmplRRTConnect(benchmark::State& s) { planPhase(s, "ompl", "{planner: RRTConnect}", false); }
+void BM_PlanDeliver_Native(benchmark::State& s) { planPhase(s, "rrt_connect", "{}", true); }
+void BM_PlanDeliver_OmplRRTConnect(benchmark::State& s) { planPhase(s, "ompl", "{planner: RRTConnect}", true); }
+BENCHMARK(BM_PlanGrasp_Native)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanGrasp_OmplRRTConnect)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanDeliver_Native)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanDeliver_OmplRRTConnect)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace manip

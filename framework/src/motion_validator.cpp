@@ -26,19 +26,19 @@ bool MotionValidator::stateValid(const JointVector& q) const {
   return !world_.inCollision(q);
 }
 
-bool MotionValidator::motionValid(const JointVector& from, const JointVector& to) const {
-  if (!withinLimits(to)) return false;  // the limits are a box: the whole segment is inside
+MotionCheck MotionValidator::checkMotion(const JointVector& from, const JointVector& to) const {
+  if (!withinLimits(to)) return MotionCheck::out_of_limits;  // a box: the whole segment is inside
   const double longest = (to - from).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(longest / resolution_)));
   JointVector previous = from, current = from;
   for (int k = 1; k <= steps; ++k) {
     current = from + (to - from) * (static_cast<double>(k) / steps);
-    if (constraint_ && !constraint_->admissible(previous, current)) return false;
+    if (constraint_ && !constraint_->admissible(previous, current)) return MotionCheck::inadmissible;
     ++collision_checks_;
-    if (world_.inCollision(current)) return false;
+    if (world_.inCollision(current)) return MotionCheck::collision;
     previous = current;
   }
-  return true;
+  return MotionCheck::valid;
 }
 
 }  // namespace manip

@@ -12,6 +12,9 @@
 
 namespace manip {
 
+// Why a motion is not valid, so a planner can tell a step to repair from a step to drop.
+enum class MotionCheck { valid, out_of_limits, collision, inadmissible };
+
 class MANIP_API MotionValidator {
  public:
   // `resolution` is the largest change of any joint between two checked configurations.
@@ -23,7 +26,10 @@ class MANIP_API MotionValidator {
   bool stateValid(const JointVector& q) const;
   // Every sub-step of the motion from `from` to `to` (executed in that order) within limits,
   // collision-free and, with a constraint, admissible. `from` itself is not checked again.
-  bool motionValid(const JointVector& from, const JointVector& to) const;
+  MotionCheck checkMotion(const JointVector& from, const JointVector& to) const;
+  bool motionValid(const JointVector& from, const JointVector& to) const {
+    return checkMotion(from, to) == MotionCheck::valid;
+  }
 
   long collisionChecks() const { return collision_checks_; }
   const MotionConstraint* constraint() const { return constraint_; }

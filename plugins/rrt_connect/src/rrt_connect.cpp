@@ -29,6 +29,9 @@ class RrtConnect : public Planner {
   explicit RrtConnect(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("rrt_connect needs an arm_model");
     initial_capacity_ = context.params.integer("initial_capacity", 4096);
+    repair_in_extend_ = context.params.flag("repair_in_extend", false);
+    direct_attempts_ = context.params.integer("direct_attempts", 3);
+    if (direct_attempts_ < 0) context.params.fail("direct_attempts", "'direct_attempts' must not be negative");
     if (initial_capacity_ < 16) context.params.fail("initial_capacity", "'initial_capacity' must be at least 16");
   }
 
@@ -80,6 +83,17 @@ class RrtConnect : public Planner {
     if (goal_tree_.size() == 0) {
       message = "none of the " + std::to_string(problem.goals.size()) + " goals is inside the limits and collision-free";
       return PlanStatus::goals_invalid;
+    }
+
+    // The straight way first: connect the start towards the first goals, in the order given
+    // (callers put the likeliest first), repairing steps as in any connect.
+    for (int g = 0; g < std::min(direct_attempts_, goal_tree_.size()); ++g) {
+      goal_tree_.get(g, random_);
+      int met = -1;
+      if (connect(start_tree_, random_, met) == Growth::reached) {
+        extractPath(met, g);
+        return PlanStatus::solved;
+      }
     }
 
     Tree* a = &start_tree_;
@@ -138,16 +152,16 @@ class RrtConnect : public Planner {
     const double distance = (target - from).norm();
     bool reaches = distance <= step_;
     to = reaches ? target : JointVector(from + (target - from) * (step_ / distance));
+    MotionCheck check = checkStep(from, to, motion);
     bool repaired = false;
-    if (constraint_ && !(motion == Motion::forward ? constraint_->admissible(from, to) : constraint_->admissible(to, from))) {
+    if (check == MotionCheck::inadmissible && repairAllowed()) {
       if (!constraint_->repair(from, target, motion, to)) return Growth::trapped;
       ++statistics_.constraint_repairs;
       repaired = true;
       reaches = false;
+      check = checkStep(from, to, motion);
     }
-    const bool valid = motion == Motion::forward ? validator_->motionValid(from, to)
-                                                 : validator_->stateValid(to) && validator_->motionValid(to, from);
-    if (!valid) return Growth::trapped;
+    if (check != MotionCheck::valid) return Growth::trapped;
     if (reaches) return Growth::reached;
     // A repair turns the bracket in place; it counts as progress only if it brings the arm
     // closer to the target in joint space (the seed's step vii), else growth stops here.
@@ -155,13 +169,26 @@ class RrtConnect : public Planner {
     return Growth::advanced;
   }
 
+  // The step as the robot will run it: forwards in the start tree, backwards in the goal tree.
+  MotionCheck checkStep(const JointVector& from, const JointVector& to, Motion motion) const {
+    if (motion == Motion::forward) return validator_->checkMotion(from, to);
+    if (!validator_->stateValid(to)) return MotionCheck::collision;
+    return validator_->checkMotion(to, from);
+  }
+
+  bool repairAllowed() const { return constraint_ && (connecting_ || repair_in_extend_); }
+
   Growth connect(Tree& tree, const JointVector& target, int& last) {
     int node = tree.nearest(target);
+    connecting_ = true;
     for (;;) {
       int added = -1;
       const Growth growth = extend(tree, node, target, added);
       if (added >= 0) last = added;
-      if (growth != Growth::advanced) return added >= 0 ? growth : Growth::trapped;
+      if (growth != Growth::advanced) {
+        connecting_ = false;
+        return added >= 0 ? growth : Growth::trapped;
+      }
       node = added;
     }
   }
@@ -181,10 +208,12 @@ class RrtConnect : public Planner {
     }
   }
 
-  // Random shortcuts (the seed's smoothing): a segment is replaced when extending its first
-  // configuration straight towards its last, with the constraint, reaches it along a shorter
-  // way. Then waypoints whose neighbours connect directly are dropped.
+  // Smoothing: waypoints that their neighbours can reach directly are dropped (halving the
+  // path until each piece is one valid motion), then the seed's random shortcuts, 2N attempts
+  // for N points, each replacing a segment when a straight constrained extension from its
+  // first to its last configuration is shorter; then dropping again.
   void smooth(Path& path) {
+    dropRedundant(path);
     const int attempts = 2 * static_cast<int>(path.size());
     for (int attempt = 0; attempt < attempts && path.size() > 2; ++attempt) {
       const int last = static_cast<int>(path.size()) - 1;
@@ -196,10 +225,26 @@ class RrtConnect : public Planner {
       path.erase(path.begin() + i + 1, path.begin() + j);
       path.insert(path.begin() + i + 1, segment_.begin(), segment_.end());
     }
-    for (size_t k = 1; k + 1 < path.size();) {
-      if (validator_->motionValid(path[k - 1], path[k + 1])) path.erase(path.begin() + static_cast<long>(k));
-      else ++k;
-    }
+    dropRedundant(path);
+  }
+
+  void dropRedundant(Path& path) {
+    if (path.size() < 3) return;
+    keep_.assign(path.size(), 0);
+    keep_.front() = keep_.back() = 1;
+    keepNeeded(path, 0, path.size() - 1);
+    size_t kept = 0;
+    for (size_t k = 0; k < path.size(); ++k)
+      if (keep_[k]) path[kept++] = path[k];
+    path.resize(kept);
+  }
+
+  void keepNeeded(const Path& path, size_t i, size_t j) {
+    if (j - i < 2 || validator_->motionValid(path[i], path[j])) return;
+    const size_t middle = (i + j) / 2;
+    keep_[middle] = 1;
+    keepNeeded(path, i, middle);
+    keepNeeded(path, middle, j);
   }
 
   // The interior points of a constrained straight extension from `from` to `to` into segment_,
@@ -221,6 +266,10 @@ class RrtConnect : public Planner {
 
   const ArmModel* arm_;
   int initial_capacity_;
+  bool repair_in_extend_;  // the seed repairs in extend too; measured slower (see README)
+  int direct_attempts_;    // goals tried by a direct connect before sampling
+  bool connecting_ = false;
+  std::vector<char> keep_;
   // Per query.
   const MotionValidator* validator_ = nullptr;
   const MotionConstraint* constraint_ = nullptr;
