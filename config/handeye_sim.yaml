@@ -10,3 +10,4 @@ plugins:
   collision_world:   { plugin: sat2d_collision }
   planner:           { plugin: rrt_connect }
   motion_constraint: { plugin: cbracket, max_deviation: 0.6981, rotate_step: 0.0873 }
+  actuator:          { plugin: sim }

@@ -1,10 +1,12 @@
 add_library(manip SHARED
   src/config.cpp
+  src/grasper.cpp
   src/motion_validator.cpp
   src/object_table.cpp
   src/plugin_loader.cpp
   src/plugin_params.cpp
   src/robot.cpp
+  src/scene.cpp
   src/types.cpp)
 add_library(manip::manip ALIAS manip)
 target_include_directories(manip PUBLIC

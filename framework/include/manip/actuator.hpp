@@ -2,6 +2,7 @@
 // simulator also reports where the objects on the table are.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct ObjectState {
   PlanarPose pose;
 };
 
+// Called as execution goes on (a simulator: at its recording rate), for replays.
+using FrameCallback = std::function<void(double time, const JointVector& q, const std::vector<ObjectState>& objects)>;
+
 class MANIP_API Actuator : public Plugin {
  public:
   static constexpr const char* kRole = "actuator";
@@ -37,6 +41,7 @@ class MANIP_API Actuator : public Plugin {
   virtual bool observesObjects() const { return false; }
   virtual void resetScene(const JointVector& /*q*/, const std::vector<ObjectSpec>& /*objects*/) {}
   virtual std::vector<ObjectState> observeObjects() { return {}; }
+  virtual void setFrameCallback(FrameCallback /*callback*/) {}
 };
 
 }  // namespace manip

@@ -1,5 +1,5 @@
 // Role `collision_world` in the arm's plane: links and objects as oriented rectangles and
-// circles, compared pair by pair with the separating axis test (sat2d_geometry.hpp). A bounding
+// circles, compared pair by pair with the separating axis test (manip/planar_geometry.hpp). A bounding
 // circle per link and per object rejects far pairs first, so many objects stay cheap. Queries
 // allocate nothing: all shapes live in vectors sized when the world changes.
 #include <limits>
@@ -8,9 +8,10 @@
 #include "manip/arm_model.hpp"
 #include "manip/collision_world.hpp"
 #include "manip/object_table.hpp"
-#include "sat2d_geometry.hpp"
+#include "manip/planar_geometry.hpp"
 
 namespace manip::sat2d {
+using namespace manip::planar;
 namespace {
 
 bool isUpright(const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-9; }

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace manip::sat2d {
+namespace manip::planar {
 
 struct Frame2 {
   double c = 1.0, s = 0.0;  // cos and sin of the heading
@@ -71,4 +71,4 @@ inline bool overlap(const Shape2& a, const Shape2& b) {
   return rectanglesOverlap(a, b);
 }
 
-}  // namespace manip::sat2d
+}  // namespace manip::planar

@@ -1,0 +1,103 @@
+#include "replay.hpp"
+
+#include <cmath>
+#include <fstream>
+
+namespace manip {
+namespace {
+
+nlohmann::json joints(const JointVector& q) {
+  nlohmann::json values = nlohmann::json::array();
+  for (int j = 0; j < q.size(); ++j) values.push_back(q[j]);
+  return values;
+}
+
+nlohmann::json planarFrame(const Eigen::Isometry3d& t) {
+  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+}
+
+nlohmann::json objectsJson(const std::vector<ObjectState>& objects) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& o : objects) list.push_back({{"name", o.name}, {"position", {o.pose.x, o.pose.y}}, {"yaw", o.pose.heading}});
+  return list;
+}
+
+}  // namespace
+
+nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool executed) {
+  nlohmann::json out;
+  out["ok"] = result.ok;
+  out["request"] = toString(result.request);
+  out["error"] = result.ok ? nlohmann::json(nullptr) : nlohmann::json(toString(result.error));
+  out["message"] = result.message;
+  if (!result.ok) out["failed_step"] = result.failed_step;
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& joint : arm.joints()) names.push_back(joint.name);
+  out["joint_names"] = names;
+  nlohmann::json phases = nlohmann::json::array();
+  for (const Phase& phase : result.phases) {
+    nlohmann::json path = nlohmann::json::array();
+    for (const auto& q : phase.path) path.push_back(joints(q));
+    phases.push_back({{"name", phase.name}, {"path", path}, {"planning_time_s", phase.planning_time}});
+  }
+  out["phases"] = phases;
+  out["planning_time_s"] = result.planning_time;
+  out["replans"] = result.replans;
+  if (executed) out["objects"] = objectsJson(result.objects);
+  return out;
+}
+
+Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
+  nlohmann::json links = nlohmann::json::array();
+  for (const LinkInfo& link : arm.links()) {
+    nlohmann::json bodies = nlohmann::json::array();
+    for (const CollisionBody& body : link.bodies) {
+      nlohmann::json b = {{"shape", toString(body.shape.kind)}, {"origin", planarFrame(body.origin)}};
+      if (body.shape.kind == Shape::Kind::box) b["size"] = {body.shape.box_size.x(), body.shape.box_size.y()};
+      else b["radius"] = body.shape.radius;
+      bodies.push_back(b);
+    }
+    links.push_back({{"name", link.name}, {"bodies", bodies}});
+  }
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& object : scene.objects) {
+    nlohmann::json o = {{"name", object.spec.name}, {"shape", toString(object.spec.shape.kind)}, {"movable", object.movable},
+                        {"position", {object.spec.pose.x, object.spec.pose.y}}, {"yaw", object.spec.pose.heading}};
+    if (object.spec.shape.kind == Shape::Kind::box) o["size"] = {object.spec.shape.box_size.x(), object.spec.shape.box_size.y()};
+    else o["radius"] = object.spec.shape.radius;
+    objects.push_back(o);
+  }
+  json_ = {{"format", "manip-replay-1"}, {"links", links}, {"objects", objects}, {"frames", nlohmann::json::array()}, {"events", nlohmann::json::array()}};
+}
+
+void Replay::addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects) {
+  std::vector<Eigen::Isometry3d> frames;
+  arm_.linkFrames(q, frames);
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& frame : frames) links.push_back(planarFrame(frame));
+  json_["frames"].push_back({{"t", time}, {"q", joints(q)}, {"links", links}, {"tool", planarFrame(arm_.toolFrame(q))}, {"objects", objectsJson(objects)}});
+}
+
+void Replay::setResult(const GraspResult& result) {
+  nlohmann::json tool_paths = nlohmann::json::array();
+  for (const Phase& phase : result.phases) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& q : phase.path) {
+      const Eigen::Vector3d p = arm_.toolFrame(q).translation();
+      points.push_back({p.x(), p.y()});
+    }
+    tool_paths.push_back({{"name", phase.name}, {"points", points}});
+  }
+  const double t = json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>();
+  json_["events"].push_back({{"t", t}, {"message", result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
+                             {"ok", result.ok}, {"paths", tool_paths}});
+}
+
+void Replay::write(const std::string& file) const {
+  std::ofstream out(file);
+  if (!out) throw Error("cannot write the replay to " + file);
+  out << json_.dump() << "\n";
+  if (!out) throw Error("writing the replay to " + file + " failed");
+}
+
+}  // namespace manip

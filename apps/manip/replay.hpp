@@ -1,0 +1,28 @@
+// The JSON the `manip` tool writes: the result of `plan` and `run` (spec/formats.md) and the
+// replay that `--record` saves for the viewer (apps/viewer/): the arm's collision bodies in
+// the plane, then frames of link poses and object poses over time.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "manip/grasper.hpp"
+
+namespace manip {
+
+nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool executed);
+
+class Replay {
+ public:
+  Replay(const ArmModel& arm, const Scene& scene);
+  void addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects);
+  void setResult(const GraspResult& result);
+  void write(const std::string& file) const;  // throws Error when it cannot
+  const nlohmann::json& json() const { return json_; }
+
+ private:
+  const ArmModel& arm_;
+  nlohmann::json json_;
+};
+
+}  // namespace manip

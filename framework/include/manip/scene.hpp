@@ -1,0 +1,52 @@
+// The scene file (spec/formats.md): what is on the table, where the arm is, and optionally
+// what to do. Loading checks structure and values (file:line:column for every problem);
+// whether a request makes sense for a robot is the Grasper's to say.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manip/collision_world.hpp"
+#include "manip/types.hpp"
+
+namespace manip {
+
+enum class RequestType { move_to, grasp, rest, sweep, check_graspable, check_movable };
+const char* toString(RequestType type);
+
+enum class RestType { stay, settle };
+
+struct Request {
+  RequestType type = RequestType::move_to;
+  std::string object;                       // move_to, grasp, check_graspable, check_movable
+  std::optional<Eigen::Vector2d> target;    // move_to, check_movable
+  std::optional<double> target_heading;     // optional for move_to: the bracket's final heading
+  RestType rest = RestType::settle;
+  std::optional<JointVector> rest_state;    // default: all joints 0
+  double sweep_start = 1.5707963267948966;  // sweep: shoulder angle to start from (elbow 0)
+  double sweep_angle = -3.141592653589793;  // sweep: signed swing of the shoulder
+  unsigned seed = 1;
+  double time_limit = 5.0;                  // s, for the whole request
+
+  static Request moveTo(std::string object, Eigen::Vector2d target);
+  static Request sweep(double start, double angle);
+};
+
+struct SceneObject {
+  ObjectSpec spec;
+  bool movable = true;  // false: a fixed obstacle
+};
+
+struct Scene {
+  std::optional<JointVector> arm;  // default: all joints 0
+  std::vector<SceneObject> objects;
+  std::optional<Request> request;
+  Eigen::Vector2d table_size{2.0, 2.0};  // centred on the base; objects must rest on it
+
+  static Scene load(const std::string& path);
+  const SceneObject* find(const std::string& name) const;
+  bool onTable(const Eigen::Vector2d& point) const;
+};
+
+}  // namespace manip

@@ -1,0 +1,226 @@
+#include "manip/scene.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "manip/config.hpp"
+#include "manip/planar_geometry.hpp"
+#include "manip/plugin_params.hpp"
+
+namespace manip {
+namespace {
+
+struct Reader {
+  std::string file;
+
+  void keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& what) const {
+    if (!map.IsMap()) failAt(file, map, what + " must be a mapping");
+    for (const auto& entry : map) {
+      if (known.contains(entry.first.Scalar())) continue;
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      failAt(file, entry.first, "unknown key '" + entry.first.Scalar() + "' in " + what + " (expected one of: " + list + ")");
+    }
+  }
+  double number(const YAML::Node& node, const std::string& what) const {
+    double value = 0.0;
+    try {
+      if (!node.IsScalar()) throw YAML::Exception(node.Mark(), "");
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      failAt(file, node, what + " must be a number");
+    }
+    if (!std::isfinite(value)) failAt(file, node, what + " must be finite (got " + node.Scalar() + ")");
+    return value;
+  }
+  double positive(const YAML::Node& node, const std::string& what) const {
+    const double value = number(node, what);
+    if (value <= 0.0) failAt(file, node, what + " must be positive (got " + node.Scalar() + ")");
+    return value;
+  }
+  std::vector<double> numbers(const YAML::Node& node, const std::string& what, int count = -1) const {
+    if (!node.IsSequence()) failAt(file, node, what + " must be a list of numbers");
+    if (count >= 0 && static_cast<int>(node.size()) != count)
+      failAt(file, node, what + " must have " + std::to_string(count) + " numbers (got " + std::to_string(node.size()) + ")");
+    std::vector<double> values;
+    for (const auto& item : node) values.push_back(number(item, what));
+    return values;
+  }
+  std::string text(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar() || node.Scalar().empty()) failAt(file, node, what + " must be a non-empty string");
+    return node.Scalar();
+  }
+  const YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const {
+    const YAML::Node value = map[key];
+    if (!value) failAt(file, map, what + ": missing required key '" + key + "'");
+    return value;
+  }
+};
+
+JointVector toJoints(const std::vector<double>& values) {
+  JointVector q(static_cast<int>(values.size()));
+  for (size_t j = 0; j < values.size(); ++j) q[static_cast<int>(j)] = values[j];
+  return q;
+}
+
+planar::Shape2 footprint(const ObjectSpec& o) {
+  const auto pose = planar::Frame2::fromAngle(o.pose.heading, {o.pose.x, o.pose.y});
+  if (o.shape.kind == Shape::Kind::box) return planar::Shape2::rectangle(o.shape.box_size.x() / 2, o.shape.box_size.y() / 2, pose);
+  return planar::Shape2::circle(o.shape.radius, pose);
+}
+
+SceneObject readObject(const Reader& r, const YAML::Node& node) {
+  r.keys(node, {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"}, "an object");
+  SceneObject object;
+  ObjectSpec& spec = object.spec;
+  spec.name = r.text(r.required(node, "name", "object"), "name");
+  const std::string what = "object '" + spec.name + "'";
+  const YAML::Node shape = r.required(node, "shape", what);
+  const std::string kind = r.text(shape, "shape");
+  auto reject = [&](const char* key) {
+    if (node[key]) failAt(r.file, node[key], what + ": '" + key + "' does not apply to a " + kind);
+  };
+  if (kind == "cylinder") {
+    spec.shape = Shape::cylinder(r.positive(r.required(node, "radius", what), what + " radius"),
+                                 r.positive(r.required(node, "height", what), what + " height"));
+    reject("size");
+  } else if (kind == "sphere") {
+    spec.shape = Shape::sphere(r.positive(r.required(node, "radius", what), what + " radius"));
+    reject("size");
+    reject("height");
+  } else if (kind == "box") {
+    const YAML::Node size = r.required(node, "size", what);
+    const auto extents = r.numbers(size, what + " size", 3);
+    for (double e : extents)
+      if (e <= 0.0) failAt(r.file, size, what + ": every box size must be positive");
+    spec.shape = Shape::box({extents[0], extents[1], extents[2]});
+    reject("radius");
+    reject("height");
+  } else {
+    failAt(r.file, shape, what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
+  }
+  const auto position = r.numbers(r.required(node, "position", what), what + " position", 2);
+  spec.pose = {position[0], position[1], node["yaw"] ? r.number(node["yaw"], what + " yaw") : 0.0};
+  if (const YAML::Node movable = node["movable"]) {
+    try {
+      object.movable = movable.as<bool>();
+    } catch (const YAML::Exception&) {
+      failAt(r.file, movable, what + ": 'movable' must be true or false");
+    }
+  }
+  return object;
+}
+
+Request readRequest(const Reader& r, const YAML::Node& node) {
+  r.keys(node, {"type", "object", "target", "target_heading", "rest", "rest_state", "sweep_start", "sweep_angle", "seed", "time_limit"},
+         "the request");
+  static const std::map<std::string, RequestType> types = {
+      {"move_to", RequestType::move_to}, {"grasp", RequestType::grasp},
+      {"rest", RequestType::rest},       {"sweep", RequestType::sweep},
+      {"check_graspable", RequestType::check_graspable}, {"check_movable", RequestType::check_movable}};
+  Request request;
+  const YAML::Node type = r.required(node, "type", "request");
+  const auto found = types.find(r.text(type, "request type"));
+  if (found == types.end())
+    failAt(r.file, type, "unknown request type '" + type.Scalar() + "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
+  request.type = found->second;
+  if (node["object"]) request.object = r.text(node["object"], "request object");
+  if (node["target"]) {
+    const auto target = r.numbers(node["target"], "request target", 2);
+    request.target = Eigen::Vector2d(target[0], target[1]);
+  }
+  if (node["target_heading"]) request.target_heading = r.number(node["target_heading"], "request target_heading");
+  if (const YAML::Node rest = node["rest"]) {
+    const std::string value = r.text(rest, "request rest");
+    if (value != "stay" && value != "settle") failAt(r.file, rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
+    request.rest = value == "stay" ? RestType::stay : RestType::settle;
+  }
+  if (node["rest_state"]) request.rest_state = toJoints(r.numbers(node["rest_state"], "request rest_state"));
+  if (node["sweep_start"]) request.sweep_start = r.number(node["sweep_start"], "request sweep_start");
+  if (node["sweep_angle"]) request.sweep_angle = r.number(node["sweep_angle"], "request sweep_angle");
+  if (const YAML::Node seed = node["seed"]) {
+    const double value = r.number(seed, "request seed");
+    if (value < 0 || value != std::floor(value) || value > 4294967295.0) failAt(r.file, seed, "request seed must be a whole number >= 0");
+    request.seed = static_cast<unsigned>(value);
+  }
+  if (node["time_limit"]) request.time_limit = r.positive(node["time_limit"], "request time_limit");
+  return request;
+}
+
+}  // namespace
+
+const char* toString(RequestType type) {
+  switch (type) {
+    case RequestType::move_to: return "move_to";
+    case RequestType::grasp: return "grasp";
+    case RequestType::rest: return "rest";
+    case RequestType::sweep: return "sweep";
+    case RequestType::check_graspable: return "check_graspable";
+    case RequestType::check_movable: return "check_movable";
+  }
+  return "?";
+}
+
+Request Request::moveTo(std::string object, Eigen::Vector2d target) {
+  Request request;
+  request.type = RequestType::move_to;
+  request.object = std::move(object);
+  request.target = target;
+  return request;
+}
+
+Request Request::sweep(double start, double angle) {
+  Request request;
+  request.type = RequestType::sweep;
+  request.sweep_start = start;
+  request.sweep_angle = angle;
+  return request;
+}
+
+Scene Scene::load(const std::string& path) {
+  const YAML::Node root = loadYamlFile(path);
+  const Reader r{path};
+  if (!root || root.IsNull()) throw ConfigError(path, 1, 1, "the scene file is empty");
+  r.keys(root, {"arm", "objects", "request", "table"}, "the scene file");
+  Scene scene;
+  if (root["arm"]) scene.arm = toJoints(r.numbers(root["arm"], "arm"));
+  if (const YAML::Node table = root["table"]) {
+    r.keys(table, {"size"}, "'table'");
+    const auto size = r.numbers(r.required(table, "size", "table"), "table size", 2);
+    if (size[0] <= 0 || size[1] <= 0) failAt(path, table["size"], "table size must be positive");
+    scene.table_size = {size[0], size[1]};
+  }
+  if (const YAML::Node objects = root["objects"]) {
+    if (!objects.IsSequence() && !objects.IsNull()) failAt(path, objects, "'objects' must be a list");
+    std::vector<YAML::Node> nodes;
+    for (const auto& node : objects) {
+      SceneObject object = readObject(r, node);
+      for (size_t k = 0; k < scene.objects.size(); ++k) {
+        const ObjectSpec& other = scene.objects[k].spec;
+        if (other.name == object.spec.name) failAt(path, node["name"], "duplicate object name '" + object.spec.name + "'");
+        if (planar::overlap(footprint(other), footprint(object.spec)))
+          failAt(path, node, "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" + where(path, nodes[k]) + "is the other)");
+      }
+      if (!scene.onTable({object.spec.pose.x, object.spec.pose.y}))
+        failAt(path, node["position"], "object '" + object.spec.name + "' is off the table (a " + std::to_string(scene.table_size.x()) +
+                                           " x " + std::to_string(scene.table_size.y()) + " m square around the base)");
+      nodes.push_back(node);
+      scene.objects.push_back(std::move(object));
+    }
+  }
+  if (root["request"]) scene.request = readRequest(r, root["request"]);
+  return scene;
+}
+
+const SceneObject* Scene::find(const std::string& name) const {
+  for (const auto& object : objects)
+    if (object.spec.name == name) return &object;
+  return nullptr;
+}
+
+bool Scene::onTable(const Eigen::Vector2d& point) const {
+  return std::abs(point.x()) <= table_size.x() / 2 && std::abs(point.y()) <= table_size.y() / 2;
+}
+
+}  // namespace manip

@@ -1,0 +1,242 @@
+// Role `actuator`: a Bullet physics simulation of the table (BulletDynamics). Pieces are
+// dynamic bodies with mass and friction; the arm's links are kinematic bodies that follow
+// the executed trajectory, so a piece moves only when something pushes it, and a bracket
+// pulled backwards leaves its piece behind. A fixed physics step makes runs repeatable.
+#include <btBulletDynamicsCommon.h>
+#include <memory>
+
+#include "manip/actuator.hpp"
+#include "manip/arm_model.hpp"
+
+namespace manip::sim {
+namespace {
+
+btTransform toBullet(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
+  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+std::unique_ptr<btCollisionShape> makeShape(const Shape& shape, double margin) {
+  std::unique_ptr<btConvexInternalShape> convex;
+  switch (shape.kind) {
+    case Shape::Kind::box:
+      convex = std::make_unique<btBoxShape>(btVector3(shape.box_size.x() / 2, shape.box_size.y() / 2, shape.box_size.z() / 2));
+      break;
+    case Shape::Kind::cylinder:
+      convex = std::make_unique<btCylinderShapeZ>(btVector3(shape.radius, shape.radius, shape.height / 2));
+      break;
+    case Shape::Kind::sphere:
+      return std::make_unique<btSphereShape>(shape.radius);
+    case Shape::Kind::mesh: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& p : shape.hull_points) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+      hull->recalcLocalAabb();
+      convex = std::move(hull);
+      break;
+    }
+  }
+  convex->setMargin(std::min(convex->getMargin(), margin));
+  return convex;
+}
+
+double bottomOf(const Shape& shape) {
+  switch (shape.kind) {
+    case Shape::Kind::box: return -shape.box_size.z() / 2;
+    case Shape::Kind::cylinder: return -shape.height / 2;
+    case Shape::Kind::sphere: return -shape.radius;
+    case Shape::Kind::mesh: break;
+  }
+  double lowest = 0.0;
+  for (const auto& p : shape.hull_points) lowest = std::min(lowest, p.z());
+  return lowest;
+}
+
+class Simulator : public Actuator {
+ public:
+  explicit Simulator(PluginContext& context) : arm_(context.arm) {
+    if (!arm_) throw Error("sim needs an arm_model");
+    time_step_ = context.params.number("time_step", 1.0 / 480.0);
+    friction_ = context.params.number("friction", 0.4);
+    piece_density_ = context.params.number("density", 930.0);  // kg/m^3: a 37 x 30 mm piece weighs about 30 g
+    settle_time_ = context.params.number("settle_time", 0.3);
+    record_rate_ = context.params.number("record_rate", 30.0);
+    if (time_step_ <= 0.0 || time_step_ > 0.02) context.params.fail("time_step", "'time_step' must be in (0, 0.02] s");
+    if (friction_ < 0.0) context.params.fail("friction", "'friction' must not be negative");
+    if (piece_density_ <= 0.0) context.params.fail("density", "'density' must be positive");
+    if (settle_time_ < 0.0) context.params.fail("settle_time", "'settle_time' must not be negative");
+    if (record_rate_ <= 0.0) context.params.fail("record_rate", "'record_rate' must be positive");
+    q_ = JointVector::Zero(arm_->dof());
+    resetScene(q_, {});
+  }
+
+  ~Simulator() override { clear(); }
+
+  void resetScene(const JointVector& q, const std::vector<ObjectSpec>& objects) override {
+    clear();
+    configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+    broadphase_ = std::make_unique<btDbvtBroadphase>();
+    solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get());
+    world_->setGravity(btVector3(0, 0, -9.81));
+    addBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(), 0.0, false);
+
+    // One kinematic compound body per link, placed by forward kinematics.
+    const auto& links = arm_->links();
+    link_bodies_.assign(links.size(), nullptr);
+    for (size_t link = 0; link < links.size(); ++link) {
+      if (links[link].bodies.empty()) continue;
+      auto compound = std::make_unique<btCompoundShape>();
+      for (const CollisionBody& body : links[link].bodies) {
+        children_.push_back(makeShape(body.shape, 0.0005));
+        compound->addChildShape(toBullet(body.origin), children_.back().get());
+      }
+      link_bodies_[link] = addBody(std::move(compound), btTransform::getIdentity(), 0.0, link != 0);
+    }
+    q_ = q;
+    placeArm(q_);
+    time_ = 0.0;
+
+    object_names_.clear();
+    object_bodies_.clear();
+    object_bottoms_.clear();
+    for (const ObjectSpec& object : objects) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = Eigen::Vector3d(object.pose.x, object.pose.y, -bottomOf(object.shape));
+      pose.rotate(Eigen::AngleAxisd(object.pose.heading, Eigen::Vector3d::UnitZ()));
+      const double mass = piece_density_ * volume(object.shape);
+      object_bodies_.push_back(addBody(makeShape(object.shape, 0.001), toBullet(pose), mass, false));
+      object_names_.push_back(object.name);
+      object_bottoms_.push_back(bottomOf(object.shape));
+    }
+    // Let the pieces come to rest on the table before anything moves.
+    for (int k = 0; k < static_cast<int>(0.1 / time_step_); ++k) world_->stepSimulation(time_step_, 0, time_step_);
+  }
+
+  ExecutionResult execute(const Trajectory& trajectory) override {
+    if (trajectory.points.empty()) return {};
+    if (trajectory.points.front().size() != arm_->dof()) return {false, "sim: trajectory has the wrong number of joints"};
+    const double duration = trajectory.times.back();
+    size_t segment = 0;
+    for (double t = 0.0; t <= duration + settle_time_; t += time_step_) {
+      const double clamped = std::min(t, duration);
+      while (segment + 1 < trajectory.times.size() - 1 && trajectory.times[segment + 1] < clamped) ++segment;
+      if (trajectory.points.size() == 1) {
+        q_ = trajectory.points.front();
+      } else {
+        const double t0 = trajectory.times[segment], t1 = trajectory.times[segment + 1];
+        const double s = t1 > t0 ? std::clamp((clamped - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+        q_ = trajectory.points[segment] + (trajectory.points[segment + 1] - trajectory.points[segment]) * s;
+      }
+      placeArm(q_);
+      world_->stepSimulation(time_step_, 0, time_step_);
+      time_ += time_step_;
+      if (callback_ && time_ >= next_frame_) {
+        callback_(time_, q_, observeObjects());
+        next_frame_ = time_ + 1.0 / record_rate_;
+      }
+    }
+    return {};
+  }
+
+  JointVector jointState() override { return q_; }
+  bool observesObjects() const override { return true; }
+
+  std::vector<ObjectState> observeObjects() override {
+    std::vector<ObjectState> states;
+    for (size_t i = 0; i < object_bodies_.size(); ++i) {
+      const btTransform& t = object_bodies_[i]->getWorldTransform();
+      const btVector3 x = t.getBasis().getColumn(0);
+      states.push_back({object_names_[i], {t.getOrigin().x(), t.getOrigin().y(), std::atan2(x.y(), x.x())}});
+    }
+    return states;
+  }
+
+  void setFrameCallback(FrameCallback callback) override {
+    callback_ = std::move(callback);
+    next_frame_ = time_;
+  }
+
+ private:
+  static double volume(const Shape& shape) {
+    switch (shape.kind) {
+      case Shape::Kind::box: return shape.box_size.prod();
+      case Shape::Kind::cylinder: return 3.141592653589793 * shape.radius * shape.radius * shape.height;
+      case Shape::Kind::sphere: return 4.0 / 3.0 * 3.141592653589793 * std::pow(shape.radius, 3);
+      case Shape::Kind::mesh: break;
+    }
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = -low;
+    for (const auto& p : shape.hull_points) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+    return (high - low).prod() * 0.5;  // about half its bounding box
+  }
+
+  btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, double mass, bool kinematic) {
+    btVector3 inertia(0, 0, 0);
+    if (mass > 0.0) shape->calculateLocalInertia(mass, inertia);
+    motion_states_.push_back(std::make_unique<btDefaultMotionState>(pose));
+    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states_.back().get(), shape.get(), inertia);
+    info.m_friction = friction_;
+    info.m_rollingFriction = 0.0;
+    info.m_restitution = 0.0;
+    auto body = std::make_unique<btRigidBody>(info);
+    if (kinematic) {
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      body->setActivationState(DISABLE_DEACTIVATION);
+    } else if (mass > 0.0) {
+      body->setActivationState(DISABLE_DEACTIVATION);  // a resting piece must wake when pushed
+    }
+    world_->addRigidBody(body.get());
+    shapes_.push_back(std::move(shape));
+    bodies_.push_back(std::move(body));
+    return bodies_.back().get();
+  }
+
+  void placeArm(const JointVector& q) {
+    arm_->linkFrames(q, frames_);
+    for (size_t link = 1; link < link_bodies_.size(); ++link)
+      if (link_bodies_[link]) link_bodies_[link]->getMotionState()->setWorldTransform(toBullet(frames_[link]));
+    for (size_t link = 0; link < link_bodies_.size(); ++link)
+      if (link_bodies_[link] && link == 0) link_bodies_[link]->setWorldTransform(toBullet(frames_[0]));
+  }
+
+  void clear() {
+    if (world_)
+      for (auto& body : bodies_) world_->removeRigidBody(body.get());
+    bodies_.clear();
+    motion_states_.clear();
+    shapes_.clear();
+    children_.clear();
+    world_.reset();
+    solver_.reset();
+    broadphase_.reset();
+    dispatcher_.reset();
+    configuration_.reset();
+  }
+
+  const ArmModel* arm_;
+  double time_step_, friction_, piece_density_, settle_time_, record_rate_;
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_, children_;
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::vector<btRigidBody*> link_bodies_, object_bodies_;
+  std::vector<std::string> object_names_;
+  std::vector<double> object_bottoms_;
+  std::vector<Eigen::Isometry3d> frames_;
+  JointVector q_;
+  double time_ = 0.0, next_frame_ = 0.0;
+  FrameCallback callback_;
+};
+
+}  // namespace
+}  // namespace manip::sim
+
+MANIP_PLUGIN(manip::Actuator, "sim", manip::sim::Simulator)
