@@ -9,3 +9,4 @@ plugins:
   collision_world:   { plugin: bullet_collision }
   planner:           { plugin: ompl, planner: RRTConnect }
   motion_constraint: { plugin: cbracket }
+  actuator:          { plugin: sim }

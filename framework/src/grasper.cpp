@@ -214,7 +214,7 @@ class Session {
       reachable += solutions.count;
       for (int s = 0; s < solutions.count; ++s) {
         if (const auto contact = robot_.world().explain(solutions.q[s])) why = contact;
-        else goals.push_back(solutions.q[s]);
+        else if (request_.rest == RestType::stay || canBackOff(solutions.q[s])) goals.push_back(solutions.q[s]);
       }
     }
     if (reachable == 0) {
@@ -222,29 +222,56 @@ class Session {
       return;
     }
     if (goals.empty()) {
-      fail(ErrorKind::no_deliver_state, "deliver configurations", "no collision-free way to hold '" + name + "' at the target" + (why ? " (for example " + why->describe() + ")" : ""));
+      fail(ErrorKind::no_deliver_state, "deliver configurations", "no collision-free way to hold '" + name + "' at the target" + (why ? " (for example " + why->describe() + ")" : "") + (request_.rest == RestType::settle ? " and back off from it" : ""));
       return;
     }
     // Fingers already pointing the way the piece travels first: those are pushed straight.
     std::stable_sort(goals.begin(), goals.end(), [&](const JointVector& a, const JointVector& b) {
       return std::abs(wrapAngle(toolPose(arm_, a).heading - travel)) < std::abs(wrapAngle(toolPose(arm_, b).heading - travel));
     });
-    Path path;
-    if (!planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path, path)) return;
-    const JointVector delivered = path.back();
-    robot_.world().setObjectMode(name, ObjectMode::obstacle, delivered);
-    if (request_.rest == RestType::settle) disengage(delivered);
+    // A goal whose straight retreat turns out blocked is dropped and the delivery planned again.
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      Path path;
+      if (!planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path, path)) return;
+      const JointVector delivered = path.back();
+      robot_.world().setObjectMode(name, ObjectMode::obstacle, delivered);
+      if (request_.rest == RestType::stay) return;
+      Path retreat = retreatFrom(delivered);
+      if (!retreat.empty()) {
+        disengage(retreat);
+        return;
+      }
+      result_.planning_time += result_.phases.back().planning_time;
+      result_.phases.pop_back();
+      std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
+      robot_.world().moveObject(name, object_->spec.pose);
+      robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
+      if (goals.empty()) break;
+    }
+    fail(ErrorKind::no_rest_path, "disengage", "the fingers cannot back off the piece along their axis at any reachable delivery");
   }
 
-  // Step 5: back off along the fingers, leaving the piece, then to the rest state.
-  void disengage(const JointVector& from) {
-    const PlanarPose tool = toolPose(arm_, from);
-    const Eigen::Vector2d back = Eigen::Vector2d(tool.x, tool.y) - options_.approach_distance * Eigen::Vector2d(std::cos(tool.heading), std::sin(tool.heading));
-    const Path retreat = straightToolLine(arm_, robot_.ik(), validator(), from, back, options_.line_step);
-    if (retreat.empty()) {
-      fail(ErrorKind::no_rest_path, "disengage", "the fingers cannot back off the piece along their axis");
-      return;
-    }
+  Eigen::Vector2d backedOff(const JointVector& q) const {
+    const PlanarPose tool = toolPose(arm_, q);
+    return Eigen::Vector2d(tool.x, tool.y) - options_.approach_distance * Eigen::Vector2d(std::cos(tool.heading), std::sin(tool.heading));
+  }
+
+  // A cheap filter for deliver goals: IK reaches the backed-off pose near `q`.
+  bool canBackOff(const JointVector& q) const {
+    const Eigen::Vector2d back = backedOff(q);
+    IkSolutions solutions;
+    robot_.ik().solve({back.x(), back.y(), toolPose(arm_, q).heading}, solutions);
+    for (int s = 0; s < solutions.count; ++s)
+      if ((solutions.q[s] - q).cwiseAbs().maxCoeff() < 0.5) return true;
+    return false;
+  }
+
+  Path retreatFrom(const JointVector& q) const {
+    return straightToolLine(arm_, robot_.ik(), validator(), q, backedOff(q), options_.line_step);
+  }
+
+  // Step 5: after backing off along the fingers (leaving the piece), to the rest state.
+  void disengage(const Path& retreat) {
     Path path;
     if (!planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path, path)) return;
     Path& phase = result_.phases.back().path;
@@ -296,14 +323,36 @@ class Session {
   GraspResult result_;
 };
 
-// A trajectory through the path's waypoints, each segment as fast as the slowest joint allows.
-Trajectory timed(const Path& path, double max_speed) {
+// A trajectory that stops at every waypoint and between them follows a trapezoidal speed
+// profile (the slowest joint at `max_speed`, accelerating at `max_acceleration`), sampled
+// every `sample` seconds. Stopping gently matters for a pushing hand: a bracket that stops
+// harder than friction can stop the piece lets the piece slide on out of it.
+Trajectory timed(const Path& path, double max_speed, double max_acceleration, double sample = 0.02) {
   Trajectory trajectory;
+  if (path.empty()) return trajectory;
+  trajectory.points.push_back(path.front());
+  trajectory.times.push_back(0.0);
   double time = 0.0;
-  for (size_t k = 0; k < path.size(); ++k) {
-    if (k > 0) time += std::max(0.01, (path[k] - path[k - 1]).cwiseAbs().maxCoeff() / max_speed);
-    trajectory.points.push_back(path[k]);
-    trajectory.times.push_back(time);
+  for (size_t k = 1; k < path.size(); ++k) {
+    const JointVector delta = path[k] - path[k - 1];
+    const double length = delta.cwiseAbs().maxCoeff();
+    if (length < 1e-12) continue;
+    // Triangular when too short to reach full speed.
+    const double ramp = std::min(max_speed / max_acceleration, std::sqrt(length / max_acceleration));
+    const double peak = max_acceleration * ramp;
+    const double cruise = (length - peak * ramp) / peak;
+    const double duration = 2 * ramp + cruise;
+    const int samples = std::max(1, static_cast<int>(std::ceil(duration / sample)));
+    for (int i = 1; i <= samples; ++i) {
+      const double t = duration * i / samples;
+      double s;  // distance covered along the segment at t
+      if (t < ramp) s = 0.5 * max_acceleration * t * t;
+      else if (t < ramp + cruise) s = 0.5 * peak * ramp + peak * (t - ramp);
+      else s = length - 0.5 * max_acceleration * (duration - t) * (duration - t);
+      trajectory.points.push_back(path[k - 1] + delta * std::clamp(s / length, 0.0, 1.0));
+      trajectory.times.push_back(time + t);
+    }
+    time += duration;
   }
   return trajectory;
 }
@@ -356,7 +405,7 @@ GraspResult Grasper::plan(const Scene& scene, const Request& request) {
 bool Grasper::execute(const GraspResult& plan, std::string& fault) {
   Actuator* actuator = robot_.actuator();
   for (const Phase& phase : plan.phases) {
-    const ExecutionResult done = actuator->execute(timed(phase.path, options_.max_joint_speed));
+    const ExecutionResult done = actuator->execute(timed(phase.path, options_.max_joint_speed, options_.max_joint_acceleration));
     if (!done.ok) {
       fault = phase.name + ": " + done.message;
       return false;
@@ -383,6 +432,13 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
     planning_time += result.planning_time;
     result.planning_time = planning_time;
     result.replans = attempt;
+    if (!result.ok && attempt > 0) {
+      // The piece slipped and what is left cannot be planned from: it is lost.
+      result.message = request.object + " slipped during execution and the re-plan failed (" +
+                       std::string(toString(result.error)) + ": " + result.message + ")";
+      result.error = ErrorKind::lost_object;
+      result.failed_step = "verify";
+    }
     if (!result.ok || plan_only) return result;
     std::string fault;
     if (!execute(result, fault)) {
@@ -392,6 +448,8 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
       result.message = fault;
       return result;
     }
+    if (result.request == RequestType::move_to) result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) + ", " + std::to_string(request.target->y()) + ")";
+    else result.message = std::string(toString(request.type)) + " done";
     if (!actuator->observesObjects()) return result;
     result.objects = actuator->observeObjects();
     if (request.type != RequestType::move_to) return result;

@@ -36,6 +36,7 @@ struct GrasperOptions {
   double placement_tolerance = 0.010;  // m, how far from the target a delivered piece may end
   int max_replans = 2;
   double max_joint_speed = 0.6;      // rad/s when executing
+  double max_joint_acceleration = 2.0;  // rad/s^2 when executing
   PlanningParameters planning{0.1, 0.005, 20000, 5.0, 1, true};
 };
 

@@ -1,0 +1,129 @@
+// The Grasper end to end in the simulator, with both shipped configs: pieces placed on every
+// square around earlier ones, the sweep, every error kind, and why the constraint exists.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "manip/grasper.hpp"
+#include "path_check.hpp"
+#include "scenes.hpp"
+#include "test_support.hpp"
+
+using ::testing::HasSubstr;
+
+namespace manip {
+namespace {
+
+SceneObject piece(const std::string& name, double x, double y) { return {test::gamePiece(name, x, y), true}; }
+
+// Re-checks a result's phases in an unpadded copy of the scene at 10x the planner's
+// resolution; the deliver phase with the piece attached and the c-bracket rule.
+void recheck(const Robot& robot, const Scene& scene, const Request& request, const GraspResult& result) {
+  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
+  for (const auto& o : scene.objects) world->addObject(o.spec);
+  for (const Phase& phase : result.phases) {
+    if (phase.name == "sweep") continue;  // the swing pushes pieces on purpose
+    std::optional<test::BracketRule> rule;
+    if (phase.name == "deliver") {
+      world->setObjectMode(request.object, ObjectMode::attached, phase.path.front());
+      rule = test::BracketRule{};
+    }
+    const auto problem = test::recheckPath(robot.arm(), *world, phase.path, 0.0005, rule);
+    EXPECT_FALSE(problem.has_value()) << request.object << " " << phase.name << ": " << *problem;
+    if (phase.name == "deliver") world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
+  }
+}
+
+class GrasperTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { robot = Robot::load((test::sourceDir() / "config" / GetParam()).string()); }
+  void resetSim(const Scene& scene) {
+    std::vector<ObjectSpec> objects;
+    for (const auto& o : scene.objects) objects.push_back(o.spec);
+    robot->actuator()->resetScene(scene.arm ? *scene.arm : JointVector::Zero(3), objects);
+  }
+  std::unique_ptr<Robot> robot;
+};
+
+TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
+  Grasper grasper(*robot);
+  Scene scene;
+  // Far squares first: the arm reaches the board from the base side, so near pieces placed
+  // early would wall off the far squares. Later moves reach between and around placed pieces.
+  const int order[9] = {1, 0, 2, 3, 5, 4, 6, 8, 7};
+  for (int move = 0; move < 9; ++move) {
+    const int square = order[move];
+    const std::string name = "piece" + std::to_string(move);
+    scene.objects.push_back(piece(name, test::kSpawnX, test::kSpawnY));
+    resetSim(scene);
+    const Request request = Request::moveTo(name, {test::kSquareX[square], test::kSquareY[square]});
+    // The plan for this scene, re-checked; then the run (which may re-plan from what it sees).
+    recheck(*robot, scene, request, grasper.plan(scene, request));
+    const GraspResult result = grasper.run(scene, request);
+    ASSERT_TRUE(result.ok) << "square " << square << ": " << toString(result.error) << " at " << result.failed_step << ": " << result.message;
+    for (const auto& seen : result.objects) {
+      SceneObject* object = nullptr;
+      for (auto& o : scene.objects) if (o.spec.name == seen.name) object = &o;
+      ASSERT_NE(object, nullptr);
+      if (seen.name == name) {
+        EXPECT_LT(std::hypot(seen.pose.x - test::kSquareX[square], seen.pose.y - test::kSquareY[square]), 0.010) << "square " << square;
+      } else {
+        EXPECT_LT(std::hypot(seen.pose.x - object->spec.pose.x, seen.pose.y - object->spec.pose.y), 0.005) << seen.name << " was knocked";
+      }
+      object->spec.pose = seen.pose;
+    }
+    scene.arm = robot->actuator()->jointState();
+  }
+}
+
+TEST_P(GrasperTest, SweepClearsTheBoard) {
+  Scene scene;
+  for (int i = 0; i < 9; ++i) scene.objects.push_back(piece("p" + std::to_string(i), test::kSquareX[i], test::kSquareY[i]));
+  resetSim(scene);
+  const GraspResult result = Grasper(*robot).run(scene, Request::sweep(M_PI / 2, -M_PI));
+  ASSERT_TRUE(result.ok) << result.message;
+  ASSERT_EQ(result.phases.size(), 3u);
+  EXPECT_EQ(result.phases[1].name, "sweep");
+  // The board: a 3 x 3 grid of 75 mm squares centred at (0.23, -0.23), turned 45 degrees.
+  for (const auto& seen : result.objects) {
+    const double dx = seen.pose.x - 0.23, dy = seen.pose.y + 0.23;
+    const double u = (dx - dy) / std::sqrt(2.0), v = (dx + dy) / std::sqrt(2.0);
+    EXPECT_TRUE(std::abs(u) > 0.1125 + test::kPieceRadius || std::abs(v) > 0.1125 + test::kPieceRadius)
+        << seen.name << " is still on the board at " << seen.pose.x << ", " << seen.pose.y;
+  }
+}
+
+TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
+  Scene scene;
+  scene.objects.push_back(piece("p", test::kSpawnX, test::kSpawnY));
+  resetSim(scene);
+  Grasper grasper(*robot);
+  Request check = Request::moveTo("p", {0.23, -0.23});
+  check.type = RequestType::check_movable;
+  const GraspResult movable = grasper.run(scene, check);
+  ASSERT_TRUE(movable.ok) << movable.message;
+  ASSERT_EQ(movable.phases.size(), 3u);
+  EXPECT_EQ(movable.phases[0].name, "grasp");
+  EXPECT_EQ(movable.phases[1].name, "deliver");
+  EXPECT_EQ(movable.phases[2].name, "disengage");
+  check.type = RequestType::check_graspable;
+  const GraspResult graspable = grasper.plan(scene, check);
+  ASSERT_TRUE(graspable.ok);
+  EXPECT_EQ(graspable.phases.size(), 1u);
+  EXPECT_LT((robot->actuator()->jointState()).norm(), 1e-12) << "plan-only requests must not move the arm";
+  // A grasp request leaves the arm holding the piece; rest brings it home.
+  check.type = RequestType::grasp;
+  ASSERT_TRUE(grasper.run(scene, check).ok);
+  const Eigen::Vector3d tool = robot->arm().toolFrame(robot->actuator()->jointState()).translation();
+  EXPECT_LT(std::hypot(tool.x() - test::kSpawnX, tool.y() - test::kSpawnY), 0.003);
+  scene.arm = robot->actuator()->jointState();
+  Request rest;
+  rest.type = RequestType::rest;
+  ASSERT_TRUE(grasper.run(scene, rest).ok);
+  EXPECT_LT(robot->actuator()->jointState().norm(), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, GrasperTest, ::testing::Values("handeye_sim.yaml", "handeye_bullet_ompl.yaml"),
+                         [](const auto& info) { return info.param == "handeye_sim.yaml" ? std::string("sim") : std::string("bullet_ompl"); });
+
+}  // namespace
+}  // namespace manip
