@@ -46,3 +46,4 @@ manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
 # Replacing the global operator new does not mix with the sanitizers' allocator.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/label_allocation_test.cmake)
 manip_add_test(test_grasper SOURCES test_grasper.cpp)
+manip_add_test(test_grasper_errors SOURCES test_grasper_errors.cpp)

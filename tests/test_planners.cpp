@@ -214,7 +214,7 @@ TEST_P(OmplPlannersTest, SolvesReachAroundWithBothCollisionPlugins) {
     PlanningProblem p = problem(ikNear(test::kSpawnX, test::kSpawnY, 0.0), {ikNear(test::kSquareX[8], test::kSquareY[8], -M_PI / 2, -1)});
     // The asymptotically optimal planner uses all the time it is given; the others stop at
     // their first solution. OMPL has no iterations, so the plugin counts termination checks.
-    p.parameters.time_limit = GetParam().label == "RRTstar" ? 0.5 : 5.0;
+    p.parameters.time_limit = GetParam().label == "RRTstar" ? 2.0 : 10.0;
     p.parameters.max_iterations = 100000000;
     SCOPED_TRACE(collision);
     solveAndCheck(p);

@@ -29,13 +29,13 @@ YAML::Node PluginParams::lookup(const std::string& key) {
 }
 
 void PluginParams::fail(const std::string& key, const std::string& what) const {
-  YAML::Node at = node_;
-  if (node_.IsMap()) {
-    for (const auto& entry : node_) {
-      if (entry.first.Scalar() == key) at = entry.first;
-    }
-  }
-  failAt(file_, at, owner_ + ": " + what);
+  // Marks, not nodes: assigning one YAML::Node to another overwrites the first one's content.
+  YAML::Mark mark = node_.Mark();
+  if (node_.IsMap())
+    for (const auto& entry : node_)
+      if (entry.first.Scalar() == key) mark = entry.first.Mark();
+  if (mark.line < 0) throw ConfigError(file_, 0, 0, owner_ + ": " + what);
+  throw ConfigError(file_, mark.line + 1, mark.column + 1, owner_ + ": " + what);
 }
 
 template <typename T>
