@@ -1,5 +1,6 @@
 // The `manip` command line: listing plugins and checking configs, with the exit statuses of
 // spec/formats.md.
+#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -48,6 +49,102 @@ TEST(Cli, UnknownCommandAndMissingArgumentsExitTwo) {
   EXPECT_EQ(test::runCommand(manipTool() + " frobnicate").status, 2);
   EXPECT_EQ(test::runCommand(manipTool() + " check-config").status, 2);
   EXPECT_EQ(test::runCommand(manipTool()).status, 2);
+}
+
+}  // namespace
+}  // namespace manip
+
+#include <nlohmann/json.hpp>
+
+#include "path_check.hpp"
+#include "manip/scene.hpp"
+
+namespace manip {
+namespace {
+
+std::string config(const std::string& name) { return (test::sourceDir() / "config" / name).string(); }
+std::string sampleScene() { return (test::sourceDir() / "config/scenes/move_to_centre.yaml").string(); }
+
+TEST(Cli, ShippedConfigsCheckOut) {
+  for (const std::string name : {"handeye_sim.yaml", "handeye_bullet_ompl.yaml"}) {
+    const auto result = test::runCommand(manipTool() + " check-config " + config(name));
+    EXPECT_EQ(result.status, 0) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("actuator           sim"));
+  }
+}
+
+TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
+  const auto result = test::runCommand(manipTool() + " plan " + sampleScene() + " --config " + config("handeye_sim.yaml") + " --json 2>/dev/null");
+  ASSERT_EQ(result.status, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_EQ(json["ok"], true);
+  EXPECT_EQ(json["request"], "move_to");
+  EXPECT_TRUE(json["error"].is_null());
+  EXPECT_EQ(json["joint_names"], nlohmann::json({"shoulder", "elbow", "wrist"}));
+  EXPECT_FALSE(json.contains("objects")) << "plan executes nothing";
+  ASSERT_EQ(json["phases"].size(), 3u);
+  // The paths as printed, re-checked in the unpadded scene at 10x the planner's resolution.
+  const Scene scene = Scene::load(sampleScene());
+  const auto arm = test::loadArm();
+  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
+  for (const auto& o : scene.objects) world->addObject(o.spec);
+  const std::vector<std::string> names = {"grasp", "deliver", "disengage"};
+  for (size_t p = 0; p < 3; ++p) {
+    const auto& phase = json["phases"][p];
+    EXPECT_EQ(phase["name"], names[p]);
+    EXPECT_GE(phase["planning_time_s"].get<double>(), 0.0);
+    Path path;
+    for (const auto& point : phase["path"]) path.push_back((JointVector(3) << point[0], point[1], point[2]).finished());
+    std::optional<test::BracketRule> rule;
+    if (names[p] == "deliver") {
+      world->setObjectMode("blue1", ObjectMode::attached, path.front());
+      rule = test::BracketRule{};
+    }
+    const auto problem = test::recheckPath(*arm, *world, path, 0.0005, rule);
+    EXPECT_FALSE(problem.has_value()) << names[p] << ": " << *problem;
+    if (names[p] == "deliver") world->setObjectMode("blue1", ObjectMode::obstacle, path.back());
+  }
+}
+
+TEST(Cli, RunReportsWhereObjectsEndedAndRecordsAReplay) {
+  test::TempDir dir;
+  const std::string replay = (dir.path() / "replay.json").string();
+  const auto result = test::runCommand(manipTool() + " run " + sampleScene() + " --config " + config("handeye_bullet_ompl.yaml") +
+                                       " --json --record " + replay + " 2>/dev/null");
+  ASSERT_EQ(result.status, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  ASSERT_EQ(json["objects"].size(), 3u);
+  EXPECT_EQ(json["objects"][0]["name"], "blue1");
+  EXPECT_NEAR(json["objects"][0]["position"][0].get<double>(), 0.230, 0.010);
+  EXPECT_NEAR(json["objects"][0]["position"][1].get<double>(), -0.230, 0.010);
+  std::ifstream in(replay);
+  const auto recorded = nlohmann::json::parse(in);
+  EXPECT_EQ(recorded["format"], "manip-replay-1");
+  ASSERT_GT(recorded["frames"].size(), 30u);
+  EXPECT_EQ(recorded["frames"].back()["links"].size(), 4u);
+  EXPECT_EQ(recorded["events"].back()["ok"], true);
+}
+
+TEST(Cli, ExitStatusOneForAFailedRequestTwoForBadInput) {
+  test::TempDir dir;
+  const std::string taken = dir.write("taken.yaml", R"(objects:
+  - { name: a, shape: cylinder, radius: 0.0185, height: 0.03, position: [0.2, 0.2] }
+  - { name: b, shape: cylinder, radius: 0.0185, height: 0.03, position: [0.23, -0.23] }
+request: { type: move_to, object: a, target: [0.23, -0.23] }
+)");
+  auto result = test::runCommand(manipTool() + " plan " + taken + " --config " + config("handeye_sim.yaml") + " --json 2>/dev/null");
+  EXPECT_EQ(result.status, 1);
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_EQ(json["error"], "no_deliver_state");
+  EXPECT_EQ(json["ok"], false);
+  const std::string broken = dir.write("broken.yaml", "objects:\n  - { name: a, shape: cone, position: [0, 0] }\n");
+  result = test::runCommand(manipTool() + " plan " + broken + " --config " + config("handeye_sim.yaml"));
+  EXPECT_EQ(result.status, 2);
+  EXPECT_THAT(result.output, HasSubstr(broken + ":2:"));
+  EXPECT_THAT(result.output, HasSubstr("unknown shape 'cone'"));
+  result = test::runCommand(manipTool() + " plan " + taken);
+  EXPECT_EQ(result.status, 2);
+  EXPECT_THAT(result.output, HasSubstr("needs a scene file and --config CFG"));
 }
 
 }  // namespace

@@ -97,9 +97,6 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
   if (execute) {
     manip::Actuator* actuator = robot->actuator();
     if (!actuator) throw manip::Error(vm["config"].as<std::string>() + ": names no actuator; 'manip run' needs one");
-    std::vector<manip::ObjectSpec> objects;
-    for (const auto& object : scene.objects) objects.push_back(object.spec);
-    actuator->resetScene(scene.arm ? *scene.arm : manip::JointVector::Zero(robot->arm().dof()), objects);
     if (vm.count("record")) actuator->setFrameCallback([&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
     result = grasper.run(scene, *scene.request);
   } else {

@@ -425,6 +425,12 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
     return result;
   }
   const bool plan_only = request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
+  // The scene is the truth: a simulator is set to it (a real robot ignores this).
+  if (actuator->observesObjects() && !plan_only) {
+    std::vector<ObjectSpec> objects;
+    for (const auto& object : scene.objects) objects.push_back(object.spec);
+    actuator->resetScene(scene.arm ? *scene.arm : JointVector::Zero(robot_.arm().dof()), objects);
+  }
   Scene current = scene;
   double planning_time = 0.0;
   for (int attempt = 0;; ++attempt) {

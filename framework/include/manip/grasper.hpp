@@ -65,7 +65,7 @@ class MANIP_API Grasper {
   // Plans the request in `scene`, executing nothing.
   GraspResult plan(const Scene& scene, const Request& request);
   // Plans, executes on the robot's actuator and, where the actuator observes objects, checks
-  // the result and re-plans from what it sees.
+  // the result and re-plans from what it sees. A simulator is first set to `scene`.
   GraspResult run(const Scene& scene, const Request& request);
 
   const GrasperOptions& options() const { return options_; }

@@ -95,8 +95,7 @@ class Simulator : public Actuator {
       link_bodies_[link] = addBody(std::move(compound), btTransform::getIdentity(), 0.0, link != 0);
     }
     q_ = q;
-    placeArm(q_);
-    time_ = 0.0;
+    placeArm(q_);  // the clock keeps running across scenes, so replays stay in order
 
     object_names_.clear();
     object_bodies_.clear();
