@@ -1,1 +1,3 @@
+add_subdirectory(common)
 add_subdirectory(manip)
+add_subdirectory(tictactoe)

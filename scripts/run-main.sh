@@ -5,5 +5,6 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"
-./build/bin/manip plugins
-./build/bin/manip check-config config/handeye_sim.yaml
+# One simulated game of tic-tac-toe with the default setup; extra arguments go to the game
+# (for example --games 10 --blue perfect, or --record game.json for apps/viewer).
+./build/bin/tictactoe --config config/handeye_sim.yaml "$@"

@@ -55,7 +55,8 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
     const std::string name = "piece" + std::to_string(move);
     scene.objects.push_back(piece(name, test::kSpawnX, test::kSpawnY));
     resetSim(scene);
-    const Request request = Request::moveTo(name, {test::kSquareX[square], test::kSquareY[square]});
+    Request request = Request::moveTo(name, {test::kSquareX[square], test::kSquareY[square]});
+    request.time_limit = 120.0;  // outcomes must not depend on how fast this machine is today
     // The plan for this scene, re-checked; then the run (which may re-plan from what it sees).
     recheck(*robot, scene, request, grasper.plan(scene, request));
     const GraspResult result = grasper.run(scene, request);
@@ -79,7 +80,9 @@ TEST_P(GrasperTest, SweepClearsTheBoard) {
   Scene scene;
   for (int i = 0; i < 9; ++i) scene.objects.push_back(piece("p" + std::to_string(i), test::kSquareX[i], test::kSquareY[i]));
   resetSim(scene);
-  const GraspResult result = Grasper(*robot).run(scene, Request::sweep(M_PI / 2, -M_PI));
+  Request sweep = Request::sweep(M_PI / 2, -M_PI);
+  sweep.time_limit = 120.0;
+  const GraspResult result = Grasper(*robot).run(scene, sweep);
   ASSERT_TRUE(result.ok) << result.message;
   ASSERT_EQ(result.phases.size(), 3u);
   EXPECT_EQ(result.phases[1].name, "sweep");
@@ -98,6 +101,7 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   resetSim(scene);
   Grasper grasper(*robot);
   Request check = Request::moveTo("p", {0.23, -0.23});
+  check.time_limit = 120.0;
   check.type = RequestType::check_movable;
   const GraspResult movable = grasper.run(scene, check);
   ASSERT_TRUE(movable.ok) << movable.message;

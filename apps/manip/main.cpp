@@ -102,7 +102,7 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
   } else {
     result = grasper.plan(scene, *scene.request);
   }
-  replay.setResult(result);
+  replay.addResult(result);
   if (vm.count("record")) replay.write(vm["record"].as<std::string>());
   if (vm.count("json")) {
     std::cout << manip::resultJson(robot->arm(), result, execute).dump(2) << "\n";

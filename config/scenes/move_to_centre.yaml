@@ -11,3 +11,4 @@ request:
   rest: settle
   rest_state: [0.0, 0.0, 0.0]
   seed: 1
+  time_limit: 60.0

@@ -380,6 +380,10 @@ const char* toString(ErrorKind kind) {
 
 Grasper::Grasper(Robot& robot, GrasperOptions options) : robot_(robot), options_(options) {}
 
+Grasper::~Grasper() {
+  for (const auto& name : loaded_) robot_.world().removeObject(name);
+}
+
 void Grasper::loadWorld(const Scene& scene) {
   CollisionWorld& world = robot_.world();
   for (const auto& name : loaded_) world.removeObject(name);

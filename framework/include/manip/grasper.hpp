@@ -61,6 +61,9 @@ struct GraspResult {
 class MANIP_API Grasper {
  public:
   explicit Grasper(Robot& robot, GrasperOptions options = {});
+  ~Grasper();  // takes out of the collision world what it put in
+  Grasper(const Grasper&) = delete;
+  Grasper& operator=(const Grasper&) = delete;
 
   // Plans the request in `scene`, executing nothing.
   GraspResult plan(const Scene& scene, const Request& request);

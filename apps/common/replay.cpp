@@ -59,15 +59,28 @@ Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
     }
     links.push_back({{"name", link.name}, {"bodies", bodies}});
   }
-  nlohmann::json objects = nlohmann::json::array();
+  json_ = {{"format", "manip-replay-1"}, {"links", links}, {"objects", nlohmann::json::array()},
+           {"frames", nlohmann::json::array()}, {"events", nlohmann::json::array()}};
+  addObjects(scene);
+}
+
+void Replay::addObjects(const Scene& scene) {
   for (const auto& object : scene.objects) {
+    bool known = false;
+    for (const auto& o : json_["objects"]) known |= o["name"] == object.spec.name;
+    if (known) continue;
     nlohmann::json o = {{"name", object.spec.name}, {"shape", toString(object.spec.shape.kind)}, {"movable", object.movable},
                         {"position", {object.spec.pose.x, object.spec.pose.y}}, {"yaw", object.spec.pose.heading}};
     if (object.spec.shape.kind == Shape::Kind::box) o["size"] = {object.spec.shape.box_size.x(), object.spec.shape.box_size.y()};
     else o["radius"] = object.spec.shape.radius;
-    objects.push_back(o);
+    json_["objects"].push_back(o);
   }
-  json_ = {{"format", "manip-replay-1"}, {"links", links}, {"objects", objects}, {"frames", nlohmann::json::array()}, {"events", nlohmann::json::array()}};
+}
+
+double Replay::lastTime() const { return json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>(); }
+
+void Replay::addMessage(const std::string& message) {
+  json_["events"].push_back({{"t", lastTime()}, {"message", message}, {"ok", true}, {"paths", nlohmann::json::array()}});
 }
 
 void Replay::addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects) {
@@ -78,7 +91,7 @@ void Replay::addFrame(double time, const JointVector& q, const std::vector<Objec
   json_["frames"].push_back({{"t", time}, {"q", joints(q)}, {"links", links}, {"tool", planarFrame(arm_.toolFrame(q))}, {"objects", objectsJson(objects)}});
 }
 
-void Replay::setResult(const GraspResult& result) {
+void Replay::addResult(const GraspResult& result) {
   nlohmann::json tool_paths = nlohmann::json::array();
   for (const Phase& phase : result.phases) {
     nlohmann::json points = nlohmann::json::array();
@@ -88,8 +101,7 @@ void Replay::setResult(const GraspResult& result) {
     }
     tool_paths.push_back({{"name", phase.name}, {"points", points}});
   }
-  const double t = json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>();
-  json_["events"].push_back({{"t", t}, {"message", result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
+  json_["events"].push_back({{"t", lastTime()}, {"message", result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
                              {"ok", result.ok}, {"paths", tool_paths}});
 }
 

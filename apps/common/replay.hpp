@@ -15,12 +15,18 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
 class Replay {
  public:
   Replay(const ArmModel& arm, const Scene& scene);
+  // Objects that appear later (a piece put down) are described once, when first added.
+  void addObjects(const Scene& scene);
   void addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects);
-  void setResult(const GraspResult& result);
+  // An event at the time of the last frame: a message, and the tool paths of a result.
+  void addResult(const GraspResult& result);
+  void addMessage(const std::string& message);
   void write(const std::string& file) const;  // throws Error when it cannot
   const nlohmann::json& json() const { return json_; }
 
  private:
+  double lastTime() const;
+
   const ArmModel& arm_;
   nlohmann::json json_;
 };

@@ -1,0 +1,228 @@
+#include "match.hpp"
+
+#include <cmath>
+#include <istream>
+
+namespace tictactoe {
+
+Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
+             std::ostream& say, std::ostream& progress, manip::Replay* replay)
+    : robot_(robot), grasper_(robot), layout_(layout), blue_(std::move(blue)), green_(std::move(green)),
+      options_(std::move(options)), say_(say), progress_(progress), replay_(replay) {}
+
+void Match::announce(const std::string& message) {
+  say_ << message << "\n";
+  if (replay_) replay_->addMessage(message);
+}
+
+manip::SceneObject makePiece(const Layout& layout, const std::string& name, double x, double y) {
+  return {{name, manip::Shape::cylinder(layout.piece_radius, layout.piece_height), {x, y, 0.0}, 0.0}, true};
+}
+
+// Laid out: every piece of the game within reach at the start, on an arc away from the board
+// (the seed found the Grasper "would rarely find a path" among them).
+void Match::layOutPieces(Colour first) {
+  for (int k = 0; k < 9; ++k) {
+    const Colour colour = k % 2 == 0 ? first : other(first);
+    const double angle = (25.0 + k * 16.0) * M_PI / 180.0, radius = k % 2 == 0 ? 0.30 : 0.36;
+    scene_.objects.push_back(makePiece(layout_, std::string(toString(colour)) + std::to_string(pieces_made_++),
+                                       radius * std::cos(angle), radius * std::sin(angle)));
+  }
+}
+
+// Pieces of `colour` not yet on the board, the nearest to the square first.
+std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
+  std::vector<std::pair<double, std::string>> found;
+  const Board board = parseBoard(layout_, [&] {
+    std::vector<manip::ObjectState> seen;
+    for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
+    return seen;
+  }());
+  for (const auto& o : scene_.objects) {
+    if (colourOf(o.spec.name) != colour) continue;
+    bool on_board = false;
+    for (int i = 0; i < 9; ++i)
+      on_board |= board[i] != Colour::none && std::hypot(o.spec.pose.x - layout_.x[i], o.spec.pose.y - layout_.y[i]) <= layout_.square_tolerance;
+    if (!on_board) found.emplace_back(std::hypot(o.spec.pose.x - layout_.x[square], o.spec.pose.y - layout_.y[square]), o.spec.name);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> names;
+  for (auto& [distance, name] : found) names.push_back(name);
+  return names;
+}
+
+// Whether the next piece of `colour` can be planned onto `square` (executing nothing).
+bool Match::feasible(Colour colour, int square) {
+  manip::Scene trial = scene_;
+  std::string name = std::string(toString(colour)) + "_trial";
+  if (options_.supply == Supply::spawn) {
+    trial.objects.push_back(makePiece(layout_, name, layout_.spawn_x, layout_.spawn_y));
+  } else {
+    const auto candidates = candidatesFor(colour, square);
+    if (candidates.empty()) return false;
+    name = candidates.front();
+  }
+  manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
+  request.type = manip::RequestType::check_movable;
+  request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
+  request.time_limit = 30.0;
+  const manip::GraspResult planned = grasper_.plan(trial, request);
+  feasibility_time_ += planned.planning_time;
+  return planned.ok || options_.supply == Supply::laid_out;  // laid out, other pieces may still go
+}
+
+GameReport Match::play(std::istream& in) {
+  GameReport report;
+  scene_ = manip::Scene{};
+  scene_.arm = manip::JointVector::Zero(robot_.arm().dof());
+  Colour turn = Colour::blue;
+  int square = -1;
+  std::string piece;
+  State state = State::who_goes_first;
+  while (state != State::done) {
+    switch (state) {
+      case State::who_goes_first: {
+        if (options_.first == "ask") {
+          say_ << "Who goes first, blue or green? " << std::flush;
+          std::string answer;
+          in >> answer;
+          turn = answer == "green" ? Colour::green : Colour::blue;
+        } else {
+          turn = options_.first == "green" ? Colour::green : Colour::blue;
+        }
+        announce(std::string(toString(turn)) + " goes first.");
+        if (options_.supply == Supply::laid_out) layOutPieces(turn);
+        state = State::read_board;
+        break;
+      }
+      case State::read_board:  // the scene holds what the actuator last saw
+      case State::parse_board: {
+        std::vector<manip::ObjectState> seen;
+        for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
+        report.board = parseBoard(layout_, seen);
+        report.winner = winner(report.board);
+        if (report.winner != Colour::none || full(report.board)) {
+          announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins." : "It's a draw.");
+          state = State::sweep;
+        } else {
+          state = State::choose_square;
+        }
+        break;
+      }
+      case State::choose_square: {
+        announce("Next move.");
+        // The player chooses among the squares the robot can still fill: a square it cannot
+        // reach around the pieces already placed is taken off the player's board and the
+        // player chooses again.
+        Board offered = report.board;
+        bool reachable = false;
+        while (!reachable && !emptySquares(offered).empty()) {
+          square = (turn == Colour::blue ? blue_ : green_)(offered, turn);
+          reachable = feasible(turn, square);
+          if (reachable) break;
+          announce("Sorry! I cannot reach square " + std::to_string(square) + ". Please choose another.");
+          ++report.squares_refused;
+          offered[square] = other(turn);  // looks taken to the player
+        }
+        if (!reachable) {
+          announce("Sorry! I cannot reach any empty square around the pieces on the board.");
+          report.failure = "no_reachable_square";
+          MoveRecord stuck;
+          stuck.colour = turn;
+          stuck.error = "no_reachable_square";
+          stuck.planning_time = feasibility_time_;
+          feasibility_time_ = 0.0;
+          report.moves.push_back(stuck);
+          report.stuck = true;
+          state = State::sweep;
+          break;
+        }
+        progress_ << "  " << toString(turn) << " to square " << square << "\n";
+        state = options_.supply == Supply::spawn ? State::put_down_next_piece : State::find_pieces;
+        break;
+      }
+      case State::put_down_next_piece:
+        piece = std::string(toString(turn)) + std::to_string(pieces_made_++);
+        scene_.objects.push_back(makePiece(layout_, piece, layout_.spawn_x, layout_.spawn_y));
+        if (replay_) replay_->addObjects(scene_);
+        state = State::find_pieces;
+        break;
+      case State::find_pieces:
+        state = State::move_piece;
+        break;
+      case State::move_piece: {
+        MoveRecord move;
+        move.colour = turn;
+        move.square = square;
+        move.planning_time = feasibility_time_;
+        feasibility_time_ = 0.0;
+        std::vector<std::string> candidates = options_.supply == Supply::spawn ? std::vector<std::string>{piece} : candidatesFor(turn, square);
+        manip::GraspResult result;
+        const manip::Request check_only = [&] {
+          manip::Request r = manip::Request::moveTo("", {layout_.x[square], layout_.y[square]});
+          r.type = manip::RequestType::check_movable;
+          r.seed = options_.seed + pieces_made_;
+          r.time_limit = 30.0;
+          return r;
+        }();
+        // Laid out, the app picks the order: the nearest piece that can be moved goes.
+        for (const auto& name : candidates) {
+          manip::Request request = check_only;
+          request.object = name;
+          if (candidates.size() > 1) {
+            const manip::GraspResult planned = grasper_.plan(scene_, request);
+            move.planning_time += planned.planning_time;
+            if (!planned.ok) {
+              result = planned;
+              continue;
+            }
+          }
+          request.type = manip::RequestType::move_to;
+          result = grasper_.run(scene_, request);
+          move.planning_time += result.planning_time;
+          piece = name;
+          if (result.ok || result.error == manip::ErrorKind::lost_object) break;
+        }
+        if (replay_) replay_->addResult(result);
+        move.ok = result.ok;
+        if (!result.ok) {
+          move.error = manip::toString(result.error);
+          report.moves.push_back(move);
+          announce(std::string("Sorry! I cannot move the ") + toString(turn) + " piece.");
+          report.failure = move.error + ": " + result.message;
+          progress_ << "  " << report.failure << "\n";
+          state = State::done;
+          break;
+        }
+        for (auto& object : scene_.objects)
+          for (const auto& seen : result.objects)
+            if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+        scene_.arm = robot_.actuator()->jointState();
+        for (const auto& seen : result.objects)
+          if (seen.name == piece) move.placement_error = std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
+        report.moves.push_back(move);
+        turn = other(turn);
+        state = State::read_board;
+        break;
+      }
+      case State::sweep: {
+        announce("Sweeping the board.");
+        manip::Request sweep = manip::Request::sweep(M_PI / 2, -M_PI);
+        sweep.time_limit = 30.0;
+        const manip::GraspResult result = grasper_.run(scene_, sweep);
+        if (replay_) replay_->addResult(result);
+        report.completed = result.ok && !report.stuck;
+        if (!result.ok) report.failure = std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
+        const Board after = parseBoard(layout_, result.objects);
+        report.board_cleared = result.ok && emptySquares(after).size() == 9;
+        state = State::done;
+        break;
+      }
+      case State::done:
+        break;
+    }
+  }
+  return report;
+}
+
+}  // namespace tictactoe

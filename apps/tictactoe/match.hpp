@@ -1,0 +1,70 @@
+// One session of games: the seed's state machine, driving the Grasper.
+#pragma once
+
+#include <map>
+#include <ostream>
+#include <random>
+
+#include "game.hpp"
+#include "manip/grasper.hpp"
+#include "replay.hpp"
+
+namespace tictactoe {
+
+enum class Supply { spawn, laid_out };
+
+struct MatchOptions {
+  Supply supply = Supply::spawn;
+  std::string first = "blue";  // blue | green | ask
+  unsigned seed = 1;
+};
+
+struct MoveRecord {
+  Colour colour = Colour::none;
+  int square = -1;
+  bool ok = false;
+  std::string error;           // error kind when not ok
+  double planning_time = 0.0;  // s
+  double placement_error = 0.0;  // m, where the piece ended from the square's centre
+};
+
+struct GameReport {
+  bool completed = false;  // played to a win or a draw and swept
+  Colour winner = Colour::none;
+  Board board{};           // as parsed before the sweep
+  std::vector<MoveRecord> moves;
+  std::string failure;     // why an uncompleted game stopped
+  bool board_cleared = false;
+  int squares_refused = 0;
+  bool stuck = false;       // no empty square could be reached: the board was swept early  // squares the robot could not reach when a player chose them
+};
+
+class Match {
+ public:
+  Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
+        std::ostream& say, std::ostream& progress, manip::Replay* replay);
+  GameReport play(std::istream& in);
+
+ private:
+  enum class State { who_goes_first, read_board, parse_board, choose_square, put_down_next_piece, find_pieces,
+                     move_piece, sweep, done };
+
+  void announce(const std::string& message);
+  bool feasible(Colour colour, int square);
+  void layOutPieces(Colour first);
+  std::vector<std::string> candidatesFor(Colour colour, int square) const;
+
+  manip::Robot& robot_;
+  manip::Grasper grasper_;
+  Layout layout_;
+  Player blue_, green_;
+  MatchOptions options_;
+  std::ostream& say_;
+  std::ostream& progress_;
+  manip::Replay* replay_;
+  manip::Scene scene_;
+  int pieces_made_ = 0;
+  double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
+};
+
+}  // namespace tictactoe

@@ -1,0 +1,120 @@
+// The tic-tac-toe app: rules, board parsing, minimax, and seeded games in the simulator.
+#include <gtest/gtest.h>
+#include <sstream>
+
+#include "match.hpp"
+#include "test_support.hpp"
+
+namespace tictactoe {
+namespace {
+
+Board board(const std::string& cells) {  // "bg.b..g.." : blue, green, empty
+  Board b{};
+  for (int i = 0; i < 9; ++i) b[i] = cells[i] == 'b' ? Colour::blue : cells[i] == 'g' ? Colour::green : Colour::none;
+  return b;
+}
+
+TEST(TicTacToe, WinsAndDraws) {
+  EXPECT_EQ(winner(board("bbb......")), Colour::blue);
+  EXPECT_EQ(winner(board("g..g..g..")), Colour::green);
+  EXPECT_EQ(winner(board("b...b...b")), Colour::blue);
+  EXPECT_EQ(winner(board("..g.g.g..")), Colour::green);
+  EXPECT_EQ(winner(board("bb.gg....")), Colour::none);
+  const Board draw = board("bgbbgggbb");
+  EXPECT_EQ(winner(draw), Colour::none);
+  EXPECT_TRUE(full(draw));
+  EXPECT_EQ(emptySquares(board("b.g......")).size(), 7u);
+}
+
+TEST(TicTacToe, ParsesTheBoardFromPiecePoses) {
+  const Layout layout;
+  std::vector<manip::ObjectState> seen;
+  for (int i = 0; i < 9; ++i) seen.push_back({(i % 2 ? "green" : "blue") + std::to_string(i), {layout.x[i], layout.y[i], 0.3}});
+  const Board all = parseBoard(layout, seen);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(all[i], i % 2 ? Colour::green : Colour::blue) << i;
+  // Near the edge of the tolerance still counts; beyond it, and off the board, does not.
+  const Board near = parseBoard(layout, {{"blue1", {layout.x[4] + 0.024, layout.y[4], 0}}});
+  EXPECT_EQ(near[4], Colour::blue);
+  const Board beyond = parseBoard(layout, {{"blue1", {layout.x[4] + 0.030, layout.y[4], 0}}, {"green2", {0.2, 0.2, 0}}});
+  EXPECT_EQ(emptySquares(beyond).size(), 9u);
+}
+
+TEST(TicTacToe, MinimaxScoresPositions) {
+  Board b = board("bb.gg....");
+  EXPECT_EQ(minimax(b, Colour::blue, Colour::blue), 1);   // blue to move wins at square 2
+  EXPECT_EQ(minimax(b, Colour::green, Colour::blue), -1); // green to move wins at square 5
+  Board empty = board(".........");
+  EXPECT_EQ(minimax(empty, Colour::blue, Colour::blue), 0);  // perfect play draws
+}
+
+TEST(TicTacToe, PerfectPlayerNeverLoses) {
+  std::mt19937 rng(11);
+  Player perfect = perfectPlayer(rng), random = randomPlayer(rng);
+  int losses = 0, games = 0;
+  for (int g = 0; g < 300; ++g) {
+    for (Colour perfect_colour : {Colour::blue, Colour::green}) {
+      Board b{};
+      b.fill(Colour::none);
+      Colour turn = g % 2 ? Colour::blue : Colour::green;
+      while (winner(b) == Colour::none && !full(b)) {
+        b[(turn == perfect_colour ? perfect : random)(b, turn)] = turn;
+        turn = other(turn);
+      }
+      losses += winner(b) == other(perfect_colour);
+      ++games;
+    }
+  }
+  EXPECT_EQ(losses, 0) << "of " << games << " games";
+}
+
+TEST(TicTacToe, HumanPlayerReadsASquareAndRejectsBadOnes) {
+  std::istringstream in("x\n12\n0\n4\n");
+  std::ostringstream out;
+  Player human = humanPlayer(in, out);
+  EXPECT_EQ(human(board("b........"), Colour::green), 4);
+  EXPECT_NE(out.str().find("Please type a number"), std::string::npos);
+  EXPECT_NE(out.str().find("Square 12 is not on the board"), std::string::npos);
+  EXPECT_NE(out.str().find("Square 0 is taken"), std::string::npos);
+}
+
+struct SimulatedGame : ::testing::Test {
+  std::unique_ptr<manip::Robot> robot = manip::Robot::load((manip::test::sourceDir() / "config/handeye_sim.yaml").string());
+  std::mt19937 rng{3};
+  std::ostringstream said, progress;
+  std::istringstream no_input;
+
+  GameReport play(Supply supply, unsigned seed) {
+    MatchOptions options;
+    options.supply = supply;
+    options.seed = seed;
+    Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress, nullptr);
+    return match.play(no_input);
+  }
+};
+
+TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
+  const GameReport report = play(Supply::spawn, 1);
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_TRUE(report.board_cleared) << "the sweep left pieces on the board";
+  ASSERT_GE(report.moves.size(), 5u);
+  // Every move's piece ended on its square (within 10 mm), and the board the game read before
+  // the sweep holds exactly the pieces played.
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010);
+    EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+  }
+  EXPECT_EQ(9 - emptySquares(report.board).size(), report.moves.size());
+  EXPECT_NE(said.str().find("Next move."), std::string::npos);
+  EXPECT_TRUE(said.str().find(" wins.") != std::string::npos || said.str().find("It's a draw.") != std::string::npos);
+  EXPECT_NE(said.str().find("Sweeping the board."), std::string::npos);
+}
+
+TEST_F(SimulatedGame, LaidOutGameCompletes) {
+  const GameReport report = play(Supply::laid_out, 1);
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  for (const auto& move : report.moves) EXPECT_EQ(report.board[move.square], move.colour);
+}
+
+}  // namespace
+}  // namespace tictactoe
