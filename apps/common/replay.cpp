@@ -77,6 +77,10 @@ void Replay::addObjects(const Scene& scene) {
   }
 }
 
+void Replay::setBoard(const Eigen::Vector2d& centre, double pitch, double angle) {
+  json_["board"] = {{"centre", {centre.x(), centre.y()}}, {"pitch", pitch}, {"angle", angle}};
+}
+
 double Replay::lastTime() const { return json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>(); }
 
 void Replay::addMessage(const std::string& message) {

@@ -21,6 +21,8 @@ class Replay {
   // An event at the time of the last frame: a message, and the tool paths of a result.
   void addResult(const GraspResult& result);
   void addMessage(const std::string& message);
+  // A tic-tac-toe board to draw: 3 x 3 squares of `pitch` metres, centred and turned.
+  void setBoard(const Eigen::Vector2d& centre, double pitch, double angle);
   void write(const std::string& file) const;  // throws Error when it cannot
   const nlohmann::json& json() const { return json_; }
 

@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
     Player blue = makePlayer(vm["blue"].as<std::string>(), rng), green = makePlayer(vm["green"].as<std::string>(), rng);
     manip::Replay replay(robot->arm(), manip::Scene{});
     manip::Replay* recording = vm.count("record") ? &replay : nullptr;
+    // The board as the layout places it: centre of the middle square, pitch from its neighbours.
+    replay.setBoard({layout.x[4], layout.y[4]}, std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
+                    std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
     if (recording)
       robot->actuator()->setFrameCallback([&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
     std::ostream& say = json ? std::cerr : std::cout;

@@ -1,0 +1,169 @@
+// The replay viewer. A replay (apps/common/replay.hpp) holds the arm's bodies in their link
+// frames, frames of link poses and object poses over time, and events (messages and the
+// tool paths of each planned request). Everything is drawn in table coordinates (metres).
+"use strict";
+
+const SVG = "http://www.w3.org/2000/svg";
+const state = { replay: null, frame: 0, playing: false, speed: 1, last: null };
+const $ = (id) => document.getElementById(id);
+
+function element(name, attributes, parent) {
+  const e = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function colourOf(name) {
+  if (name.startsWith("blue")) return "blue";
+  if (name.startsWith("green")) return "green";
+  return "other";
+}
+
+// A body (box or circle) placed by a planar pose [x, y, heading].
+function drawBody(parent, body, pose, cls) {
+  const [x, y, a] = pose;
+  const g = element("g", { transform: `translate(${x} ${y}) rotate(${(a * 180) / Math.PI})`, class: cls }, parent);
+  const [bx, by, ba] = body.origin;
+  const inner = element("g", { transform: `translate(${bx} ${by}) rotate(${(ba * 180) / Math.PI})` }, g);
+  if (body.shape === "box") {
+    element("rect", { x: -body.size[0] / 2, y: -body.size[1] / 2, width: body.size[0], height: body.size[1] }, inner);
+  } else {
+    element("circle", { cx: 0, cy: 0, r: body.radius }, inner);
+  }
+}
+
+function drawBoard(board) {
+  const g = $("board");
+  g.innerHTML = "";
+  if (!board) return;
+  g.setAttribute("class", "board");
+  const { centre, pitch, angle } = board;
+  const c = Math.cos(angle), s = Math.sin(angle);
+  const at = (u, v) => [centre[0] + c * u - s * v, centre[1] + s * u + c * v];
+  for (const k of [-1.5, -0.5, 0.5, 1.5]) {
+    if (Math.abs(k) === 1.5) continue;  // the inner lines, as drawn on the real board
+    for (const [a, b] of [[at(k * pitch, -1.5 * pitch), at(k * pitch, 1.5 * pitch)], [at(-1.5 * pitch, k * pitch), at(1.5 * pitch, k * pitch)]])
+      element("line", { x1: a[0], y1: a[1], x2: b[0], y2: b[1] }, g);
+  }
+}
+
+function eventAt(time) {
+  let found = null;
+  for (const e of state.replay.events) if (e.t <= time + 1e-9) found = e;
+  return found;
+}
+
+function render() {
+  const replay = state.replay;
+  if (!replay) return;
+  const frame = replay.frames[state.frame];
+  const time = frame ? frame.t : 0;
+  $("clock").textContent = `${time.toFixed(2)} s`;
+  $("scrub").value = state.frame;
+  document.body.dataset.frame = state.frame;
+  document.body.dataset.time = time;
+
+  const arm = $("arm");
+  arm.innerHTML = "";
+  replay.links.forEach((link, i) => {
+    const pose = frame ? frame.links[i] : [0, 0, 0];
+    for (const body of link.bodies) drawBody(arm, body, pose, i === 0 ? "link base" : "link");
+  });
+
+  const pieces = $("pieces");
+  pieces.innerHTML = "";
+  const seen = frame ? frame.objects : replay.objects.map((o) => ({ name: o.name, position: o.position, yaw: o.yaw }));
+  for (const object of seen) {
+    const described = replay.objects.find((o) => o.name === object.name) || { shape: "cylinder", radius: 0.0185 };
+    const g = element("g", { class: `piece ${colourOf(object.name)}`, "data-name": object.name,
+                             "data-x": object.position[0].toFixed(5), "data-y": object.position[1].toFixed(5) }, pieces);
+    drawBody(g, { ...described, origin: [0, 0, 0] }, [object.position[0], object.position[1], object.yaw], "");
+  }
+
+  const paths = $("paths");
+  paths.innerHTML = "";
+  const event = eventAt(time);
+  if (event) {
+    $("message").textContent = event.message;
+    $("message").dataset.ok = event.ok;
+    for (const path of event.paths || [])
+      element("polyline", { class: `path ${path.name}`, points: path.points.map((p) => p.join(",")).join(" ") }, paths);
+  }
+}
+
+function load(replay) {
+  if (!replay || replay.format !== "manip-replay-1") {
+    $("message").textContent = "This is not a manip replay (format manip-replay-1).";
+    $("message").dataset.ok = false;
+    return;
+  }
+  state.replay = replay;
+  state.frame = 0;
+  $("scrub").max = Math.max(0, replay.frames.length - 1);
+  drawBoard(replay.board);
+  const time = new URLSearchParams(location.search).get("time");
+  if (time === "end") state.frame = replay.frames.length - 1;
+  else if (time !== null) seek(parseFloat(time));
+  document.body.dataset.loaded = "true";
+  render();
+}
+
+function seek(time) {
+  const frames = state.replay.frames;
+  let i = 0;
+  while (i + 1 < frames.length && frames[i + 1].t <= time) ++i;
+  state.frame = i;
+}
+
+function tick(now) {
+  if (!state.playing || !state.replay) return;
+  if (state.last !== null) {
+    const frames = state.replay.frames;
+    const target = frames[state.frame].t + ((now - state.last) / 1000) * state.speed;
+    seek(target);
+    if (state.frame >= frames.length - 1) togglePlay();
+    render();
+  }
+  state.last = now;
+  requestAnimationFrame(tick);
+}
+
+function togglePlay() {
+  state.playing = !state.playing;
+  state.last = null;
+  $("play").textContent = state.playing ? "Pause" : "Play";
+  if (state.playing) requestAnimationFrame(tick);
+}
+
+function step(by) {
+  if (!state.replay) return;
+  state.frame = Math.min(Math.max(0, state.frame + by), state.replay.frames.length - 1);
+  render();
+}
+
+$("play").addEventListener("click", togglePlay);
+$("back").addEventListener("click", () => step(-1));
+$("forward").addEventListener("click", () => step(1));
+$("scrub").addEventListener("input", (e) => { state.frame = parseInt(e.target.value, 10); render(); });
+$("speed").addEventListener("change", (e) => { state.speed = parseFloat(e.target.value); });
+$("file").addEventListener("change", (e) => {
+  const file = e.target.files[0];
+  if (file) file.text().then((text) => load(JSON.parse(text)));
+});
+document.addEventListener("keydown", (e) => {
+  if (e.key === " ") togglePlay();
+  if (e.key === "ArrowRight") step(1);
+  if (e.key === "ArrowLeft") step(-1);
+});
+
+const params = new URLSearchParams(location.search);
+if (window.REPLAY_DATA) load(window.REPLAY_DATA);
+if (params.get("script")) {
+  const script = document.createElement("script");
+  script.src = params.get("script");
+  script.onload = () => load(window.REPLAY_DATA);
+  document.body.appendChild(script);
+} else if (params.get("replay")) {
+  fetch(params.get("replay")).then((r) => r.json()).then(load).catch((e) => { $("message").textContent = `Cannot load the replay: ${e}`; });
+}
