@@ -21,6 +21,7 @@ using Clock = std::chrono::steady_clock;
 struct GraspCandidate {
   JointVector grasp, pregrasp;
   Path approach;  // pregrasp first
+  double heading = 0.0;
 };
 
 // One request being planned: the steps of the thesis as methods, each filling the result or
@@ -116,7 +117,7 @@ class Session {
     problem.parameters.seed = request_.seed + static_cast<unsigned>(result_.phases.size());
     problem.parameters.time_limit = std::min(problem.parameters.time_limit, remaining());
     const PlanningResult planned = robot_.planner().plan(problem);
-    result_.phases.push_back({name, planned.path, planned.statistics.planning_time + planned.statistics.smoothing_time});
+    result_.phases.push_back({name, planned.path, planned.statistics.planning_time + planned.statistics.smoothing_time, planned.statistics});
     if (planned.solved()) {
       path = planned.path;
       return true;
@@ -136,7 +137,9 @@ class Session {
 
   // Step 1: configurations with the object inside the bracket, every heading_step, each with
   // a clear straight approach along the fingers.
-  bool graspCandidates(std::vector<GraspCandidate>& candidates) {
+  // With `travel`, holds whose fingers point the way the piece will go come first: the
+  // delivery then starts as a straight push instead of turning the bracket about the piece.
+  bool graspCandidates(std::vector<GraspCandidate>& candidates, std::optional<double> travel) {
     const PlanarPose object = object_->spec.pose;
     const MotionValidator check = validator();
     IkSolutions solutions;
@@ -157,24 +160,26 @@ class Session {
         Path line = straightToolLine(arm_, robot_.ik(), check, grasp, back, options_.line_step);
         if (line.empty()) continue;
         std::reverse(line.begin(), line.end());
-        candidates.push_back({grasp, line.front(), std::move(line)});
+        candidates.push_back({grasp, line.front(), std::move(line), heading});
       }
     }
     if (reachable == 0)
       return fail(ErrorKind::pickup_unreachable, "grasp configurations", "object '" + object_->spec.name + "' at (" + std::to_string(object.x) + ", " + std::to_string(object.y) + ") is out of the arm's reach at every heading");
     if (candidates.empty())
       return fail(ErrorKind::no_grasp_state, "grasp configurations", "no collision-free way to hold '" + object_->spec.name + "'" + (why ? " (for example " + why->describe() + ")" : ""));
-    // The nearest first: the planner tries a direct connection to the first goals.
-    std::stable_sort(candidates.begin(), candidates.end(), [&](const GraspCandidate& a, const GraspCandidate& b) {
-      return (a.pregrasp - start_).norm() < (b.pregrasp - start_).norm();
-    });
+    // The planner tries a direct connection to the first goals: put the likeliest first.
+    auto key = [&](const GraspCandidate& c) {
+      const double misalignment = travel ? std::abs(wrapAngle(c.heading - *travel)) : 0.0;
+      return std::make_pair(std::round(misalignment / options_.heading_step / 2), (c.pregrasp - start_).norm());
+    };
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const GraspCandidate& a, const GraspCandidate& b) { return key(a) < key(b); });
     return true;
   }
 
   // Steps 1 and 2: the grasp phase, the planner's path followed by the straight approach.
-  bool graspPhase(JointVector& grasped) {
+  bool graspPhase(JointVector& grasped, std::optional<double> travel = std::nullopt) {
     std::vector<GraspCandidate> candidates;
-    if (!graspCandidates(candidates)) return false;
+    if (!graspCandidates(candidates, travel)) return false;
     std::vector<JointVector> goals;
     for (const auto& c : candidates) goals.push_back(c.pregrasp);
     Path path;
@@ -196,12 +201,12 @@ class Session {
 
   // Steps 3 to 5.
   void moveTo() {
-    JointVector grasped;
-    if (!graspPhase(grasped)) return;
-    const std::string& name = object_->spec.name;
-    robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
     const Eigen::Vector2d from(object_->spec.pose.x, object_->spec.pose.y), to = *request_.target;
     const double travel = std::atan2(to.y() - from.y(), to.x() - from.x());
+    JointVector grasped;
+    if (!graspPhase(grasped, travel)) return;
+    const std::string& name = object_->spec.name;
+    robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
 
     std::vector<JointVector> goals;
     IkSolutions solutions;
@@ -308,7 +313,7 @@ class Session {
       fail(ErrorKind::no_deliver_path, "sweep", "the swing of the shoulder is blocked" + (contact ? ": " + contact->describe() : std::string(" by a fixed obstacle or the arm itself")));
       return;
     }
-    result_.phases.push_back({"sweep", {begin, end}, 0.0});
+    result_.phases.push_back({"sweep", {begin, end}, 0.0, {}});
     planPhase("disengage", end, {restState()}, nullptr, ErrorKind::no_rest_path, path);
   }
 

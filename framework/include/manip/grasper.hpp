@@ -43,7 +43,8 @@ struct GrasperOptions {
 struct Phase {
   std::string name;  // grasp, deliver, disengage, rest, approach, sweep
   Path path;
-  double planning_time = 0.0;  // s
+  double planning_time = 0.0;  // s, planning and smoothing
+  PlanningStatistics statistics;  // from the planner (empty for phases computed directly)
 };
 
 struct GraspResult {

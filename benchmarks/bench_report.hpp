@@ -1,0 +1,35 @@
+// Outputs of the comparison harness: the summary table (text and Markdown), an SVG plot of
+// planning time per planner, and a log in OMPL's benchmark format, which Debian's
+// ompl_benchmark_statistics turns into the database Planner Arena reads.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace manip::bench {
+
+struct Run {
+  std::string planner;   // e.g. "native/sat2d"
+  std::string scenario;
+  unsigned seed = 0;
+  bool solved = false;
+  std::string error;
+  double planning_time = 0.0, smoothing_time = 0.0;  // s
+  double joint_length = 0.0, tool_length = 0.0;       // rad, m
+  long collision_checks = 0, iterations = 0;
+  bool recheck_passed = false;
+};
+
+struct Summary {
+  int runs = 0, solved = 0;
+  double median = 0.0, p95 = 0.0;  // s, over solved runs
+};
+
+double percentile(std::vector<double> values, double p);
+std::map<std::string, std::map<std::string, Summary>> summarise(const std::vector<Run>& runs);  // planner -> scenario
+std::string table(const std::vector<Run>& runs, bool markdown);
+std::string plotSvg(const std::vector<Run>& runs);
+std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit, unsigned seed, double total_time);
+
+}  // namespace manip::bench

@@ -1,0 +1,5 @@
+# Move 2 of a full game: to square 0, reaching around the 1 pieces already placed.
+objects:
+  - { name: placed0, shape: cylinder, radius: 0.0185, height: 0.030, position: [0.2800, -0.2800] }
+  - { name: next, shape: cylinder, radius: 0.0185, height: 0.030, position: [0.2000, 0.2000] }
+request: { type: move_to, object: next, target: [0.3360, -0.2300], rest: settle, time_limit: 30 }
