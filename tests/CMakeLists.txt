@@ -54,3 +54,6 @@ add_test(NAME tictactoe_cli_game COMMAND tictactoe --config ${PROJECT_SOURCE_DIR
 set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"completed\": 2")
 manip_add_test(test_viewer SOURCES test_viewer.cpp)
 add_dependencies(test_viewer tictactoe)
+if(MANIP_BUILD_BENCHMARKS)
+  add_test(NAME bench_harness COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_harness_test.sh $<TARGET_FILE:manip_bench> ${PROJECT_SOURCE_DIR})
+endif()
