@@ -29,7 +29,9 @@ if(MANIP_WERROR)
   add_compile_options(-Werror)
 endif()
 if(MANIP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow analysis under the sanitizers reports optional<> members as maybe-uninitialized.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -17,5 +17,5 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DMANIP_SANITIZE=ON -DMANIP_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no_sanitizer
+    ctest --test-dir build-asan --output-on-failure -j "$jobs"
 fi

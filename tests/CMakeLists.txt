@@ -42,9 +42,11 @@ manip_add_test(test_collision SOURCES test_collision.cpp)
 manip_add_test(test_collision_crosscheck SOURCES test_collision_crosscheck.cpp)
 manip_add_test(test_cbracket SOURCES test_cbracket.cpp)
 manip_add_test(test_planners SOURCES test_planners.cpp)
-manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
-# Replacing the global operator new does not mix with the sanitizers' allocator.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/label_allocation_test.cmake)
+# Replacing the global operator new does not mix with the sanitizers' allocator: this test
+# runs in the plain build only.
+if(NOT MANIP_SANITIZE)
+  manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
+endif()
 manip_add_test(test_grasper SOURCES test_grasper.cpp)
 manip_add_test(test_grasper_errors SOURCES test_grasper_errors.cpp)
 manip_add_test(test_scene SOURCES test_scene.cpp)

@@ -15,6 +15,9 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
+// These replace the global allocation functions with counting ones built on malloc and free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
   ++allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
