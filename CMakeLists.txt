@@ -21,9 +21,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# GCC 12 at -O3 warns about std::string concatenation inside libstdc++ itself (GCC bug 105651).
+# GCC 12 at -O3 warns about std::string concatenation and short vector inserts inside
+# libstdc++ itself (GCC bugs 105651 and 107138).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-array-bounds)
 endif()
 if(MANIP_WERROR)
   add_compile_options(-Werror)
