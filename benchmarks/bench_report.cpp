@@ -30,6 +30,26 @@ std::map<std::string, std::map<std::string, Summary>> summarise(const std::vecto
       }
     }
   }
+  // A whole game: the game_* scenarios of one seed, added up (solved only if all were).
+  std::map<std::string, std::map<unsigned, std::pair<double, bool>>> games;
+  std::map<std::string, std::map<unsigned, int>> game_parts;
+  for (const Run& run : runs) {
+    if (run.scenario.rfind("game_", 0) != 0) continue;
+    auto& [sum, all_solved] = games[run.planner].try_emplace(run.seed, 0.0, true).first->second;
+    sum += run.planning_time;
+    all_solved = all_solved && run.solved;
+    ++game_parts[run.planner][run.seed];
+  }
+  for (const auto& [planner, by_seed] : games) {
+    Summary& s = out[planner]["GAME (sum)"];
+    for (const auto& [seed, total] : by_seed) {
+      ++s.runs;
+      if (total.second && game_parts[planner][seed] >= 10) {
+        ++s.solved;
+        times[planner]["GAME (sum)"].push_back(total.first);
+      }
+    }
+  }
   for (auto& [planner, scenarios] : out)
     for (auto& [scenario, s] : scenarios) {
       s.median = percentile(times[planner][scenario], 0.5);
@@ -43,6 +63,8 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
   std::set<std::string> scenarios;
   for (const Run& run : runs) scenarios.insert(run.scenario);
   scenarios.insert("ALL");
+  for (const auto& [planner, per] : summary)
+    if (per.contains("GAME (sum)")) scenarios.insert("GAME (sum)");
   std::ostringstream out;
   char line[256];
   const char* sep = markdown ? " | " : "  ";
@@ -80,7 +102,7 @@ std::string plotSvg(const std::vector<Run>& runs) {
   const int height = top + static_cast<int>(summary.size()) * (bar + 10) + 50;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"10\" y=\"22\" font-size=\"15\">Planning time per request over the suite (median bar, p95 tick; log scale)</text>\n";
+      << "<text x=\"10\" y=\"22\" font-size=\"15\">Time to plan a request over the suite (median bar, p95 tick; log scale)</text>\n";
   int i = 0;
   for (const auto& [planner, s] : summary) {
     const Summary& all = s.at("ALL");

@@ -15,7 +15,9 @@ struct Run {
   unsigned seed = 0;
   bool solved = false;
   std::string error;
-  double planning_time = 0.0, smoothing_time = 0.0;  // s
+  double planning_time = 0.0;  // s, the whole request as the Grasper plans it
+  double planner_time = 0.0;   // s, of which in the planner (searching and smoothing)
+  double smoothing_time = 0.0;  // s, of which smoothing
   double joint_length = 0.0, tool_length = 0.0;       // rad, m
   long collision_checks = 0, iterations = 0;
   bool recheck_passed = false;

@@ -47,12 +47,16 @@ std::string writeConfig(const fs::path& folder, const fs::path& urdf, const std:
 
 bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request request, unsigned seed) {
   request.seed = seed;
+  const auto started = std::chrono::steady_clock::now();
   const GraspResult result = grasper.plan(scene, request);
+  const double request_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bench::Run run;
   run.seed = seed;
   run.solved = result.ok;
   run.error = result.ok ? "" : toString(result.error);
-  run.planning_time = result.planning_time;
+  // The whole request: IK sampling, approach lines, every phase's planning and smoothing.
+  run.planning_time = request_time;
+  run.planner_time = result.planning_time;
   if (!result.ok) return run;
   // The independent re-check: the unpadded scene, 10x the planner's resolution.
   auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());

@@ -79,7 +79,7 @@ TEST(TicTacToe, HumanPlayerReadsASquareAndRejectsBadOnes) {
 
 struct SimulatedGame : ::testing::Test {
   std::unique_ptr<manip::Robot> robot = manip::Robot::load((manip::test::sourceDir() / "config/handeye_sim.yaml").string());
-  std::mt19937 rng{3};
+  std::mt19937 rng{1};  // as `tictactoe --seed 1` seeds its players
   std::ostringstream said, progress;
   std::istringstream no_input;
 

@@ -54,21 +54,24 @@ std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
 // Whether the next piece of `colour` can be planned onto `square` (executing nothing).
 bool Match::feasible(Colour colour, int square) {
   manip::Scene trial = scene_;
-  std::string name = std::string(toString(colour)) + "_trial";
+  std::vector<std::string> names;
   if (options_.supply == Supply::spawn) {
-    trial.objects.push_back(makePiece(layout_, name, layout_.spawn_x, layout_.spawn_y));
+    names.push_back(std::string(toString(colour)) + "_trial");
+    trial.objects.push_back(makePiece(layout_, names.back(), layout_.spawn_x, layout_.spawn_y));
   } else {
-    const auto candidates = candidatesFor(colour, square);
-    if (candidates.empty()) return false;
-    name = candidates.front();
+    // Laid out, moving the piece decides: the move tries the pieces nearest first.
+    return !candidatesFor(colour, square).empty();
   }
-  manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
-  request.type = manip::RequestType::check_movable;
-  request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
-  request.time_limit = 30.0;
-  const manip::GraspResult planned = grasper_.plan(trial, request);
-  feasibility_time_ += planned.planning_time;
-  return planned.ok || options_.supply == Supply::laid_out;  // laid out, other pieces may still go
+  for (const auto& name : names) {
+    manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
+    request.type = manip::RequestType::check_movable;
+    request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
+    request.time_limit = 30.0;
+    const manip::GraspResult planned = grasper_.plan(trial, request);
+    feasibility_time_ += planned.planning_time;
+    if (planned.ok) return true;
+  }
+  return false;
 }
 
 GameReport Match::play(std::istream& in) {

@@ -141,8 +141,7 @@ class Session {
   // delivery then starts as a straight push instead of turning the bracket about the piece.
   bool graspCandidates(std::vector<GraspCandidate>& candidates, std::optional<double> travel) {
     const PlanarPose object = object_->spec.pose;
-    const MotionValidator check = validator();
-    IkSolutions solutions;
+    IkSolutions solutions, backed;
     int reachable = 0;
     std::optional<Contact> why;
     for (int k = 0; k < headingCount(); ++k) {
@@ -156,11 +155,14 @@ class Session {
           why = contact;
           continue;
         }
-        // The approach is computed backwards from the grasp, then reversed.
-        Path line = straightToolLine(arm_, robot_.ik(), check, grasp, back, options_.line_step);
-        if (line.empty()) continue;
-        std::reverse(line.begin(), line.end());
-        candidates.push_back({grasp, line.front(), std::move(line), heading});
+        // The backed-off configuration on the same branch; the straight approach between the
+        // two is checked only for the hold the planner reaches (graspPhase).
+        robot_.ik().solve({back.x(), back.y(), heading}, backed);
+        int nearest = -1;
+        for (int b = 0; b < backed.count; ++b)
+          if ((backed.q[b] - grasp).cwiseAbs().maxCoeff() < 0.5 && (nearest < 0 || (backed.q[b] - grasp).norm() < (backed.q[nearest] - grasp).norm())) nearest = b;
+        if (nearest < 0 || robot_.world().inCollision(backed.q[nearest])) continue;
+        candidates.push_back({grasp, backed.q[nearest], {}, heading});
       }
     }
     if (reachable == 0)
@@ -182,16 +184,37 @@ class Session {
     if (!graspCandidates(candidates, travel)) return false;
     std::vector<JointVector> goals;
     for (const auto& c : candidates) goals.push_back(c.pregrasp);
-    Path path;
-    if (!planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, path)) return false;
-    for (const auto& c : candidates) {
-      if ((c.pregrasp - path.back()).norm() > 1e-12) continue;
-      Path& phase = result_.phases.back().path;
-      phase.insert(phase.end(), c.approach.begin() + 1, c.approach.end());
-      grasped = c.grasp;
-      return true;
+    const MotionValidator check = validator();
+    // A hold whose straight approach turns out blocked is dropped and the grasp planned again.
+    for (int attempt = 0; attempt < 4 && !goals.empty(); ++attempt) {
+      Path path;
+      if (!planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, path)) return false;
+      for (const auto& c : candidates) {
+        if ((c.pregrasp - path.back()).norm() > 1e-12) continue;
+        Path approach = straightToolLine(arm_, robot_.ik(), check, c.grasp, toolPose2(c.pregrasp), options_.line_step);
+        std::reverse(approach.begin(), approach.end());
+        // The line's far end is the same pose as the planner's goal, possibly another of its
+        // IK solutions; the two are joined when the motion between them is valid.
+        if (!approach.empty() && (approach.front() - c.pregrasp).cwiseAbs().maxCoeff() > 1e-9 && check.motionValid(c.pregrasp, approach.front()))
+          approach.insert(approach.begin(), c.pregrasp);
+        if (!approach.empty() && (approach.front() - c.pregrasp).cwiseAbs().maxCoeff() < 1e-9) {
+          Path& phase = result_.phases.back().path;
+          phase.insert(phase.end(), approach.begin() + 1, approach.end());
+          grasped = c.grasp;
+          return true;
+        }
+        break;
+      }
+      result_.planning_time += result_.phases.back().planning_time;
+      result_.phases.pop_back();
+      std::erase_if(goals, [&](const JointVector& g) { return (g - path.back()).norm() < 1e-12; });
     }
-    return fail(ErrorKind::no_grasp_path, "grasp", "the planner ended at a configuration that is not one of its goals");
+    return fail(ErrorKind::no_grasp_path, "grasp", "no reachable hold of '" + object_->spec.name + "' has a clear straight approach along the fingers");
+  }
+
+  Eigen::Vector2d toolPose2(const JointVector& q) const {
+    const PlanarPose p = toolPose(arm_, q);
+    return {p.x, p.y};
   }
 
   void graspOnly() {
