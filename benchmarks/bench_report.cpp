@@ -1,11 +1,11 @@
 #include "bench_report.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace manip::bench {
 
@@ -13,7 +13,8 @@ double percentile(std::vector<double> values, double p) {
   if (values.empty()) return std::nan("");
   std::sort(values.begin(), values.end());
   const double rank = p * static_cast<double>(values.size() - 1);
-  const size_t low = static_cast<size_t>(std::floor(rank)), high = static_cast<size_t>(std::ceil(rank));
+  const size_t low = static_cast<size_t>(std::floor(rank)),
+               high = static_cast<size_t>(std::ceil(rank));
   return values[low] + (values[high] - values[low]) * (rank - static_cast<double>(low));
 }
 
@@ -68,9 +69,12 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
   std::ostringstream out;
   char line[256];
   const char* sep = markdown ? " | " : "  ";
-  auto row = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& d, const std::string& e) {
-    std::snprintf(line, sizeof line, markdown ? "| %s | %s | %s | %s | %s |\n" : "%-22s%s%-16s%s%10s%s%10s%s%8s\n", a.c_str(),
-                  markdown ? "" : sep, b.c_str(), markdown ? "" : sep, c.c_str(), markdown ? "" : sep, d.c_str(), markdown ? "" : sep, e.c_str());
+  auto row = [&](const std::string& a, const std::string& b, const std::string& c,
+                 const std::string& d, const std::string& e) {
+    std::snprintf(line, sizeof line,
+                  markdown ? "| %s | %s | %s | %s | %s |\n" : "%-22s%s%-16s%s%10s%s%10s%s%8s\n",
+                  a.c_str(), markdown ? "" : sep, b.c_str(), markdown ? "" : sep, c.c_str(),
+                  markdown ? "" : sep, d.c_str(), markdown ? "" : sep, e.c_str());
     out << line;
   };
   row("planner", "scenario", "median ms", "p95 ms", "solved");
@@ -85,7 +89,8 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
       const auto found = per_scenario.find(scenario);
       if (found == per_scenario.end()) continue;
       const Summary& s = found->second;
-      row(planner, scenario, ms(s.median), ms(s.p95), std::to_string(100 * s.solved / std::max(1, s.runs)) + "%");
+      row(planner, scenario, ms(s.median), ms(s.p95),
+          std::to_string(100 * s.solved / std::max(1, s.runs)) + "%");
     }
   return out.str();
 }
@@ -94,40 +99,58 @@ std::string plotSvg(const std::vector<Run>& runs) {
   const auto summary = summarise(runs);
   const int width = 760, bar = 26, left = 190, top = 40;
   double largest = 1e-6;
-  for (const auto& [planner, s] : summary) largest = std::max(largest, std::isnan(s.at("ALL").p95) ? 0.0 : s.at("ALL").p95);
+  for (const auto& [planner, s] : summary)
+    largest = std::max(largest, std::isnan(s.at("ALL").p95) ? 0.0 : s.at("ALL").p95);
   // A log scale: planners differ by orders of magnitude.
   const double low = std::log10(1e-5), high = std::log10(largest) + 0.3;
-  auto x = [&](double seconds) { return left + (width - left - 20) * (std::log10(std::max(seconds, 1e-5)) - low) / (high - low); };
+  auto x = [&](double seconds) {
+    return left + (width - left - 20) * (std::log10(std::max(seconds, 1e-5)) - low) / (high - low);
+  };
   std::ostringstream out;
   const int height = top + static_cast<int>(summary.size()) * (bar + 10) + 50;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"10\" y=\"22\" font-size=\"15\">Time to plan a request over the suite (median bar, p95 tick; log scale)</text>\n";
+      << "<text x=\"10\" y=\"22\" font-size=\"15\">Time to plan a request over the suite (median "
+         "bar, p95 tick; log scale)</text>\n";
   int i = 0;
   for (const auto& [planner, s] : summary) {
     const Summary& all = s.at("ALL");
     const int y = top + i++ * (bar + 10);
-    out << "<text x=\"" << left - 8 << "\" y=\"" << y + bar * 0.7 << "\" text-anchor=\"end\">" << planner << " (" << 100 * all.solved / std::max(1, all.runs) << "%)</text>\n";
+    out << "<text x=\"" << left - 8 << "\" y=\"" << y + bar * 0.7 << "\" text-anchor=\"end\">"
+        << planner << " (" << 100 * all.solved / std::max(1, all.runs) << "%)</text>\n";
     if (!std::isnan(all.median)) {
-      out << "<rect x=\"" << left << "\" y=\"" << y << "\" width=\"" << x(all.median) - left << "\" height=\"" << bar << "\" fill=\"#4a7bd0\"/>\n";
-      out << "<line x1=\"" << x(all.p95) << "\" x2=\"" << x(all.p95) << "\" y1=\"" << y << "\" y2=\"" << y + bar << "\" stroke=\"#d9480f\" stroke-width=\"3\"/>\n";
+      out << "<rect x=\"" << left << "\" y=\"" << y << "\" width=\"" << x(all.median) - left
+          << "\" height=\"" << bar << "\" fill=\"#4a7bd0\"/>\n";
+      out << "<line x1=\"" << x(all.p95) << "\" x2=\"" << x(all.p95) << "\" y1=\"" << y
+          << "\" y2=\"" << y + bar << "\" stroke=\"#d9480f\" stroke-width=\"3\"/>\n";
       char label[64];
       std::snprintf(label, sizeof label, "%.3f ms", all.median * 1e3);
-      out << "<text x=\"" << x(all.median) + 4 << "\" y=\"" << y + bar * 0.7 << "\">" << label << "</text>\n";
+      out << "<text x=\"" << x(all.median) + 4 << "\" y=\"" << y + bar * 0.7 << "\">" << label
+          << "</text>\n";
     }
   }
   for (double decade = 1e-5; decade <= std::pow(10.0, high); decade *= 10) {
     const double px = x(decade);
     char label[32];
-    std::snprintf(label, sizeof label, decade < 1e-3 ? "%.0f us" : decade < 1 ? "%.0f ms" : "%.0f s", decade < 1e-3 ? decade * 1e6 : decade < 1 ? decade * 1e3 : decade);
-    out << "<line x1=\"" << px << "\" x2=\"" << px << "\" y1=\"" << top - 5 << "\" y2=\"" << height - 40 << "\" stroke=\"#ccc\"/>\n"
-        << "<text x=\"" << px << "\" y=\"" << height - 22 << "\" text-anchor=\"middle\">" << label << "</text>\n";
+    std::snprintf(label, sizeof label,
+                  decade < 1e-3 ? "%.0f us"
+                  : decade < 1  ? "%.0f ms"
+                                : "%.0f s",
+                  decade < 1e-3 ? decade * 1e6
+                  : decade < 1  ? decade * 1e3
+                                : decade);
+    out << "<line x1=\"" << px << "\" x2=\"" << px << "\" y1=\"" << top - 5 << "\" y2=\""
+        << height - 40 << "\" stroke=\"#ccc\"/>\n"
+        << "<text x=\"" << px << "\" y=\"" << height - 22 << "\" text-anchor=\"middle\">" << label
+        << "</text>\n";
   }
   out << "</svg>\n";
   return out.str();
 }
 
-std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit, unsigned seed, double total_time) {
+std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit,
+                    unsigned seed, double total_time) {
   std::map<std::string, std::vector<const Run*>> by_planner;
   for (const Run& run : runs) by_planner[run.planner].push_back(&run);
   char host[256] = "localhost";
@@ -136,21 +159,28 @@ std::string omplLog(const std::vector<Run>& runs, const std::string& experiment,
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
   std::ostringstream out;
-  out << "manip version 0.1.0\nExperiment " << experiment << "\nRunning on " << host << "\nStarting at " << date << "\n"
+  out << "manip version 0.1.0\nExperiment " << experiment << "\nRunning on " << host
+      << "\nStarting at " << date << "\n"
       << "<<<|\nmanip Grasper requests over the scenario suite\n|>>>\n<<<|\n|>>>\n"
-      << seed << " is the random seed\n" << time_limit << " seconds per run\n0 MB per run\n"
+      << seed << " is the random seed\n"
+      << time_limit << " seconds per run\n0 MB per run\n"
       << (by_planner.empty() ? 0 : by_planner.begin()->second.size()) << " runs per planner\n"
-      << total_time << " seconds spent to collect the data\n0 enum types\n" << by_planner.size() << " planners\n";
+      << total_time << " seconds spent to collect the data\n0 enum types\n"
+      << by_planner.size() << " planners\n";
   for (const auto& [planner, list] : by_planner) {
     std::string name = planner;
     std::replace(name.begin(), name.end(), '/', '_');
     out << "manip_" << name << "\n0 common properties\n10 properties for each run\n"
-        << "time REAL\nsolved BOOLEAN\nsmoothing_time REAL\npath_length REAL\ntool_path_length REAL\n"
-        << "collision_checks INTEGER\niterations INTEGER\nrecheck_passed BOOLEAN\nseed INTEGER\nscenario VARCHAR(128)\n"
+        << "time REAL\nsolved BOOLEAN\nsmoothing_time REAL\npath_length REAL\ntool_path_length "
+           "REAL\n"
+        << "collision_checks INTEGER\niterations INTEGER\nrecheck_passed BOOLEAN\nseed "
+           "INTEGER\nscenario VARCHAR(128)\n"
         << list.size() << " runs\n";
     for (const Run* r : list)
-      out << r->planning_time << "; " << r->solved << "; " << r->smoothing_time << "; " << r->joint_length << "; " << r->tool_length
-          << "; " << r->collision_checks << "; " << r->iterations << "; " << r->recheck_passed << "; " << r->seed << "; " << r->scenario << "; \n";
+      out << r->planning_time << "; " << r->solved << "; " << r->smoothing_time << "; "
+          << r->joint_length << "; " << r->tool_length << "; " << r->collision_checks << "; "
+          << r->iterations << "; " << r->recheck_passed << "; " << r->seed << "; " << r->scenario
+          << "; \n";
     out << ".\n";
   }
   return out.str();

@@ -10,15 +10,15 @@
 namespace manip::bench {
 
 struct Run {
-  std::string planner;   // e.g. "native/sat2d"
+  std::string planner;  // e.g. "native/sat2d"
   std::string scenario;
   unsigned seed = 0;
   bool solved = false;
   std::string error;
-  double planning_time = 0.0;  // s, the whole request as the Grasper plans it
-  double planner_time = 0.0;   // s, of which in the planner (searching and smoothing)
+  double planning_time = 0.0;   // s, the whole request as the Grasper plans it
+  double planner_time = 0.0;    // s, of which in the planner (searching and smoothing)
   double smoothing_time = 0.0;  // s, of which smoothing
-  double joint_length = 0.0, tool_length = 0.0;       // rad, m
+  double joint_length = 0.0, tool_length = 0.0;  // rad, m
   long collision_checks = 0, iterations = 0;
   bool recheck_passed = false;
 };
@@ -29,9 +29,11 @@ struct Summary {
 };
 
 double percentile(std::vector<double> values, double p);
-std::map<std::string, std::map<std::string, Summary>> summarise(const std::vector<Run>& runs);  // planner -> scenario
+std::map<std::string, std::map<std::string, Summary>> summarise(
+    const std::vector<Run>& runs);  // planner -> scenario
 std::string table(const std::vector<Run>& runs, bool markdown);
 std::string plotSvg(const std::vector<Run>& runs);
-std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit, unsigned seed, double total_time);
+std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit,
+                    unsigned seed, double total_time);
 
 }  // namespace manip::bench

@@ -32,24 +32,33 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 // A robot config for one planner and one collision plugin, written next to the others.
-std::string writeConfig(const fs::path& folder, const fs::path& urdf, const std::string& planner, const std::string& collision) {
-  const std::string planner_entry = planner == "native" ? "{ plugin: rrt_connect }"
-                                    : planner.rfind("ompl:", 0) == 0 ? "{ plugin: ompl, planner: " + planner.substr(5) + " }"
-                                                                     : throw Error("unknown planner '" + planner + "' (native or ompl:NAME)");
-  if (collision != "sat2d" && collision != "bullet") throw Error("unknown collision plugin '" + collision + "' (sat2d or bullet)");
-  const fs::path file = folder / (planner.substr(planner.find(':') + 1) + "_" + collision + ".yaml");
-  std::ofstream(file) << "robot: { urdf: " << urdf.string() << ", base_link: base, tool_link: gripper }\nplugins:\n"
-                      << "  arm_model: { plugin: urdf_arm }\n  ik_solver: { plugin: planar3_analytic_ik }\n"
-                      << "  collision_world: { plugin: " << collision << "_collision }\n  planner: " << planner_entry << "\n"
-                      << "  motion_constraint: { plugin: cbracket }\n";
+std::string writeConfig(const fs::path& folder, const fs::path& urdf, const std::string& planner,
+                        const std::string& collision) {
+  const std::string planner_entry =
+      planner == "native" ? "{ plugin: rrt_connect }"
+      : planner.rfind("ompl:", 0) == 0
+          ? "{ plugin: ompl, planner: " + planner.substr(5) + " }"
+          : throw Error("unknown planner '" + planner + "' (native or ompl:NAME)");
+  if (collision != "sat2d" && collision != "bullet")
+    throw Error("unknown collision plugin '" + collision + "' (sat2d or bullet)");
+  const fs::path file =
+      folder / (planner.substr(planner.find(':') + 1) + "_" + collision + ".yaml");
+  std::ofstream(file)
+      << "robot: { urdf: " << urdf.string() << ", base_link: base, tool_link: gripper }\nplugins:\n"
+      << "  arm_model: { plugin: urdf_arm }\n  ik_solver: { plugin: planar3_analytic_ik }\n"
+      << "  collision_world: { plugin: " << collision
+      << "_collision }\n  planner: " << planner_entry << "\n"
+      << "  motion_constraint: { plugin: cbracket }\n";
   return file.string();
 }
 
-bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request request, unsigned seed) {
+bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request request,
+                   unsigned seed) {
   request.seed = seed;
   const auto started = std::chrono::steady_clock::now();
   const GraspResult result = grasper.plan(scene, request);
-  const double request_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double request_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bench::Run run;
   run.seed = seed;
   run.solved = result.ok;
@@ -68,7 +77,10 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
     run.iterations += phase.statistics.iterations;
     for (size_t k = 1; k < phase.path.size(); ++k) {
       run.joint_length += (phase.path[k] - phase.path[k - 1]).norm();
-      run.tool_length += (robot.arm().toolFrame(phase.path[k]).translation() - robot.arm().toolFrame(phase.path[k - 1]).translation()).head<2>().norm();
+      run.tool_length += (robot.arm().toolFrame(phase.path[k]).translation() -
+                          robot.arm().toolFrame(phase.path[k - 1]).translation())
+                             .head<2>()
+                             .norm();
     }
     if (phase.name == "sweep") {  // pushes the movable pieces away on purpose: they no longer count
       for (const auto& o : scene.objects)
@@ -80,11 +92,15 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
       world->setObjectMode(request.object, ObjectMode::attached, phase.path.front());
       rule = test::BracketRule{};
     }
-    if (const auto problem = test::recheckPath(robot.arm(), *world, phase.path, grasper.options().planning.check_resolution / 10, rule)) {
+    if (const auto problem =
+            test::recheckPath(robot.arm(), *world, phase.path,
+                              grasper.options().planning.check_resolution / 10, rule)) {
       run.recheck_passed = false;
-      std::cerr << "manip-bench: re-check failed (seed " << seed << ", " << phase.name << "): " << *problem << "\n";
+      std::cerr << "manip-bench: re-check failed (seed " << seed << ", " << phase.name
+                << "): " << *problem << "\n";
     }
-    if (phase.name == "deliver") world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
+    if (phase.name == "deliver")
+      world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
   }
   return run;
 }
@@ -94,12 +110,19 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
 int main(int argc, char** argv) {
   po::options_description options("manip-bench: compare planners on a scenario suite");
   options.add_options()("help,h", "this help")(
-      "scenarios", po::value<std::string>()->default_value(MANIP_SOURCE_DIR "/benchmarks/scenarios"), "folder of scene files")(
-      "planners", po::value<std::string>()->default_value("native,ompl:RRTConnect,ompl:RRT,ompl:BiTRRT,ompl:KPIECE1,ompl:PRM"), "comma list: native, ompl:NAME")(
+      "scenarios",
+      po::value<std::string>()->default_value(MANIP_SOURCE_DIR "/benchmarks/scenarios"),
+      "folder of scene files")(
+      "planners",
+      po::value<std::string>()->default_value(
+          "native,ompl:RRTConnect,ompl:RRT,ompl:BiTRRT,ompl:KPIECE1,ompl:PRM"),
+      "comma list: native, ompl:NAME")(
       "collision", po::value<std::string>()->default_value("sat2d"), "comma list: sat2d, bullet")(
-      "runs", po::value<int>()->default_value(10), "runs per planner and scenario")("seed", po::value<unsigned>()->default_value(1), "first seed")(
+      "runs", po::value<int>()->default_value(10), "runs per planner and scenario")(
+      "seed", po::value<unsigned>()->default_value(1), "first seed")(
       "time-limit", po::value<double>()->default_value(10.0), "seconds per request")(
-      "shard", po::value<std::string>()->default_value("1/1"), "i/n: run every n-th run, starting with the i-th")(
+      "shard", po::value<std::string>()->default_value("1/1"),
+      "i/n: run every n-th run, starting with the i-th")(
       "out", po::value<std::string>(), "folder for results.md, plot.svg and ompl.log");
   try {
     po::variables_map vm;
@@ -109,14 +132,16 @@ int main(int argc, char** argv) {
       return 0;
     }
     int shard = 1, shards = 1;
-    if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 || shard < 1 || shard > shards)
+    if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 ||
+        shard < 1 || shard > shards)
       throw Error("--shard must be i/n with 1 <= i <= n");
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(vm["scenarios"].as<std::string>()))
       if (entry.path().extension() == ".yaml") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     if (files.empty()) throw Error("no scene files in " + vm["scenarios"].as<std::string>());
-    const fs::path configs = fs::temp_directory_path() / ("manip-bench-" + std::to_string(getpid()));
+    const fs::path configs =
+        fs::temp_directory_path() / ("manip-bench-" + std::to_string(getpid()));
     fs::create_directories(configs);
     const fs::path urdf = fs::path(MANIP_SOURCE_DIR) / "robots/handeye/handeye.urdf";
 
@@ -128,7 +153,8 @@ int main(int argc, char** argv) {
     std::vector<Setup> setups;
     for (const auto& collision : split(vm["collision"].as<std::string>()))
       for (const auto& planner : split(vm["planners"].as<std::string>())) {
-        Setup setup{planner + "/" + collision, Robot::load(writeConfig(configs, urdf, planner, collision)), nullptr};
+        Setup setup{planner + "/" + collision,
+                    Robot::load(writeConfig(configs, urdf, planner, collision)), nullptr};
         GrasperOptions grasper_options;
         grasper_options.planning.time_limit = vm["time-limit"].as<double>();
         setup.grasper = std::make_unique<Grasper>(*setup.robot, grasper_options);
@@ -149,15 +175,18 @@ int main(int argc, char** argv) {
       for (auto& setup : setups)
         for (int r = 0; r < runs; ++r, ++index) {
           if (index % shards != shard - 1) continue;
-          bench::Run run = measure(*setup.robot, *setup.grasper, scene, request, vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
+          bench::Run run = measure(*setup.robot, *setup.grasper, scene, request,
+                                   vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
           run.planner = setup.name;
           run.scenario = file.stem().string();
           results.push_back(run);
           if (results.size() % 50 == 0)
-            std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs (" << file.stem().string() << ", " << setup.name << ")\n";
+            std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs ("
+                      << file.stem().string() << ", " << setup.name << ")\n";
         }
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::cout << bench::table(results, false);
     int recheck_failures = 0;
     for (const auto& run : results) recheck_failures += run.solved && !run.recheck_passed;
@@ -167,8 +196,11 @@ int main(int argc, char** argv) {
       fs::create_directories(out);
       std::ofstream(out / "results.md") << bench::table(results, true);
       std::ofstream(out / "plot.svg") << bench::plotSvg(results);
-      std::ofstream(out / "ompl.log") << bench::omplLog(results, "manip_suite", vm["time-limit"].as<double>(), vm["seed"].as<unsigned>(), seconds);
-      std::cerr << "manip-bench: wrote " << (out / "results.md").string() << ", plot.svg and ompl.log\n";
+      std::ofstream(out / "ompl.log")
+          << bench::omplLog(results, "manip_suite", vm["time-limit"].as<double>(),
+                            vm["seed"].as<unsigned>(), seconds);
+      std::cerr << "manip-bench: wrote " << (out / "results.md").string()
+                << ", plot.svg and ompl.log\n";
     }
     return recheck_failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {

@@ -19,7 +19,8 @@ const ArmModel& handEye() {
 }
 
 const IkSolver& handEyeIk() {
-  static const auto ik = test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, &handEye());
+  static const auto ik =
+      test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, &handEye());
   return *ik;
 }
 
@@ -32,7 +33,8 @@ const std::vector<JointVector>& configurations() {
     for (int i = 0; i < 1024; ++i) {
       JointVector q(3);
       for (int j = 0; j < 3; ++j)
-        q[j] = std::uniform_real_distribution<double>(handEye().joints()[j].lower, handEye().joints()[j].upper)(rng);
+        q[j] = std::uniform_real_distribution<double>(handEye().joints()[j].lower,
+                                                      handEye().joints()[j].upper)(rng);
       qs.push_back(q);
     }
     return qs;
@@ -60,7 +62,8 @@ void BM_IkSolve(benchmark::State& state) {
   std::vector<PlanarPose> targets;
   for (const auto& q : configurations()) {
     const Eigen::Isometry3d t = handEye().toolFrame(q);
-    targets.push_back({t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))});
+    targets.push_back(
+        {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))});
   }
   IkSolutions solutions;
   size_t i = 0;
@@ -71,21 +74,28 @@ void BM_IkSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_IkSolve);
 
-std::unique_ptr<CollisionWorld> world(const std::string& plugin, const std::vector<ObjectSpec>& scene) {
+std::unique_ptr<CollisionWorld> world(const std::string& plugin,
+                                      const std::vector<ObjectSpec>& scene) {
   auto w = test::makePlugin<CollisionWorld>(plugin, "{}", nullptr, &handEye());
   for (const auto& object : scene) w->addObject(object);
   return w;
 }
 
-void collisionCheck(benchmark::State& state, const std::string& plugin, const std::vector<ObjectSpec>& scene) {
+void collisionCheck(benchmark::State& state, const std::string& plugin,
+                    const std::vector<ObjectSpec>& scene) {
   const auto w = world(plugin, scene);
   size_t i = 0, hits = 0;
   for (auto _ : state) hits += w->inCollision(configurations()[i++ & 1023]);
-  state.counters["colliding"] = benchmark::Counter(static_cast<double>(hits) / static_cast<double>(i));
+  state.counters["colliding"] =
+      benchmark::Counter(static_cast<double>(hits) / static_cast<double>(i));
 }
 
-void BM_CollisionTicTacToe_Sat(benchmark::State& state) { collisionCheck(state, "sat2d_collision", test::fullBoardScene()); }
-void BM_CollisionTicTacToe_Bullet(benchmark::State& state) { collisionCheck(state, "bullet_collision", test::fullBoardScene()); }
+void BM_CollisionTicTacToe_Sat(benchmark::State& state) {
+  collisionCheck(state, "sat2d_collision", test::fullBoardScene());
+}
+void BM_CollisionTicTacToe_Bullet(benchmark::State& state) {
+  collisionCheck(state, "bullet_collision", test::fullBoardScene());
+}
 BENCHMARK(BM_CollisionTicTacToe_Sat);
 BENCHMARK(BM_CollisionTicTacToe_Bullet);
 
@@ -93,7 +103,8 @@ void BM_CollisionScaling_Sat(benchmark::State& state) {
   collisionCheck(state, "sat2d_collision", test::clutterScene(static_cast<int>(state.range(0)), 5));
 }
 void BM_CollisionScaling_Bullet(benchmark::State& state) {
-  collisionCheck(state, "bullet_collision", test::clutterScene(static_cast<int>(state.range(0)), 5));
+  collisionCheck(state, "bullet_collision",
+                 test::clutterScene(static_cast<int>(state.range(0)), 5));
 }
 BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
@@ -111,10 +122,12 @@ struct PhaseScene {
 const PhaseScene& phaseScene() {
   static const PhaseScene scene = [] {
     PhaseScene s;
-    s.constraint = test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
+    s.constraint =
+        test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
     s.world = world("sat2d_collision", {});
     for (int square : {0, 2, 6, 8, 1}) {
-      ObjectSpec piece = test::gamePiece("square" + std::to_string(square), test::kSquareX[square], test::kSquareY[square]);
+      ObjectSpec piece = test::gamePiece("square" + std::to_string(square), test::kSquareX[square],
+                                         test::kSquareY[square]);
       piece.padding = 0.002;
       s.world->addObject(piece);
     }
@@ -145,7 +158,8 @@ const PhaseScene& phaseScene() {
   return scene;
 }
 
-void planPhase(benchmark::State& state, const std::string& plugin, const std::string& yaml, bool deliver) {
+void planPhase(benchmark::State& state, const std::string& plugin, const std::string& yaml,
+               bool deliver) {
   const auto planner = test::makePlugin<Planner>(plugin, yaml, nullptr, &handEye(), &handEyeIk());
   PlanningProblem problem = deliver ? phaseScene().deliver : phaseScene().grasp;
   unsigned seed = 0;
@@ -159,9 +173,13 @@ void planPhase(benchmark::State& state, const std::string& plugin, const std::st
 }
 
 void BM_PlanGrasp_Native(benchmark::State& s) { planPhase(s, "rrt_connect", "{}", false); }
-void BM_PlanGrasp_OmplRRTConnect(benchmark::State& s) { planPhase(s, "ompl", "{planner: RRTConnect}", false); }
+void BM_PlanGrasp_OmplRRTConnect(benchmark::State& s) {
+  planPhase(s, "ompl", "{planner: RRTConnect}", false);
+}
 void BM_PlanDeliver_Native(benchmark::State& s) { planPhase(s, "rrt_connect", "{}", true); }
-void BM_PlanDeliver_OmplRRTConnect(benchmark::State& s) { planPhase(s, "ompl", "{planner: RRTConnect}", true); }
+void BM_PlanDeliver_OmplRRTConnect(benchmark::State& s) {
+  planPhase(s, "ompl", "{planner: RRTConnect}", true);
+}
 BENCHMARK(BM_PlanGrasp_Native)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanGrasp_OmplRRTConnect)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanDeliver_Native)->Unit(benchmark::kMicrosecond);

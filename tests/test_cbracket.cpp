@@ -10,7 +10,8 @@ namespace {
 
 struct CBracketTest : ::testing::Test {
   std::unique_ptr<ArmModel> arm = test::loadArm();
-  std::unique_ptr<IkSolver> ik = test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, arm.get());
+  std::unique_ptr<IkSolver> ik =
+      test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, arm.get());
   std::unique_ptr<MotionConstraint> constraint =
       test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, arm.get(), ik.get());
 
@@ -25,21 +26,23 @@ struct CBracketTest : ::testing::Test {
   }
   PlanarPose bracket(const JointVector& q) const {
     const Eigen::Isometry3d t = arm->toolFrame(q);
-    return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+    return {t.translation().x(), t.translation().y(),
+            std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
   }
 };
 
 TEST_F(CBracketTest, MovingWhereTheFingersPointIsAdmissible) {  // figure 16
-  const JointVector from = at(0.30, 0.00, -M_PI / 2);  // fingers point along -y
+  const JointVector from = at(0.30, 0.00, -M_PI / 2);           // fingers point along -y
   EXPECT_TRUE(constraint->admissible(from, at(0.30, -0.01, -M_PI / 2)));
-  EXPECT_TRUE(constraint->admissible(from, at(0.3064, -0.01, -M_PI / 2)));  // 32.6 deg off: inside 40
+  EXPECT_TRUE(
+      constraint->admissible(from, at(0.3064, -0.01, -M_PI / 2)));  // 32.6 deg off: inside 40
 }
 
 TEST_F(CBracketTest, MovingAgainstOrAcrossTheFingersIsNot) {  // figure 17
   const JointVector from = at(0.30, 0.00, -M_PI / 2);
-  EXPECT_FALSE(constraint->admissible(from, at(0.30, 0.01, -M_PI / 2)));    // pulling back
-  EXPECT_FALSE(constraint->admissible(from, at(0.31, 0.00, -M_PI / 2)));    // sideways
-  EXPECT_FALSE(constraint->admissible(from, at(0.3092, -0.01, -M_PI / 2))); // 42.6 deg off
+  EXPECT_FALSE(constraint->admissible(from, at(0.30, 0.01, -M_PI / 2)));     // pulling back
+  EXPECT_FALSE(constraint->admissible(from, at(0.31, 0.00, -M_PI / 2)));     // sideways
+  EXPECT_FALSE(constraint->admissible(from, at(0.3092, -0.01, -M_PI / 2)));  // 42.6 deg off
 }
 
 TEST_F(CBracketTest, TurningAboutTheCentreIsAdmissible) {
@@ -83,9 +86,14 @@ TEST_F(CBracketTest, BackwardRepairTurnsTheFingersAwayFromTheGoal) {
 }
 
 TEST_F(CBracketTest, ParametersAreValidated) {
-  EXPECT_THROW(test::makePlugin<MotionConstraint>("cbracket", "{max_deviation: 4}", nullptr, arm.get(), ik.get()), ConfigError);
-  EXPECT_THROW(test::makePlugin<MotionConstraint>("cbracket", "{rotate_stepp: 0.1}", nullptr, arm.get(), ik.get()), ConfigError);
-  const auto strict = test::makePlugin<MotionConstraint>("cbracket", "{max_deviation: 0.2}", nullptr, arm.get(), ik.get());
+  EXPECT_THROW(test::makePlugin<MotionConstraint>("cbracket", "{max_deviation: 4}", nullptr,
+                                                  arm.get(), ik.get()),
+               ConfigError);
+  EXPECT_THROW(test::makePlugin<MotionConstraint>("cbracket", "{rotate_stepp: 0.1}", nullptr,
+                                                  arm.get(), ik.get()),
+               ConfigError);
+  const auto strict = test::makePlugin<MotionConstraint>("cbracket", "{max_deviation: 0.2}",
+                                                         nullptr, arm.get(), ik.get());
   EXPECT_FALSE(strict->admissible(at(0.30, 0.00, -M_PI / 2), at(0.3064, -0.01, -M_PI / 2)));
 }
 

@@ -1,8 +1,8 @@
 // The `manip` command line: listing plugins and checking configs, with the exit statuses of
 // spec/formats.md.
-#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fstream>
 
 #include "test_support.hpp"
 
@@ -24,7 +24,8 @@ TEST(Cli, PluginsListsRoleNameVersionAndLibrary) {
 TEST(Cli, CheckConfigPrintsSummary) {
   test::TempDir dir;
   dir.write("robot.urdf", "<robot name='r'/>");
-  const std::string config = dir.write("robot.yaml", R"(robot: { urdf: robot.urdf, base_link: b, tool_link: t }
+  const std::string config =
+      dir.write("robot.yaml", R"(robot: { urdf: robot.urdf, base_link: b, tool_link: t }
 plugins:
   arm_model: { plugin: test_arm }
   ik_solver: { plugin: test_ik }
@@ -56,14 +57,18 @@ TEST(Cli, UnknownCommandAndMissingArgumentsExitTwo) {
 
 #include <nlohmann/json.hpp>
 
-#include "path_check.hpp"
 #include "manip/scene.hpp"
+#include "path_check.hpp"
 
 namespace manip {
 namespace {
 
-std::string config(const std::string& name) { return (test::sourceDir() / "config" / name).string(); }
-std::string sampleScene() { return (test::sourceDir() / "config/scenes/move_to_centre.yaml").string(); }
+std::string config(const std::string& name) {
+  return (test::sourceDir() / "config" / name).string();
+}
+std::string sampleScene() {
+  return (test::sourceDir() / "config/scenes/move_to_centre.yaml").string();
+}
 
 TEST(Cli, ShippedConfigsCheckOut) {
   for (const std::string name : {"handeye_sim.yaml", "handeye_bullet_ompl.yaml"}) {
@@ -74,7 +79,8 @@ TEST(Cli, ShippedConfigsCheckOut) {
 }
 
 TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
-  const auto result = test::runCommand(manipTool() + " plan " + sampleScene() + " --config " + config("handeye_sim.yaml") + " --json 2>/dev/null");
+  const auto result = test::runCommand(manipTool() + " plan " + sampleScene() + " --config " +
+                                       config("handeye_sim.yaml") + " --json 2>/dev/null");
   ASSERT_EQ(result.status, 0) << result.output;
   const auto json = nlohmann::json::parse(result.output);
   EXPECT_EQ(json["ok"], true);
@@ -94,7 +100,8 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
     EXPECT_EQ(phase["name"], names[p]);
     EXPECT_GE(phase["planning_time_s"].get<double>(), 0.0);
     Path path;
-    for (const auto& point : phase["path"]) path.push_back((JointVector(3) << point[0], point[1], point[2]).finished());
+    for (const auto& point : phase["path"])
+      path.push_back((JointVector(3) << point[0], point[1], point[2]).finished());
     std::optional<test::BracketRule> rule;
     if (names[p] == "deliver") {
       world->setObjectMode("blue1", ObjectMode::attached, path.front());
@@ -109,8 +116,9 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
 TEST(Cli, RunReportsWhereObjectsEndedAndRecordsAReplay) {
   test::TempDir dir;
   const std::string replay = (dir.path() / "replay.json").string();
-  const auto result = test::runCommand(manipTool() + " run " + sampleScene() + " --config " + config("handeye_bullet_ompl.yaml") +
-                                       " --json --record " + replay + " 2>/dev/null");
+  const auto result = test::runCommand(manipTool() + " run " + sampleScene() + " --config " +
+                                       config("handeye_bullet_ompl.yaml") + " --json --record " +
+                                       replay + " 2>/dev/null");
   ASSERT_EQ(result.status, 0) << result.output;
   const auto json = nlohmann::json::parse(result.output);
   ASSERT_EQ(json["objects"].size(), 3u);
@@ -132,13 +140,16 @@ TEST(Cli, ExitStatusOneForAFailedRequestTwoForBadInput) {
   - { name: b, shape: cylinder, radius: 0.0185, height: 0.03, position: [0.23, -0.23] }
 request: { type: move_to, object: a, target: [0.23, -0.23] }
 )");
-  auto result = test::runCommand(manipTool() + " plan " + taken + " --config " + config("handeye_sim.yaml") + " --json 2>/dev/null");
+  auto result = test::runCommand(manipTool() + " plan " + taken + " --config " +
+                                 config("handeye_sim.yaml") + " --json 2>/dev/null");
   EXPECT_EQ(result.status, 1);
   const auto json = nlohmann::json::parse(result.output);
   EXPECT_EQ(json["error"], "no_deliver_state");
   EXPECT_EQ(json["ok"], false);
-  const std::string broken = dir.write("broken.yaml", "objects:\n  - { name: a, shape: cone, position: [0, 0] }\n");
-  result = test::runCommand(manipTool() + " plan " + broken + " --config " + config("handeye_sim.yaml"));
+  const std::string broken =
+      dir.write("broken.yaml", "objects:\n  - { name: a, shape: cone, position: [0, 0] }\n");
+  result =
+      test::runCommand(manipTool() + " plan " + broken + " --config " + config("handeye_sim.yaml"));
   EXPECT_EQ(result.status, 2);
   EXPECT_THAT(result.output, HasSubstr(broken + ":2:"));
   EXPECT_THAT(result.output, HasSubstr("unknown shape 'cone'"));

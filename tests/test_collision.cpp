@@ -23,7 +23,9 @@ JointVector joints(double a, double b, double c) {
 
 class CollisionTest : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override { world = test::makePlugin<CollisionWorld>(GetParam(), "{}", nullptr, arm.get()); }
+  void SetUp() override {
+    world = test::makePlugin<CollisionWorld>(GetParam(), "{}", nullptr, arm.get());
+  }
   // Where the tool frame is, and a point given in the hand's frame, for configuration q.
   Eigen::Vector2d inHand(const JointVector& q, double x, double y) const {
     std::vector<Eigen::Isometry3d> frames;
@@ -116,7 +118,8 @@ TEST_P(CollisionTest, IgnoredAndRemovedObjectsDoNotCount) {
 }
 
 TEST_P(CollisionTest, PaddingInflatesAnObject) {
-  world->addObject({"near", Shape::cylinder(0.01, 0.03), {0.311, 0.032, 0.0}, 0.0});  // 2 mm off the forearm
+  world->addObject(
+      {"near", Shape::cylinder(0.01, 0.03), {0.311, 0.032, 0.0}, 0.0});  // 2 mm off the forearm
   EXPECT_FALSE(world->inCollision(joints(0, 0, 0)));
   world->removeObject("near");
   world->addObject({"near", Shape::cylinder(0.01, 0.03), {0.311, 0.032, 0.0}, 0.003});
@@ -143,33 +146,56 @@ std::string errorOf(const std::function<void()>& action) {
 
 TEST_P(CollisionTest, BadInputIsExplained) {
   world->addObject(piece("p", 0.3, 0.1));
-  EXPECT_THAT(errorOf([&] { world->moveObject("q", {0, 0, 0}); }), HasSubstr("unknown object 'q' (objects: p)"));
+  EXPECT_THAT(errorOf([&] {
+                world->moveObject("q", {0, 0, 0});
+              }),
+              HasSubstr("unknown object 'q' (objects: p)"));
   EXPECT_THAT(errorOf([&] { world->removeObject("q"); }), HasSubstr("unknown object 'q'"));
-  EXPECT_THAT(errorOf([&] { world->addObject(piece("p", 0.1, 0.1)); }), HasSubstr("duplicate object name 'p'"));
-  EXPECT_THAT(errorOf([&] { world->addObject(piece("neg", 0.1, 0.1, -0.01)); }), HasSubstr("object 'neg': radius must be a positive number"));
-  EXPECT_THAT(errorOf([&] { world->addObject({"box", Shape::box({0.1, 0.0, 0.1}), {}, 0.0}); }), HasSubstr("box size must be a positive"));
-  EXPECT_THAT(errorOf([&] { world->addObject(piece("nan", std::nan(""), 0.1)); }), HasSubstr("object 'nan': the pose must be finite"));
-  EXPECT_THAT(errorOf([&] { world->moveObject("p", {0.1, INFINITY, 0}); }), HasSubstr("the pose must be finite"));
-  EXPECT_THAT(errorOf([&] { world->addObject({"", Shape::sphere(0.01), {}, 0.0}); }), HasSubstr("non-empty name"));
-  EXPECT_THAT(errorOf([&] { world->addObject({"pad", Shape::sphere(0.01), {}, -0.1}); }), HasSubstr("padding must be zero or positive"));
+  EXPECT_THAT(errorOf([&] { world->addObject(piece("p", 0.1, 0.1)); }),
+              HasSubstr("duplicate object name 'p'"));
+  EXPECT_THAT(errorOf([&] { world->addObject(piece("neg", 0.1, 0.1, -0.01)); }),
+              HasSubstr("object 'neg': radius must be a positive number"));
+  EXPECT_THAT(errorOf([&] {
+                world->addObject({"box", Shape::box({0.1, 0.0, 0.1}), {}, 0.0});
+              }),
+              HasSubstr("box size must be a positive"));
+  EXPECT_THAT(errorOf([&] { world->addObject(piece("nan", std::nan(""), 0.1)); }),
+              HasSubstr("object 'nan': the pose must be finite"));
+  EXPECT_THAT(errorOf([&] {
+                world->moveObject("p", {0.1, INFINITY, 0});
+              }),
+              HasSubstr("the pose must be finite"));
+  EXPECT_THAT(errorOf([&] {
+                world->addObject({"", Shape::sphere(0.01), {}, 0.0});
+              }),
+              HasSubstr("non-empty name"));
+  EXPECT_THAT(errorOf([&] {
+                world->addObject({"pad", Shape::sphere(0.01), {}, -0.1});
+              }),
+              HasSubstr("padding must be zero or positive"));
   // Nothing half-added after a refusal.
-  EXPECT_THAT(errorOf([&] { world->removeObject("neg"); }), HasSubstr("unknown object 'neg' (objects: p)"));
+  EXPECT_THAT(errorOf([&] { world->removeObject("neg"); }),
+              HasSubstr("unknown object 'neg' (objects: p)"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Plugins, CollisionTest, ::testing::Values("sat2d_collision", "bullet_collision"));
+INSTANTIATE_TEST_SUITE_P(Plugins, CollisionTest,
+                         ::testing::Values("sat2d_collision", "bullet_collision"));
 
 Shape cubeMesh(double side) {
   Shape mesh;
   mesh.kind = Shape::Kind::mesh;
   for (int i = 0; i < 8; ++i)
-    mesh.hull_points.emplace_back((i & 1) ? side / 2 : -side / 2, (i & 2) ? side / 2 : -side / 2, (i & 4) ? side : 0.0);
+    mesh.hull_points.emplace_back((i & 1) ? side / 2 : -side / 2, (i & 2) ? side / 2 : -side / 2,
+                                  (i & 4) ? side : 0.0);
   return mesh;
 }
 
 TEST(Sat2dCollision, RefusesMeshes) {
   const auto arm = test::loadArm();
   const auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
-  EXPECT_THAT(errorOf([&] { world->addObject({"m", cubeMesh(0.03), {0.3, 0, 0}, 0.0}); }),
+  EXPECT_THAT(errorOf([&] {
+                world->addObject({"m", cubeMesh(0.03), {0.3, 0, 0}, 0.0});
+              }),
               HasSubstr("cannot represent the mesh of object 'm' in the plane"));
 }
 

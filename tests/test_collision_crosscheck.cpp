@@ -21,12 +21,17 @@ std::vector<ObjectSpec> randomScene(std::mt19937& rng, int count) {
   std::vector<ObjectSpec> scene;
   for (int i = 0; i < count; ++i) {
     const double radius = 0.06 + 0.46 * unit(rng), angle = (2 * unit(rng) - 1) * M_PI;
-    ObjectSpec object{"o" + std::to_string(i), {}, {radius * std::cos(angle), radius * std::sin(angle), (2 * unit(rng) - 1) * M_PI}, 0.0};
+    ObjectSpec object{
+        "o" + std::to_string(i),
+        {},
+        {radius * std::cos(angle), radius * std::sin(angle), (2 * unit(rng) - 1) * M_PI},
+        0.0};
     const double pick = unit(rng);
     if (pick < 0.5)
       object.shape = Shape::cylinder(0.008 + 0.022 * unit(rng), 0.01 + 0.04 * unit(rng));
     else if (pick < 0.8)
-      object.shape = Shape::box({0.008 + 0.05 * unit(rng), 0.008 + 0.05 * unit(rng), 0.01 + 0.04 * unit(rng)});
+      object.shape =
+          Shape::box({0.008 + 0.05 * unit(rng), 0.008 + 0.05 * unit(rng), 0.01 + 0.04 * unit(rng)});
     else  // a sphere's widest slice must lie within the arm's height band (0 .. 48 mm)
       object.shape = Shape::sphere(0.008 + 0.016 * unit(rng));
     scene.push_back(object);
@@ -51,8 +56,10 @@ std::string describe(const std::vector<ObjectSpec>& scene, const JointVector& q)
   out << "q = [" << q[0] << ", " << q[1] << ", " << q[2] << "]\nobjects:\n";
   for (const auto& o : scene) {
     out << "  - {name: " << o.name << ", shape: " << toString(o.shape.kind);
-    if (o.shape.kind == Shape::Kind::box) out << ", size: [" << o.shape.box_size.transpose() << "]";
-    else out << ", radius: " << o.shape.radius << ", height: " << o.shape.height;
+    if (o.shape.kind == Shape::Kind::box)
+      out << ", size: [" << o.shape.box_size.transpose() << "]";
+    else
+      out << ", radius: " << o.shape.radius << ", height: " << o.shape.height;
     out << ", position: [" << o.pose.x << ", " << o.pose.y << "], yaw: " << o.pose.heading << "}\n";
   }
   return out.str();
@@ -79,7 +86,8 @@ TEST(CollisionCrossCheck, SatAndBulletAgreeAwayFromContact) {
     for (int c = 0; c < kConfigurationsPerScene; ++c) {
       JointVector q(3);
       for (int j = 0; j < 3; ++j)
-        q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower, arm->joints()[j].upper)(rng);
+        q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
+                                                      arm->joints()[j].upper)(rng);
       const bool answer = sat->inCollision(q);
       bool clear = sat_grown->inCollision(q) == answer && sat_shrunk->inCollision(q) == answer;
       for (int corner = 0; clear && corner < 8; ++corner) {
@@ -97,7 +105,8 @@ TEST(CollisionCrossCheck, SatAndBulletAgreeAwayFromContact) {
         ++disagreements;
         const auto why = answer ? sat->explain(q) : bullet->explain(q);
         ADD_FAILURE() << "sat2d says " << answer << ", bullet says " << !answer << " ("
-                      << (why ? why->describe() : "?") << ")\n" << describe(scene, q);
+                      << (why ? why->describe() : "?") << ")\n"
+                      << describe(scene, q);
         if (disagreements > 5) return;
       }
     }
@@ -110,8 +119,8 @@ TEST(CollisionCrossCheck, SatAndBulletAgreeAwayFromContact) {
   RecordProperty("compared", compared);
   RecordProperty("colliding", colliding);
   RecordProperty("near_contact", near_contact);
-  std::printf("compared %d configurations (%d colliding), skipped %d within 0.5 mm of contact\n", compared,
-              colliding, near_contact);
+  std::printf("compared %d configurations (%d colliding), skipped %d within 0.5 mm of contact\n",
+              compared, colliding, near_contact);
 }
 
 }  // namespace

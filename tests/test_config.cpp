@@ -55,7 +55,8 @@ TEST_F(ConfigTest, GoodConfigLoadsEveryRoleInOrder) {
 
 TEST_F(ConfigTest, RelativePathsResolveAgainstTheConfigFolder) {
   dir.write("sub/deeper/robot.urdf", "<robot name='r'/>");
-  const std::string file = dir.write("sub/robot.yaml", replaced("urdf: robot.urdf", "urdf: deeper/robot.urdf"));
+  const std::string file =
+      dir.write("sub/robot.yaml", replaced("urdf: robot.urdf", "urdf: deeper/robot.urdf"));
   const auto robot = Robot::load(file);
   EXPECT_EQ(robot->config().robot.urdf, (dir.path() / "sub/deeper/robot.urdf").string());
 }
@@ -71,38 +72,60 @@ TEST_F(ConfigTest, MissingFile) {
 
 TEST_F(ConfigTest, EmptyFile) { expectError("", 1, "the config file is empty"); }
 TEST_F(ConfigTest, BadYaml) { expectError("robot:\n  urdf: [unclosed\n", 3, "invalid YAML"); }
-TEST_F(ConfigTest, TopLevelNotAMapping) { expectError("- a\n- b\n", 1, "the config file must be a mapping"); }
+TEST_F(ConfigTest, TopLevelNotAMapping) {
+  expectError("- a\n- b\n", 1, "the config file must be a mapping");
+}
 TEST_F(ConfigTest, UnknownTopLevelKey) {
-  expectError(std::string(kGood) + "plugin_path: []\n", 10, "unknown key 'plugin_path' in the config file");
+  expectError(std::string(kGood) + "plugin_path: []\n", 10,
+              "unknown key 'plugin_path' in the config file");
 }
 TEST_F(ConfigTest, DuplicateKey) {
   expectError(replaced("  tool_link: tool\n", "  tool_link: tool\n  base_link: other\n"), 5,
               "duplicate key 'base_link'");
 }
 TEST_F(ConfigTest, MissingRobotSection) {
-  expectError("plugins:\n  arm_model: { plugin: test_arm }\n", 1, "missing required section 'robot'");
+  expectError("plugins:\n  arm_model: { plugin: test_arm }\n", 1,
+              "missing required section 'robot'");
 }
 TEST_F(ConfigTest, UnknownKeyInRobot) {
   expectError(replaced("  tool_link: tool\n", "  tool_link: tool\n  tool_frame: x\n"), 5,
               "unknown key 'tool_frame' in 'robot'");
 }
-TEST_F(ConfigTest, MissingToolLink) { expectError(replaced("  tool_link: tool\n", ""), 2, "missing required key 'tool_link'"); }
-TEST_F(ConfigTest, UrdfWrongType) { expectError(replaced("urdf: robot.urdf", "urdf: [a, b]"), 2, "'urdf' must be a non-empty string"); }
-TEST_F(ConfigTest, UrdfFileMissing) { expectError(replaced("urdf: robot.urdf", "urdf: missing.urdf"), 2, "robot description not found"); }
-TEST_F(ConfigTest, MissingRole) { expectError(replaced("  planner: { plugin: test_planner }\n", ""), 6, "missing required role 'planner'"); }
-TEST_F(ConfigTest, UnknownRole) {
-  expectError(std::string(kGood) + "  gripper: { plugin: x }\n", 10, "unknown key 'gripper' in 'plugins'");
+TEST_F(ConfigTest, MissingToolLink) {
+  expectError(replaced("  tool_link: tool\n", ""), 2, "missing required key 'tool_link'");
 }
-TEST_F(ConfigTest, RoleEntryNotAMapping) { expectError(replaced("{ plugin: test_ik }", "test_ik"), 7, "plugins.ik_solver must be a mapping"); }
-TEST_F(ConfigTest, RoleWithoutPluginKey) { expectError(replaced("{ plugin: test_ik }", "{ name: test_ik }"), 7, "missing required key 'plugin'"); }
+TEST_F(ConfigTest, UrdfWrongType) {
+  expectError(replaced("urdf: robot.urdf", "urdf: [a, b]"), 2, "'urdf' must be a non-empty string");
+}
+TEST_F(ConfigTest, UrdfFileMissing) {
+  expectError(replaced("urdf: robot.urdf", "urdf: missing.urdf"), 2, "robot description not found");
+}
+TEST_F(ConfigTest, MissingRole) {
+  expectError(replaced("  planner: { plugin: test_planner }\n", ""), 6,
+              "missing required role 'planner'");
+}
+TEST_F(ConfigTest, UnknownRole) {
+  expectError(std::string(kGood) + "  gripper: { plugin: x }\n", 10,
+              "unknown key 'gripper' in 'plugins'");
+}
+TEST_F(ConfigTest, RoleEntryNotAMapping) {
+  expectError(replaced("{ plugin: test_ik }", "test_ik"), 7, "plugins.ik_solver must be a mapping");
+}
+TEST_F(ConfigTest, RoleWithoutPluginKey) {
+  expectError(replaced("{ plugin: test_ik }", "{ name: test_ik }"), 7,
+              "missing required key 'plugin'");
+}
 TEST_F(ConfigTest, UnknownPluginName) {
-  expectError(replaced("plugin: test_planner", "plugin: rrt_conect"), 9, "no planner plugin named 'rrt_conect'");
+  expectError(replaced("plugin: test_planner", "plugin: rrt_conect"), 9,
+              "no planner plugin named 'rrt_conect'");
 }
 TEST_F(ConfigTest, PluginOfWrongRole) {
-  expectError(replaced("plugin: test_planner", "plugin: test_world"), 9, "has role 'collision_world', not 'planner'");
+  expectError(replaced("plugin: test_planner", "plugin: test_world"), 9,
+              "has role 'collision_world', not 'planner'");
 }
 TEST_F(ConfigTest, UnknownPluginParameter) {
-  expectError(replaced("length: 2.5", "lenght: 2.5"), 6, "arm_model 'test_arm': unknown parameter 'lenght'");
+  expectError(replaced("length: 2.5", "lenght: 2.5"), 6,
+              "arm_model 'test_arm': unknown parameter 'lenght'");
 }
 TEST_F(ConfigTest, PluginParameterWrongType) {
   expectError(replaced("length: 2.5", "length: long"), 6, "'length' must be a number");
@@ -115,7 +138,8 @@ TEST_F(ConfigTest, PluginConstructorFails) {
               "test_planner was asked to fail");
 }
 TEST_F(ConfigTest, PluginPathsWrongType) {
-  expectError(replaced("plugins:\n", "plugin_paths: 3\nplugins:\n"), 5, "'plugin_paths' must be a list");
+  expectError(replaced("plugins:\n", "plugin_paths: 3\nplugins:\n"), 5,
+              "'plugin_paths' must be a list");
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // The AX-12 driver byte for byte: Protocol 1.0 golden packets, the parser, and the
 // dynamixel_ax12 plugin against a virtual servo bus on a pseudo-terminal, with faults.
-#include <fstream>
 #include <gmock/gmock.h>
-#include <sstream>
 #include <gtest/gtest.h>
+#include <fstream>
+#include <sstream>
 
 #include "manip/actuator.hpp"
 #include "protocol.hpp"
@@ -19,17 +19,22 @@ using namespace ax12;
 TEST(Ax12Protocol, GoldenBytes) {
   EXPECT_EQ(instructionPacket(1, ping), (Bytes{0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB}));
   EXPECT_EQ(statusPacket(1, 0), (Bytes{0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC}));
-  EXPECT_EQ(writePacket(1, goal_position, word(512)), (Bytes{0xFF, 0xFF, 0x01, 0x05, 0x03, 0x1E, 0x00, 0x02, 0xD6}));
+  EXPECT_EQ(writePacket(1, goal_position, word(512)),
+            (Bytes{0xFF, 0xFF, 0x01, 0x05, 0x03, 0x1E, 0x00, 0x02, 0xD6}));
 }
 
 TEST(Ax12Protocol, EveryInstructionEncodes) {
   // READ present position (2 bytes) of ID 1: checksum ~(1 + 4 + 2 + 36 + 2) = ~45.
-  EXPECT_EQ(readPacket(1, present_position, 2), (Bytes{0xFF, 0xFF, 0x01, 0x04, 0x02, 0x24, 0x02, 0xD2}));
-  EXPECT_EQ(instructionPacket(2, reg_write, {goal_position, 0x00, 0x02}), (Bytes{0xFF, 0xFF, 0x02, 0x05, 0x04, 0x1E, 0x00, 0x02, 0xD4}));
+  EXPECT_EQ(readPacket(1, present_position, 2),
+            (Bytes{0xFF, 0xFF, 0x01, 0x04, 0x02, 0x24, 0x02, 0xD2}));
+  EXPECT_EQ(instructionPacket(2, reg_write, {goal_position, 0x00, 0x02}),
+            (Bytes{0xFF, 0xFF, 0x02, 0x05, 0x04, 0x1E, 0x00, 0x02, 0xD4}));
   EXPECT_EQ(instructionPacket(kBroadcast, action), (Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x05, 0xFA}));
   // SYNC_WRITE goal and speed to IDs 1 and 2: FF FF FE LEN 83 1E 04 (ID G G S S)x2 CHK.
-  const Bytes sync = syncWritePacket(goal_position, 4, {{1, {0x10, 0x02, 0x50, 0x01}}, {2, {0x20, 0x02, 0x60, 0x01}}});
-  const Bytes expected_start{0xFF, 0xFF, 0xFE, 0x0E, 0x83, 0x1E, 0x04, 0x01, 0x10, 0x02, 0x50, 0x01, 0x02, 0x20, 0x02, 0x60, 0x01};
+  const Bytes sync = syncWritePacket(
+      goal_position, 4, {{1, {0x10, 0x02, 0x50, 0x01}}, {2, {0x20, 0x02, 0x60, 0x01}}});
+  const Bytes expected_start{0xFF, 0xFF, 0xFE, 0x0E, 0x83, 0x1E, 0x04, 0x01, 0x10,
+                             0x02, 0x50, 0x01, 0x02, 0x20, 0x02, 0x60, 0x01};
   ASSERT_EQ(sync.size(), expected_start.size() + 1);
   EXPECT_TRUE(std::equal(expected_start.begin(), expected_start.end(), sync.begin()));
   EXPECT_EQ(sync.back(), checksum(Bytes(sync.begin() + 2, sync.end() - 1)));
@@ -37,12 +42,13 @@ TEST(Ax12Protocol, EveryInstructionEncodes) {
 
 TEST(Ax12Protocol, ParserResynchronisesAndDropsBadFrames) {
   PacketParser parser;
-  Bytes stream{0x00, 0x13, 0xFF, 0x42};                 // garbage
+  Bytes stream{0x00, 0x13, 0xFF, 0x42};  // garbage
   const Bytes good = statusPacket(3, overload, {0x10, 0x02});
   Bytes bad = statusPacket(4, 0, {0x01});
-  bad.back() ^= 0xFF;                                   // wrong checksum
+  bad.back() ^= 0xFF;                                    // wrong checksum
   const Bytes impossible{0xFF, 0xFF, 0x05, 0xF0, 0x00};  // a length no AX-12 sends
-  for (const Bytes* part : std::vector<const Bytes*>{&bad, &impossible, &good}) stream.insert(stream.end(), part->begin(), part->end());
+  for (const Bytes* part : std::vector<const Bytes*>{&bad, &impossible, &good})
+    stream.insert(stream.end(), part->begin(), part->end());
   // Fed a byte at a time, as a serial port may deliver it.
   std::vector<Status> found;
   for (std::uint8_t b : stream) {
@@ -64,9 +70,13 @@ struct Ax12Driver : ::testing::Test {
   std::unique_ptr<ArmModel> arm = test::loadArm();
 
   std::unique_ptr<Actuator> driver(const std::string& extra = "") {
-    return test::makePlugin<Actuator>("dynamixel_ax12", "{port: " + bus.port() + ", timeout: 0.01, time_scale: 0.05" + extra + "}", nullptr, arm.get());
+    return test::makePlugin<Actuator>(
+        "dynamixel_ax12",
+        "{port: " + bus.port() + ", timeout: 0.01, time_scale: 0.05" + extra + "}", nullptr,
+        arm.get());
   }
-  static Trajectory line(const JointVector& from, const JointVector& to, int steps, double seconds) {
+  static Trajectory line(const JointVector& from, const JointVector& to, int steps,
+                         double seconds) {
     Trajectory t;
     for (int k = 0; k <= steps; ++k) {
       t.points.push_back(from + (to - from) * (static_cast<double>(k) / steps));
@@ -102,19 +112,22 @@ TEST_F(Ax12Driver, TrajectoryConvergesWithSyncWritesAndNeverSpeedZero) {
   const JointVector reached = ax->jointState();
   EXPECT_LT((reached - goal).cwiseAbs().maxCoeff(), 0.02);
   // 0.5 rad = 97.7 ticks from 512.
-  EXPECT_NEAR(bus.table(1, goal_position), 512 + std::lround(0.5 / (300.0 / 1023.0 * M_PI / 180.0)), 1);
+  EXPECT_NEAR(bus.table(1, goal_position), 512 + std::lround(0.5 / (300.0 / 1023.0 * M_PI / 180.0)),
+              1);
   int syncs = 0;
   for (const Bytes& packet : bus.instructions()) {
     if (packet[4] != sync_write) continue;
     ++syncs;
-    for (std::size_t i = 7; i + 4 < packet.size(); i += 5) EXPECT_GT(packet[i + 3] | packet[i + 4] << 8, 0) << "speed 0 was sent";
+    for (std::size_t i = 7; i + 4 < packet.size(); i += 5)
+      EXPECT_GT(packet[i + 3] | packet[i + 4] << 8, 0) << "speed 0 was sent";
   }
   EXPECT_EQ(syncs, 11);
 }
 
 TEST_F(Ax12Driver, GoalsOutsideTheLimitsAreClamped) {
   const auto ax = driver(", joints: [{id: 1, upper: 0.3}, {id: 2}, {id: 3}]");
-  ASSERT_TRUE(ax->execute(line(JointVector::Zero(3), (JointVector(3) << 1.0, 0, 0).finished(), 2, 0.5)).ok);
+  ASSERT_TRUE(
+      ax->execute(line(JointVector::Zero(3), (JointVector(3) << 1.0, 0, 0).finished(), 2, 0.5)).ok);
   EXPECT_NEAR(ax->jointState()[0], 0.3, 0.01);
   EXPECT_LE(bus.table(1, goal_position), 512 + std::lround(0.3 / (300.0 / 1023.0 * M_PI / 180.0)));
 }
@@ -132,25 +145,30 @@ TEST_F(Ax12Driver, DroppedCorruptedAndLateRepliesAreRetried) {
 TEST_F(Ax12Driver, EchoIsRemovedWhenTheCircuitEchoes) {
   bus.setEcho(true);
   const auto ax = driver(", echo: true");
-  ASSERT_TRUE(ax->execute(line(JointVector::Zero(3), (JointVector(3) << 0.2, 0.1, 0).finished(), 3, 0.5)).ok);
+  ASSERT_TRUE(
+      ax->execute(line(JointVector::Zero(3), (JointVector(3) << 0.2, 0.1, 0).finished(), 3, 0.5))
+          .ok);
   EXPECT_NEAR(ax->jointState()[0], 0.2, 0.02);
 }
 
 TEST_F(Ax12Driver, OverloadLatchesAFaultNamingTheServoAndBit) {
   const auto ax = driver();
   bus.setErrorBits(2, overload);
-  const ExecutionResult result = ax->execute(line(JointVector::Zero(3), (JointVector(3) << 0.2, 0.1, 0).finished(), 3, 0.5));
+  const ExecutionResult result =
+      ax->execute(line(JointVector::Zero(3), (JointVector(3) << 0.2, 0.1, 0).finished(), 3, 0.5));
   ASSERT_FALSE(result.ok);
   EXPECT_THAT(result.message, HasSubstr("servo 2 (elbow) reports overload"));
   bus.setErrorBits(2, 0);
-  const ExecutionResult again = ax->execute(line(JointVector::Zero(3), JointVector::Zero(3), 1, 0.1));
+  const ExecutionResult again =
+      ax->execute(line(JointVector::Zero(3), JointVector::Zero(3), 1, 0.1));
   EXPECT_FALSE(again.ok);
   EXPECT_THAT(again.message, HasSubstr("latched fault: overload"));
 }
 
 TEST_F(Ax12Driver, ASilentServoOrTheWrongModelIsAClearStartUpError) {
   bus.silence(3);
-  EXPECT_THAT(error([&] { driver(); }), HasSubstr("servo 3 (wrist) does not answer a ping on " + bus.port() + " at 1000000 baud (3 tries)"));
+  EXPECT_THAT(error([&] { driver(); }), HasSubstr("servo 3 (wrist) does not answer a ping on " +
+                                                  bus.port() + " at 1000000 baud (3 tries)"));
 }
 
 TEST_F(Ax12Driver, WrongModel) {
@@ -159,10 +177,16 @@ TEST_F(Ax12Driver, WrongModel) {
 }
 
 TEST_F(Ax12Driver, BadConfigAndMissingPort) {
-  EXPECT_THAT(error([&] { test::makePlugin<Actuator>("dynamixel_ax12", "{}", nullptr, arm.get()); }), HasSubstr("missing required parameter 'port'"));
-  EXPECT_THAT(error([&] { test::makePlugin<Actuator>("dynamixel_ax12", "{port: /dev/nonexistent-ax12}", nullptr, arm.get()); }),
+  EXPECT_THAT(
+      error([&] { test::makePlugin<Actuator>("dynamixel_ax12", "{}", nullptr, arm.get()); }),
+      HasSubstr("missing required parameter 'port'"));
+  EXPECT_THAT(error([&] {
+                test::makePlugin<Actuator>("dynamixel_ax12", "{port: /dev/nonexistent-ax12}",
+                                           nullptr, arm.get());
+              }),
               HasSubstr("cannot open serial port /dev/nonexistent-ax12"));
-  EXPECT_THAT(error([&] { driver(", joints: [{id: 1, direction: 2}, {id: 2}, {id: 3}]"); }), HasSubstr("'direction' must be 1 or -1"));
+  EXPECT_THAT(error([&] { driver(", joints: [{id: 1, direction: 2}, {id: 2}, {id: 3}]"); }),
+              HasSubstr("'direction' must be 1 or -1"));
 }
 
 }  // namespace
@@ -182,8 +206,10 @@ TEST(Ax12EndToEnd, ManipRunMovesAPieceOnTheVirtualBus) {
   config.replace(config.find("/dev/ttyUSB0"), 12, bus.port() + "\n    time_scale: 0.02");
   config.replace(config.find("../robots"), 9, (test::sourceDir() / "robots").string());
   const std::string file = dir.write("dynamixel.yaml", config);
-  const auto result = test::runCommand((test::binaryDir() / "bin/manip").string() + " run " +
-                                       (test::sourceDir() / "config/scenes/move_to_centre.yaml").string() + " --config " + file + " --json");
+  const auto result =
+      test::runCommand((test::binaryDir() / "bin/manip").string() + " run " +
+                       (test::sourceDir() / "config/scenes/move_to_centre.yaml").string() +
+                       " --config " + file + " --json");
   ASSERT_EQ(result.status, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("\"ok\": true"));
   // The servos ended where the plan's last waypoint is (the rest state, all zeros: tick 512).

@@ -13,11 +13,14 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 
-SceneObject piece(const std::string& name, double x, double y) { return {test::gamePiece(name, x, y), true}; }
+SceneObject piece(const std::string& name, double x, double y) {
+  return {test::gamePiece(name, x, y), true};
+}
 
 // Re-checks a result's phases in an unpadded copy of the scene at 10x the planner's
 // resolution; the deliver phase with the piece attached and the c-bracket rule.
-void recheck(const Robot& robot, const Scene& scene, const Request& request, const GraspResult& result) {
+void recheck(const Robot& robot, const Scene& scene, const Request& request,
+             const GraspResult& result) {
   auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
   for (const auto& o : scene.objects) world->addObject(o.spec);
   for (const Phase& phase : result.phases) {
@@ -29,13 +32,16 @@ void recheck(const Robot& robot, const Scene& scene, const Request& request, con
     }
     const auto problem = test::recheckPath(robot.arm(), *world, phase.path, 0.0005, rule);
     EXPECT_FALSE(problem.has_value()) << request.object << " " << phase.name << ": " << *problem;
-    if (phase.name == "deliver") world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
+    if (phase.name == "deliver")
+      world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
   }
 }
 
 class GrasperTest : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override { robot = Robot::load((test::sourceDir() / "config" / GetParam()).string()); }
+  void SetUp() override {
+    robot = Robot::load((test::sourceDir() / "config" / GetParam()).string());
+  }
   void resetSim(const Scene& scene) {
     std::vector<ObjectSpec> objects;
     for (const auto& o : scene.objects) objects.push_back(o.spec);
@@ -60,15 +66,22 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
     // The plan for this scene, re-checked; then the run (which may re-plan from what it sees).
     recheck(*robot, scene, request, grasper.plan(scene, request));
     const GraspResult result = grasper.run(scene, request);
-    ASSERT_TRUE(result.ok) << "square " << square << ": " << toString(result.error) << " at " << result.failed_step << ": " << result.message;
+    ASSERT_TRUE(result.ok) << "square " << square << ": " << toString(result.error) << " at "
+                           << result.failed_step << ": " << result.message;
     for (const auto& seen : result.objects) {
       SceneObject* object = nullptr;
-      for (auto& o : scene.objects) if (o.spec.name == seen.name) object = &o;
+      for (auto& o : scene.objects)
+        if (o.spec.name == seen.name) object = &o;
       ASSERT_NE(object, nullptr);
       if (seen.name == name) {
-        EXPECT_LT(std::hypot(seen.pose.x - test::kSquareX[square], seen.pose.y - test::kSquareY[square]), 0.010) << "square " << square;
+        EXPECT_LT(
+            std::hypot(seen.pose.x - test::kSquareX[square], seen.pose.y - test::kSquareY[square]),
+            0.010)
+            << "square " << square;
       } else {
-        EXPECT_LT(std::hypot(seen.pose.x - object->spec.pose.x, seen.pose.y - object->spec.pose.y), 0.005) << seen.name << " was knocked";
+        EXPECT_LT(std::hypot(seen.pose.x - object->spec.pose.x, seen.pose.y - object->spec.pose.y),
+                  0.005)
+            << seen.name << " was knocked";
       }
       object->spec.pose = seen.pose;
     }
@@ -78,7 +91,8 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
 
 TEST_P(GrasperTest, SweepClearsTheBoard) {
   Scene scene;
-  for (int i = 0; i < 9; ++i) scene.objects.push_back(piece("p" + std::to_string(i), test::kSquareX[i], test::kSquareY[i]));
+  for (int i = 0; i < 9; ++i)
+    scene.objects.push_back(piece("p" + std::to_string(i), test::kSquareX[i], test::kSquareY[i]));
   resetSim(scene);
   Request sweep = Request::sweep(M_PI / 2, -M_PI);
   sweep.time_limit = 120.0;
@@ -90,7 +104,8 @@ TEST_P(GrasperTest, SweepClearsTheBoard) {
   for (const auto& seen : result.objects) {
     const double dx = seen.pose.x - 0.23, dy = seen.pose.y + 0.23;
     const double u = (dx - dy) / std::sqrt(2.0), v = (dx + dy) / std::sqrt(2.0);
-    EXPECT_TRUE(std::abs(u) > 0.1125 + test::kPieceRadius || std::abs(v) > 0.1125 + test::kPieceRadius)
+    EXPECT_TRUE(std::abs(u) > 0.1125 + test::kPieceRadius ||
+                std::abs(v) > 0.1125 + test::kPieceRadius)
         << seen.name << " is still on the board at " << seen.pose.x << ", " << seen.pose.y;
   }
 }
@@ -113,11 +128,13 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   const GraspResult graspable = grasper.plan(scene, check);
   ASSERT_TRUE(graspable.ok);
   EXPECT_EQ(graspable.phases.size(), 1u);
-  EXPECT_LT((robot->actuator()->jointState()).norm(), 1e-12) << "plan-only requests must not move the arm";
+  EXPECT_LT((robot->actuator()->jointState()).norm(), 1e-12)
+      << "plan-only requests must not move the arm";
   // A grasp request leaves the arm holding the piece; rest brings it home.
   check.type = RequestType::grasp;
   ASSERT_TRUE(grasper.run(scene, check).ok);
-  const Eigen::Vector3d tool = robot->arm().toolFrame(robot->actuator()->jointState()).translation();
+  const Eigen::Vector3d tool =
+      robot->arm().toolFrame(robot->actuator()->jointState()).translation();
   EXPECT_LT(std::hypot(tool.x() - test::kSpawnX, tool.y() - test::kSpawnY), 0.003);
   scene.arm = robot->actuator()->jointState();
   Request rest;
@@ -126,8 +143,12 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   EXPECT_LT(robot->actuator()->jointState().norm(), 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Configs, GrasperTest, ::testing::Values("handeye_sim.yaml", "handeye_bullet_ompl.yaml"),
-                         [](const auto& info) { return info.param == "handeye_sim.yaml" ? std::string("sim") : std::string("bullet_ompl"); });
+INSTANTIATE_TEST_SUITE_P(Configs, GrasperTest,
+                         ::testing::Values("handeye_sim.yaml", "handeye_bullet_ompl.yaml"),
+                         [](const auto& info) {
+                           return info.param == "handeye_sim.yaml" ? std::string("sim")
+                                                                   : std::string("bullet_ompl");
+                         });
 
 }  // namespace
 }  // namespace manip

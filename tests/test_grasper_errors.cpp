@@ -12,13 +12,17 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 
-SceneObject piece(const std::string& name, double x, double y) { return {test::gamePiece(name, x, y), true}; }
+SceneObject piece(const std::string& name, double x, double y) {
+  return {test::gamePiece(name, x, y), true};
+}
 
 struct GrasperErrors : ::testing::Test {
-  std::unique_ptr<Robot> robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
+  std::unique_ptr<Robot> robot =
+      Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
   Grasper grasper{*robot};
 
-  GraspResult expectError(const Scene& scene, const Request& request, ErrorKind kind, const std::string& message) {
+  GraspResult expectError(const Scene& scene, const Request& request, ErrorKind kind,
+                          const std::string& message) {
     const GraspResult result = grasper.plan(scene, request);
     EXPECT_FALSE(result.ok);
     EXPECT_EQ(toString(result.error), std::string(toString(kind))) << result.message;
@@ -34,14 +38,18 @@ struct GrasperErrors : ::testing::Test {
     const Eigen::Vector3d centre = robot->arm().toolFrame(q) * Eigen::Vector3d(-0.035, 0, 0);
     for (int k = 0; k < 24; ++k) {
       const double a = k * 2 * M_PI / 24;
-      ObjectSpec ring = test::gamePiece(prefix + std::to_string(k), centre.x() + 0.085 * std::cos(a), centre.y() + 0.085 * std::sin(a));
+      ObjectSpec ring =
+          test::gamePiece(prefix + std::to_string(k), centre.x() + 0.085 * std::cos(a),
+                          centre.y() + 0.085 * std::sin(a));
       ring.padding = 0.0025;
       world->addObject(ring);
       const bool hits = world->inCollision(q);
       world->removeObject(ring.name);
       bool overlaps = false;
-      for (const auto& o : scene.objects) overlaps |= std::hypot(o.spec.pose.x - ring.pose.x, o.spec.pose.y - ring.pose.y) < 0.04;
-      if (!hits && !overlaps) scene.objects.push_back({test::gamePiece(ring.name, ring.pose.x, ring.pose.y), true});
+      for (const auto& o : scene.objects)
+        overlaps |= std::hypot(o.spec.pose.x - ring.pose.x, o.spec.pose.y - ring.pose.y) < 0.04;
+      if (!hits && !overlaps)
+        scene.objects.push_back({test::gamePiece(ring.name, ring.pose.x, ring.pose.y), true});
     }
   }
   JointVector ik(double x, double y, double heading) const {
@@ -59,47 +67,57 @@ TEST_F(GrasperErrors, InvalidRequestNamesTheField) {
   Request request = Request::moveTo("", {0.23, -0.23});
   expectError(scene, request, ErrorKind::invalid_request, "move_to needs 'object'");
   request.object = "blue9";
-  expectError(scene, request, ErrorKind::invalid_request, "no object named 'blue9' in the scene (objects: blue1, post)");
+  expectError(scene, request, ErrorKind::invalid_request,
+              "no object named 'blue9' in the scene (objects: blue1, post)");
   request.object = "post";
   expectError(scene, request, ErrorKind::invalid_request, "'post' is a fixed obstacle");
   request = Request::moveTo("blue1", {3.0, 0.0});
-  expectError(scene, request, ErrorKind::invalid_request, "target: (3.000000, 0.000000) is off the table");
+  expectError(scene, request, ErrorKind::invalid_request,
+              "target: (3.000000, 0.000000) is off the table");
   request.target.reset();
   expectError(scene, request, ErrorKind::invalid_request, "move_to needs 'target'");
   scene.arm = (JointVector(3) << 3.0, 0, 0).finished();
-  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::invalid_request, "joint 'shoulder' = 3.000000 is outside its limits");
+  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::invalid_request,
+              "joint 'shoulder' = 3.000000 is outside its limits");
   scene.arm.reset();
-  expectError(scene, Request::sweep(2.0, -4.5), ErrorKind::invalid_request, "the shoulder would leave its limits");
+  expectError(scene, Request::sweep(2.0, -4.5), ErrorKind::invalid_request,
+              "the shoulder would leave its limits");
 }
 
 TEST_F(GrasperErrors, StartInCollision) {
   Scene scene;
   scene.objects.push_back(piece("blue1", test::kSpawnX, test::kSpawnY));
   scene.objects.push_back(piece("on_arm", 0.30, 0.0));
-  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::start_in_collision, "forearm touches object:on_arm");
+  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::start_in_collision,
+              "forearm touches object:on_arm");
 }
 
 TEST_F(GrasperErrors, PickupAndDropoffUnreachable) {
   Scene scene;
   scene.objects.push_back(piece("far", 0.70, 0.0));
   scene.objects.push_back(piece("blue1", test::kSpawnX, test::kSpawnY));
-  expectError(scene, Request::moveTo("far", {0.23, -0.23}), ErrorKind::pickup_unreachable, "out of the arm's reach");
-  expectError(scene, Request::moveTo("blue1", {0.75, 0.1}), ErrorKind::dropoff_unreachable, "out of the arm's reach");
+  expectError(scene, Request::moveTo("far", {0.23, -0.23}), ErrorKind::pickup_unreachable,
+              "out of the arm's reach");
+  expectError(scene, Request::moveTo("blue1", {0.75, 0.1}), ErrorKind::dropoff_unreachable,
+              "out of the arm's reach");
 }
 
 TEST_F(GrasperErrors, NoGraspStateWhenThePieceIsHemmedIn) {
   Scene scene;
   scene.objects.push_back(piece("blue1", 0.30, 0.10));
   for (int k = 0; k < 6; ++k)  // touching neighbours all round: no room for a finger
-    scene.objects.push_back(piece("n" + std::to_string(k), 0.30 + 0.0375 * std::cos(k * M_PI / 3), 0.10 + 0.0375 * std::sin(k * M_PI / 3)));
-  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::no_grasp_state, "no collision-free way to hold 'blue1'");
+    scene.objects.push_back(piece("n" + std::to_string(k), 0.30 + 0.0375 * std::cos(k * M_PI / 3),
+                                  0.10 + 0.0375 * std::sin(k * M_PI / 3)));
+  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::no_grasp_state,
+              "no collision-free way to hold 'blue1'");
 }
 
 TEST_F(GrasperErrors, NoDeliverStateWhenTheTargetIsTaken) {
   Scene scene;
   scene.objects.push_back(piece("blue1", test::kSpawnX, test::kSpawnY));
   scene.objects.push_back(piece("green1", 0.23, -0.23));
-  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::no_deliver_state, "object:green1");
+  expectError(scene, Request::moveTo("blue1", {0.23, -0.23}), ErrorKind::no_deliver_state,
+              "object:green1");
 }
 
 TEST_F(GrasperErrors, NoGraspPathWhenTheHandStartsCaged) {
@@ -151,7 +169,8 @@ TEST_F(GrasperErrors, TimeoutWhenTheTimeLimitRunsOut) {
 TEST_F(GrasperErrors, LostObjectWhenThePieceRollsAway) {
   // A ball is pushed like a piece but keeps rolling when the bracket stops.
   Scene scene;
-  scene.objects.push_back({{"ball", Shape::sphere(0.012), {test::kSpawnX, test::kSpawnY, 0}, 0}, true});
+  scene.objects.push_back(
+      {{"ball", Shape::sphere(0.012), {test::kSpawnX, test::kSpawnY, 0}, 0}, true});
   robot->actuator()->resetScene(JointVector::Zero(3), {scene.objects[0].spec});
   const GraspResult result = grasper.run(scene, Request::moveTo("ball", {0.23, -0.23}));
   EXPECT_EQ(toString(result.error), std::string("lost_object")) << result.message;
@@ -176,11 +195,13 @@ TEST_F(GrasperErrors, PullingTheBracketBackLosesThePiecePushingDelivers) {
   Path pull{held};
   IkSolutions solutions;
   for (int k = 1; k <= 20; ++k) {
-    const Eigen::Vector2d p = at_grasp.translation().head<2>() - 0.005 * k * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    const Eigen::Vector2d p = at_grasp.translation().head<2>() -
+                              0.005 * k * Eigen::Vector2d(std::cos(heading), std::sin(heading));
     robot->ik().solve({p.x(), p.y(), heading}, solutions);
     int best = 0;
     for (int s = 1; s < solutions.count; ++s)
-      if ((solutions.q[s] - pull.back()).norm() < (solutions.q[best] - pull.back()).norm()) best = s;
+      if ((solutions.q[s] - pull.back()).norm() < (solutions.q[best] - pull.back()).norm())
+        best = s;
     ASSERT_GT(solutions.count, 0);
     pull.push_back(solutions.q[best]);
   }
@@ -199,7 +220,8 @@ TEST_F(GrasperErrors, PullingTheBracketBackLosesThePiecePushingDelivers) {
   ASSERT_TRUE(sim.execute(pulling).ok);
   const PlanarPose left = sim.observeObjects()[0].pose;
   const Eigen::Vector3d tool = robot->arm().toolFrame(pull.back()).translation();
-  EXPECT_GT(std::hypot(left.x - tool.x(), left.y - tool.y()), 0.03) << "the piece should not follow a pulling bracket";
+  EXPECT_GT(std::hypot(left.x - tool.x(), left.y - tool.y()), 0.03)
+      << "the piece should not follow a pulling bracket";
 
   sim.resetScene(JointVector::Zero(3), {scene.objects[0].spec});
   const GraspResult pushed = grasper.run(scene, request);

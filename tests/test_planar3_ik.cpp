@@ -16,7 +16,8 @@ PlanarPose toolPose(const ArmModel& arm, const JointVector& q) {
 JointVector randomConfiguration(const ArmModel& arm, std::mt19937& rng) {
   JointVector q(arm.dof());
   for (int j = 0; j < arm.dof(); ++j)
-    q[j] = std::uniform_real_distribution<double>(arm.joints()[j].lower, arm.joints()[j].upper)(rng);
+    q[j] =
+        std::uniform_real_distribution<double>(arm.joints()[j].lower, arm.joints()[j].upper)(rng);
   return q;
 }
 
@@ -167,7 +168,8 @@ TEST(Planar3Ik, WrappedSolutionsInsideWideLimits) {
   IkSolutions solutions;
   ik->solve(toolPose(*arm, q), solutions);
   int wrapped = 0;
-  for (int s = 0; s < solutions.count; ++s) wrapped += std::abs(solutions.q[s][0] - (3.0 - 2 * M_PI)) < 1e-9;
+  for (int s = 0; s < solutions.count; ++s)
+    wrapped += std::abs(solutions.q[s][0] - (3.0 - 2 * M_PI)) < 1e-9;
   EXPECT_GE(wrapped, 1) << "q1 - 2pi = " << 3.0 - 2 * M_PI << " fits the limits of +-3.6";
 }
 

@@ -1,9 +1,9 @@
 // The native planner's search loop allocates nothing: a warm planner makes the same number of
 // heap allocations for 500 iterations as for 4000 on a problem it cannot solve. Every
 // allocation in this process is counted by replacing the global operator new.
+#include <gtest/gtest.h>
 #include <atomic>
 #include <cstdlib>
-#include <gtest/gtest.h>
 #include <new>
 
 #include "manip/motion_constraint.hpp"
@@ -32,7 +32,8 @@ namespace {
 TEST(NativePlannerAllocations, NoneAnIterationOnceWarm) {
   const auto arm = test::loadArm();
   const auto ik = test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, arm.get());
-  const auto constraint = test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, arm.get(), ik.get());
+  const auto constraint =
+      test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, arm.get(), ik.get());
   const auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
   const auto planner = test::makePlugin<Planner>("rrt_connect", "{}", nullptr, arm.get(), ik.get());
   // The hand inside a ring of pieces, the forearm through a gap narrower than the bracket's
@@ -44,7 +45,8 @@ TEST(NativePlannerAllocations, NoneAnIterationOnceWarm) {
   const Eigen::Vector3d centre = arm->toolFrame(goal) * Eigen::Vector3d(-0.035, 0, 0);
   for (int k = 0; k < 24; ++k) {
     const double a = k * 2 * M_PI / 24;
-    world->addObject(test::gamePiece("cage" + std::to_string(k), centre.x() + 0.085 * std::cos(a), centre.y() + 0.085 * std::sin(a)));
+    world->addObject(test::gamePiece("cage" + std::to_string(k), centre.x() + 0.085 * std::cos(a),
+                                     centre.y() + 0.085 * std::sin(a)));
     if (world->inCollision(goal)) world->removeObject("cage" + std::to_string(k));
   }
   PlanningProblem problem;
@@ -68,7 +70,8 @@ TEST(NativePlannerAllocations, NoneAnIterationOnceWarm) {
   const long many = allocationsFor(4000);
   EXPECT_EQ(few, many) << "allocations grew with the number of iterations";
   EXPECT_LT(many, 20) << "a warm query should allocate only for its result";
-  std::printf("heap allocations per query: %ld (500 iterations), %ld (4000 iterations)\n", few, many);
+  std::printf("heap allocations per query: %ld (500 iterations), %ld (4000 iterations)\n", few,
+              many);
 }
 
 }  // namespace

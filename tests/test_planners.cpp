@@ -27,7 +27,8 @@ void PrintTo(const PlannerCase& c, std::ostream* out) { *out << c.label; }
 class PlannerTest : public ::testing::TestWithParam<PlannerCase> {
  protected:
   void SetUp() override {
-    planner = test::makePlugin<Planner>(GetParam().plugin, GetParam().yaml, nullptr, arm.get(), ik.get());
+    planner =
+        test::makePlugin<Planner>(GetParam().plugin, GetParam().yaml, nullptr, arm.get(), ik.get());
   }
   void addPiece(const std::string& name, double x, double y) {
     ObjectSpec piece = test::gamePiece(name, x, y);
@@ -44,7 +45,8 @@ class PlannerTest : public ::testing::TestWithParam<PlannerCase> {
     ADD_FAILURE() << "no IK solution at " << x << ", " << y << ", " << heading;
     return JointVector::Zero(3);
   }
-  PlanningProblem problem(const JointVector& start, std::vector<JointVector> goals, bool constrained = false) const {
+  PlanningProblem problem(const JointVector& start, std::vector<JointVector> goals,
+                          bool constrained = false) const {
     PlanningProblem p;
     p.start = start;
     p.goals = std::move(goals);
@@ -59,7 +61,8 @@ class PlannerTest : public ::testing::TestWithParam<PlannerCase> {
   // Solves and re-checks; returns the path.
   Path solveAndCheck(const PlanningProblem& p) {
     const PlanningResult result = planner->plan(p);
-    EXPECT_EQ(result.status, PlanStatus::solved) << toString(result.status) << ": " << result.message;
+    EXPECT_EQ(result.status, PlanStatus::solved)
+        << toString(result.status) << ": " << result.message;
     if (!result.solved()) return {};
     EXPECT_TRUE((result.path.front() - p.start).norm() < 1e-12);
     bool ends_at_goal = false;
@@ -67,7 +70,8 @@ class PlannerTest : public ::testing::TestWithParam<PlannerCase> {
     EXPECT_TRUE(ends_at_goal);
     std::optional<test::BracketRule> rule;
     if (p.constraint) rule = test::BracketRule{};
-    const auto problem_found = test::recheckPath(*arm, *exact, result.path, p.parameters.check_resolution / 10, rule);
+    const auto problem_found =
+        test::recheckPath(*arm, *exact, result.path, p.parameters.check_resolution / 10, rule);
     EXPECT_FALSE(problem_found.has_value()) << *problem_found;
     return result.path;
   }
@@ -87,15 +91,21 @@ class PlannerTest : public ::testing::TestWithParam<PlannerCase> {
     }
     ASSERT_FALSE(padded->inCollision(goal));
   }
-  bool directMotionValid(const JointVector& a, const JointVector& b, bool constrained = false) const {
-    return MotionValidator(*arm, *padded, constrained ? constraint.get() : nullptr, 0.005).motionValid(a, b);
+  bool directMotionValid(const JointVector& a, const JointVector& b,
+                         bool constrained = false) const {
+    return MotionValidator(*arm, *padded, constrained ? constraint.get() : nullptr, 0.005)
+        .motionValid(a, b);
   }
 
   std::unique_ptr<ArmModel> arm = test::loadArm();
-  std::unique_ptr<IkSolver> ik = test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, arm.get());
-  std::unique_ptr<MotionConstraint> constraint = test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, arm.get(), ik.get());
-  std::unique_ptr<CollisionWorld> exact = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
-  std::unique_ptr<CollisionWorld> padded = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
+  std::unique_ptr<IkSolver> ik =
+      test::makePlugin<IkSolver>("planar3_analytic_ik", "{}", nullptr, arm.get());
+  std::unique_ptr<MotionConstraint> constraint =
+      test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, arm.get(), ik.get());
+  std::unique_ptr<CollisionWorld> exact =
+      test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
+  std::unique_ptr<CollisionWorld> padded =
+      test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
   std::unique_ptr<Planner> planner;
 };
 
@@ -134,7 +144,8 @@ TEST_P(PlannerTest, GoalSetAnyGoalWillDo) {
       if (!exact->inCollision(solutions.q[s])) goals.push_back(solutions.q[s]);
   }
   goals.push_back(JointVector::Constant(3, 0.5));  // a goal in collision is skipped, not fatal
-  addPiece("blocker", arm->toolFrame(goals.back()).translation().x(), arm->toolFrame(goals.back()).translation().y());
+  addPiece("blocker", arm->toolFrame(goals.back()).translation().x(),
+           arm->toolFrame(goals.back()).translation().y());
   ASSERT_GT(goals.size(), 4u);
   solveAndCheck(problem(start, goals));
 }
@@ -154,11 +165,14 @@ TEST_P(PlannerTest, ConstrainedDeliveryObeysTheBracketRule) {
 TEST_P(PlannerTest, ImpossibleProblemsReportTheirStatus) {
   addPiece("on_goal", 0.30, 0.0);
   const JointVector in_collision = JointVector::Zero(3);
-  EXPECT_EQ(planner->plan(problem(in_collision, {ikNear(0.2, 0.2, 0)})).status, PlanStatus::start_invalid);
-  EXPECT_EQ(planner->plan(problem(ikNear(0.2, 0.2, 0), {in_collision})).status, PlanStatus::goals_invalid);
+  EXPECT_EQ(planner->plan(problem(in_collision, {ikNear(0.2, 0.2, 0)})).status,
+            PlanStatus::start_invalid);
+  EXPECT_EQ(planner->plan(problem(ikNear(0.2, 0.2, 0), {in_collision})).status,
+            PlanStatus::goals_invalid);
   JointVector beyond = ikNear(0.2, 0.2, 0);
   beyond[0] = 3.0;  // outside the shoulder's limits
-  EXPECT_EQ(planner->plan(problem(ikNear(0.2, 0.25, 0), {beyond})).status, PlanStatus::goals_invalid);
+  EXPECT_EQ(planner->plan(problem(ikNear(0.2, 0.25, 0), {beyond})).status,
+            PlanStatus::goals_invalid);
 }
 
 TEST_P(PlannerTest, UnreachableGoalRunsOutOfIterationsAndTime) {
@@ -181,7 +195,8 @@ TEST_P(PlannerTest, UnreachableGoalRunsOutOfIterationsAndTime) {
 
 TEST_P(PlannerTest, SameSeedSamePath) {
   addPiece("placed", test::kSquareX[4], test::kSquareY[4]);
-  PlanningProblem p = problem(ikNear(test::kSpawnX, test::kSpawnY, 0.0), {ikNear(test::kSquareX[8], test::kSquareY[8], -M_PI / 2, -1)});
+  PlanningProblem p = problem(ikNear(test::kSpawnX, test::kSpawnY, 0.0),
+                              {ikNear(test::kSquareX[8], test::kSquareY[8], -M_PI / 2, -1)});
   // OMPL's path simplifier draws from a generator of its own that cannot be reseeded per
   // query; the search itself is seeded, so compare unsimplified paths there.
   if (GetParam().plugin == "ompl") p.parameters.smooth = false;
@@ -194,7 +209,8 @@ TEST_P(PlannerTest, SameSeedSamePath) {
 
 INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest,
                          ::testing::Values(PlannerCase{"rrt_connect", "{}", "native"},
-                                           PlannerCase{"ompl", "{planner: RRTConnect}", "OmplRRTConnect"}),
+                                           PlannerCase{"ompl", "{planner: RRTConnect}",
+                                                       "OmplRRTConnect"}),
                          [](const auto& info) { return info.param.label; });
 
 }  // namespace
@@ -211,7 +227,8 @@ TEST_P(OmplPlannersTest, SolvesReachAroundWithBothCollisionPlugins) {
     exact = test::makePlugin<CollisionWorld>(collision, "{}", nullptr, arm.get());
     padded = test::makePlugin<CollisionWorld>(collision, "{}", nullptr, arm.get());
     addPiece("placed", test::kSquareX[4], test::kSquareY[4]);
-    PlanningProblem p = problem(ikNear(test::kSpawnX, test::kSpawnY, 0.0), {ikNear(test::kSquareX[8], test::kSquareY[8], -M_PI / 2, -1)});
+    PlanningProblem p = problem(ikNear(test::kSpawnX, test::kSpawnY, 0.0),
+                                {ikNear(test::kSquareX[8], test::kSquareY[8], -M_PI / 2, -1)});
     // The asymptotically optimal planner uses all the time it is given; the others stop at
     // their first solution. OMPL has no iterations, so the plugin counts termination checks.
     p.parameters.time_limit = GetParam().label == "RRTstar" ? 2.0 : 10.0;
@@ -221,17 +238,19 @@ TEST_P(OmplPlannersTest, SolvesReachAroundWithBothCollisionPlugins) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, OmplPlannersTest,
-                         ::testing::Values(PlannerCase{"ompl", "{planner: RRT}", "RRT"},
-                                           PlannerCase{"ompl", "{planner: RRTstar}", "RRTstar"},
-                                           PlannerCase{"ompl", "{planner: BiTRRT}", "BiTRRT"},
-                                           PlannerCase{"ompl", "{planner: PRM}", "PRM"},
-                                           PlannerCase{"ompl", "{planner: KPIECE1}", "KPIECE1"},
-                                           PlannerCase{"ompl", "{planner: LBKPIECE1}", "LBKPIECE1"},
-                                           PlannerCase{"ompl", "{planner: EST}", "EST"},
-                                           PlannerCase{"ompl", "{planner: RRTConnect, parameters: {range: 0.05}}", "RRTConnectRange"},
-                                           PlannerCase{"rrt_connect", "{}", "NativeWithBullet"}),
-                         [](const auto& info) { return info.param.label; });
+INSTANTIATE_TEST_SUITE_P(
+    Planners, OmplPlannersTest,
+    ::testing::Values(PlannerCase{"ompl", "{planner: RRT}", "RRT"},
+                      PlannerCase{"ompl", "{planner: RRTstar}", "RRTstar"},
+                      PlannerCase{"ompl", "{planner: BiTRRT}", "BiTRRT"},
+                      PlannerCase{"ompl", "{planner: PRM}", "PRM"},
+                      PlannerCase{"ompl", "{planner: KPIECE1}", "KPIECE1"},
+                      PlannerCase{"ompl", "{planner: LBKPIECE1}", "LBKPIECE1"},
+                      PlannerCase{"ompl", "{planner: EST}", "EST"},
+                      PlannerCase{"ompl", "{planner: RRTConnect, parameters: {range: 0.05}}",
+                                  "RRTConnectRange"},
+                      PlannerCase{"rrt_connect", "{}", "NativeWithBullet"}),
+    [](const auto& info) { return info.param.label; });
 
 TEST(OmplPlugin, BadParametersNameTheLine) {
   const auto arm = test::loadArm();
@@ -239,13 +258,17 @@ TEST(OmplPlugin, BadParametersNameTheLine) {
     test::makePlugin<Planner>("ompl", "planner: RRTConect\n", nullptr, arm.get());
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("test.yaml:1:1: ompl: unknown OMPL planner 'RRTConect' (known: BKPIECE1"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr(
+                    "test.yaml:1:1: ompl: unknown OMPL planner 'RRTConect' (known: BKPIECE1"));
   }
   try {
-    test::makePlugin<Planner>("ompl", "planner: RRTConnect\nparameters:\n  rnage: 0.1\n", nullptr, arm.get());
+    test::makePlugin<Planner>("ompl", "planner: RRTConnect\nparameters:\n  rnage: 0.1\n", nullptr,
+                              arm.get());
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("test.yaml:3:3: OMPL RRTConnect has no parameter 'rnage'"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("test.yaml:3:3: OMPL RRTConnect has no parameter 'rnage'"));
   }
 }
 

@@ -38,7 +38,8 @@ TEST_F(Fixture, ScanListsEveryPluginWithRoleAndVersion) {
   const PluginScan scan = loader.scan();
   bool found_arm = false, found_old = false;
   for (const auto& p : scan.plugins) {
-    if (p.name == "test_arm") found_arm = p.role == "arm_model" && p.api_version == kPluginApiVersion;
+    if (p.name == "test_arm")
+      found_arm = p.role == "arm_model" && p.api_version == kPluginApiVersion;
     if (p.name == "old_api_planner") found_old = p.api_version != kPluginApiVersion;
   }
   EXPECT_TRUE(found_arm);
@@ -73,7 +74,8 @@ TEST_F(Fixture, ApiVersionMismatchIsRefused) {
     loader.create<Planner>("old_api_planner", context);
     FAIL() << "expected an error";
   } catch (const PluginError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("built for plugin API version " + std::to_string(kPluginApiVersion + 41)));
+    EXPECT_THAT(e.what(), HasSubstr("built for plugin API version " +
+                                    std::to_string(kPluginApiVersion + 41)));
     EXPECT_THAT(e.what(), HasSubstr("rebuild the plugin"));
   }
 }
@@ -83,7 +85,8 @@ TEST_F(Fixture, MissingLibraryFile) {
     loader.create<Planner>("/nonexistent/libmanip_plugin_nothing.so", context);
     FAIL() << "expected an error";
   } catch (const PluginError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("plugin library not found: /nonexistent/libmanip_plugin_nothing.so"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("plugin library not found: /nonexistent/libmanip_plugin_nothing.so"));
   }
 }
 
@@ -109,13 +112,15 @@ TEST_F(Fixture, FileThatIsNotALibrary) {
 }
 
 TEST_F(Fixture, UnknownParameterIsRejectedWithLine) {
-  PluginParams typo(YAML::Load("plugin: test_arm\nlenght: 2.0\n"), "robot.yaml", "arm_model 'test_arm'", {"plugin"});
+  PluginParams typo(YAML::Load("plugin: test_arm\nlenght: 2.0\n"), "robot.yaml",
+                    "arm_model 'test_arm'", {"plugin"});
   PluginContext typo_context{typo};
   try {
     loader.create<ArmModel>("test_arm", typo_context);
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("robot.yaml:2:1: arm_model 'test_arm': unknown parameter 'lenght'"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("robot.yaml:2:1: arm_model 'test_arm': unknown parameter 'lenght'"));
   }
 }
 

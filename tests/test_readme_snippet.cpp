@@ -1,8 +1,8 @@
 // The README's C++ example, compiled and run exactly as shown: tests/snippets/move_piece.inc
 // is the text between the README's snippet markers, and the first test checks they agree.
+#include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
 
 #include "manip/grasper.hpp"
@@ -19,12 +19,14 @@ std::string read(const std::filesystem::path& file) {
 
 TEST(ReadmeSnippet, TheReadmeShowsThisExactCode) {
   const std::string readme = read(manip::test::sourceDir() / "README.md");
-  const std::string begin = "<!-- snippet: move_piece -->\n```cpp\n", end = "```\n<!-- end snippet -->";
+  const std::string begin = "<!-- snippet: move_piece -->\n```cpp\n",
+                    end = "```\n<!-- end snippet -->";
   const auto from = readme.find(begin), to = readme.find(end);
   ASSERT_NE(from, std::string::npos);
   ASSERT_NE(to, std::string::npos);
   const std::string shown = readme.substr(from + begin.size(), to - from - begin.size());
-  EXPECT_EQ(shown, "#include <manip/grasper.hpp>\n\n" + read(manip::test::sourceDir() / "tests/snippets/move_piece.inc"));
+  EXPECT_EQ(shown, "#include <manip/grasper.hpp>\n\n" +
+                       read(manip::test::sourceDir() / "tests/snippets/move_piece.inc"));
 }
 
 TEST(ReadmeSnippet, MovesThePiece) {

@@ -10,7 +10,8 @@ namespace {
 
 Board board(const std::string& cells) {  // "bg.b..g.." : blue, green, empty
   Board b{};
-  for (int i = 0; i < 9; ++i) b[i] = cells[i] == 'b' ? Colour::blue : cells[i] == 'g' ? Colour::green : Colour::none;
+  for (int i = 0; i < 9; ++i)
+    b[i] = cells[i] == 'b' ? Colour::blue : cells[i] == 'g' ? Colour::green : Colour::none;
   return b;
 }
 
@@ -29,20 +30,23 @@ TEST(TicTacToe, WinsAndDraws) {
 TEST(TicTacToe, ParsesTheBoardFromPiecePoses) {
   const Layout layout;
   std::vector<manip::ObjectState> seen;
-  for (int i = 0; i < 9; ++i) seen.push_back({(i % 2 ? "green" : "blue") + std::to_string(i), {layout.x[i], layout.y[i], 0.3}});
+  for (int i = 0; i < 9; ++i)
+    seen.push_back(
+        {(i % 2 ? "green" : "blue") + std::to_string(i), {layout.x[i], layout.y[i], 0.3}});
   const Board all = parseBoard(layout, seen);
   for (int i = 0; i < 9; ++i) EXPECT_EQ(all[i], i % 2 ? Colour::green : Colour::blue) << i;
   // Near the edge of the tolerance still counts; beyond it, and off the board, does not.
   const Board near = parseBoard(layout, {{"blue1", {layout.x[4] + 0.024, layout.y[4], 0}}});
   EXPECT_EQ(near[4], Colour::blue);
-  const Board beyond = parseBoard(layout, {{"blue1", {layout.x[4] + 0.030, layout.y[4], 0}}, {"green2", {0.2, 0.2, 0}}});
+  const Board beyond = parseBoard(
+      layout, {{"blue1", {layout.x[4] + 0.030, layout.y[4], 0}}, {"green2", {0.2, 0.2, 0}}});
   EXPECT_EQ(emptySquares(beyond).size(), 9u);
 }
 
 TEST(TicTacToe, MinimaxScoresPositions) {
   Board b = board("bb.gg....");
-  EXPECT_EQ(minimax(b, Colour::blue, Colour::blue), 1);   // blue to move wins at square 2
-  EXPECT_EQ(minimax(b, Colour::green, Colour::blue), -1); // green to move wins at square 5
+  EXPECT_EQ(minimax(b, Colour::blue, Colour::blue), 1);    // blue to move wins at square 2
+  EXPECT_EQ(minimax(b, Colour::green, Colour::blue), -1);  // green to move wins at square 5
   Board empty = board(".........");
   EXPECT_EQ(minimax(empty, Colour::blue, Colour::blue), 0);  // perfect play draws
 }
@@ -78,7 +82,8 @@ TEST(TicTacToe, HumanPlayerReadsASquareAndRejectsBadOnes) {
 }
 
 struct SimulatedGame : ::testing::Test {
-  std::unique_ptr<manip::Robot> robot = manip::Robot::load((manip::test::sourceDir() / "config/handeye_sim.yaml").string());
+  std::unique_ptr<manip::Robot> robot =
+      manip::Robot::load((manip::test::sourceDir() / "config/handeye_sim.yaml").string());
   std::mt19937 rng{1};  // as `tictactoe --seed 1` seeds its players
   std::ostringstream said, progress;
   std::istringstream no_input;
@@ -87,7 +92,8 @@ struct SimulatedGame : ::testing::Test {
     MatchOptions options;
     options.supply = supply;
     options.seed = seed;
-    Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress, nullptr);
+    Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress,
+                nullptr);
     return match.play(no_input);
   }
 };
@@ -106,7 +112,8 @@ TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
   }
   EXPECT_EQ(9 - emptySquares(report.board).size(), report.moves.size());
   EXPECT_NE(said.str().find("Next move."), std::string::npos);
-  EXPECT_TRUE(said.str().find(" wins.") != std::string::npos || said.str().find("It's a draw.") != std::string::npos);
+  EXPECT_TRUE(said.str().find(" wins.") != std::string::npos ||
+              said.str().find("It's a draw.") != std::string::npos);
   EXPECT_NE(said.str().find("Sweeping the board."), std::string::npos);
 }
 

@@ -59,10 +59,12 @@ TEST(UrdfArm, SelfCollisionPairsAreTheNonAdjacentOnes) {
 
 TEST(UrdfArm, UnknownLinkInDisabledCollisions) {
   try {
-    test::loadArm(test::handEyeUrdf(), "base", "gripper", "disabled_collisions:\n  - [forearm, elbow]\n");
+    test::loadArm(test::handEyeUrdf(), "base", "gripper",
+                  "disabled_collisions:\n  - [forearm, elbow]\n");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("test.yaml:2:15: disabled_collisions: no link 'elbow' on the chain"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("test.yaml:2:15: disabled_collisions: no link 'elbow' on the chain"));
   }
 }
 
@@ -75,8 +77,10 @@ std::string smallUrdf(const std::string& joint2_type = "revolute", const std::st
     <parent link="base"/><child link="l1"/>
     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
   </joint>
-  <link name="l1">)" + extra + R"(</link>
-  <joint name="j2" type=")" + joint2_type + R"(">
+  <link name="l1">)" +
+         extra + R"(</link>
+  <joint name="j2" type=")" +
+         joint2_type + R"(">
     <parent link="l1"/><child link="l2"/><origin xyz="0.1 0 0"/>
     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
   </joint>
@@ -105,41 +109,75 @@ TEST(UrdfArm, ReadsOtherChains) {
 }
 
 TEST(UrdfArm, MissingFile) {
-  EXPECT_THAT([] {
-    try { test::loadArm("/nonexistent/arm.urdf"); } catch (const Error& e) { return std::string(e.what()); }
-    return std::string();
-  }(), HasSubstr("/nonexistent/arm.urdf: robot description not found"));
+  EXPECT_THAT(
+      [] {
+        try {
+          test::loadArm("/nonexistent/arm.urdf");
+        } catch (const Error& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("/nonexistent/arm.urdf: robot description not found"));
 }
-TEST(UrdfArm, NotXml) { EXPECT_THAT(loadError("<robot name='x'>\n<link name='a'>\n</robot>"), HasSubstr("arm.urdf:3: not valid XML")); }
-TEST(UrdfArm, NotARobot) { EXPECT_THAT(loadError("<world/>"), HasSubstr("not a URDF: the root element must be <robot>")); }
+TEST(UrdfArm, NotXml) {
+  EXPECT_THAT(loadError("<robot name='x'>\n<link name='a'>\n</robot>"),
+              HasSubstr("arm.urdf:3: not valid XML"));
+}
+TEST(UrdfArm, NotARobot) {
+  EXPECT_THAT(loadError("<world/>"), HasSubstr("not a URDF: the root element must be <robot>"));
+}
 TEST(UrdfArm, UrdfdomRejection) {
-  EXPECT_THAT(loadError("<robot name='x'><link name='a'/><joint name='j' type='revolute'><parent link='a'/><child link='missing'/></joint></robot>"),
+  EXPECT_THAT(loadError("<robot name='x'><link name='a'/><joint name='j' type='revolute'><parent "
+                        "link='a'/><child link='missing'/></joint></robot>"),
               HasSubstr("urdfdom rejected the robot description"));
 }
-TEST(UrdfArm, NoSuchLink) { EXPECT_THAT(loadError(smallUrdf(), "base", "hand"), HasSubstr("no link named 'hand' (links: base l1 l2)")); }
-TEST(UrdfArm, ChainBroken) { EXPECT_THAT(loadError(smallUrdf(), "l2", "l1"), HasSubstr("the chain is broken: link 'l1' is not below link 'l2'")); }
-TEST(UrdfArm, ContinuousJoint) { EXPECT_THAT(loadError(smallUrdf("continuous")), HasSubstr("arm.urdf:9: joint 'j2' is continuous")); }
-TEST(UrdfArm, PrismaticJoint) { EXPECT_THAT(loadError(smallUrdf("prismatic")), HasSubstr("arm.urdf:9: joint 'j2' is prismatic")); }
+TEST(UrdfArm, NoSuchLink) {
+  EXPECT_THAT(loadError(smallUrdf(), "base", "hand"),
+              HasSubstr("no link named 'hand' (links: base l1 l2)"));
+}
+TEST(UrdfArm, ChainBroken) {
+  EXPECT_THAT(loadError(smallUrdf(), "l2", "l1"),
+              HasSubstr("the chain is broken: link 'l1' is not below link 'l2'"));
+}
+TEST(UrdfArm, ContinuousJoint) {
+  EXPECT_THAT(loadError(smallUrdf("continuous")),
+              HasSubstr("arm.urdf:9: joint 'j2' is continuous"));
+}
+TEST(UrdfArm, PrismaticJoint) {
+  EXPECT_THAT(loadError(smallUrdf("prismatic")), HasSubstr("arm.urdf:9: joint 'j2' is prismatic"));
+}
 TEST(UrdfArm, UnreadableMesh) {
-  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
+  EXPECT_THAT(loadError(smallUrdf(
+                  "revolute",
+                  "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
               HasSubstr("cannot read mesh"));
-  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
+  EXPECT_THAT(loadError(smallUrdf(
+                  "revolute",
+                  "<collision><geometry><mesh filename='missing.stl'/></geometry></collision>")),
               HasSubstr("missing.stl"));
 }
 TEST(UrdfArm, PackageUriMesh) {
-  EXPECT_THAT(loadError(smallUrdf("revolute", "<collision><geometry><mesh filename='package://arm/m.stl'/></geometry></collision>")),
-              HasSubstr("uses package://"));
+  EXPECT_THAT(
+      loadError(smallUrdf(
+          "revolute",
+          "<collision><geometry><mesh filename='package://arm/m.stl'/></geometry></collision>")),
+      HasSubstr("uses package://"));
 }
 
 TEST(UrdfArm, MeshBecomesHullPointsScaledAndPlaced) {
   test::TempDir dir;
   std::string cube = "";
   for (int i = 0; i < 8; ++i)
-    cube += "v " + std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+    cube += "v " + std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " +
+            std::to_string((i >> 2) & 1) + "\n";
   cube += "f 1 2 4 3\nf 5 6 8 7\nf 1 2 6 5\nf 3 4 8 7\nf 1 3 7 5\nf 2 4 8 6\n";
   dir.write("meshes/cube.obj", cube);
-  const std::string file = dir.write("arm.urdf", smallUrdf("revolute",
-      "<collision><origin xyz='0.5 0 0'/><geometry><mesh filename='meshes/cube.obj' scale='0.1 0.2 0.3'/></geometry></collision>"));
+  const std::string file = dir.write(
+      "arm.urdf",
+      smallUrdf("revolute",
+                "<collision><origin xyz='0.5 0 0'/><geometry><mesh filename='meshes/cube.obj' "
+                "scale='0.1 0.2 0.3'/></geometry></collision>"));
   const auto arm = test::loadArm(file, "base", "l2");
   ASSERT_EQ(arm->links()[1].bodies.size(), 1u);
   const CollisionBody& body = arm->links()[1].bodies[0];

@@ -1,10 +1,10 @@
 // The replay viewer in a real browser: headless Chromium loads a recorded game, and the page's
 // DOM after seeking to the end of the last move shows every piece on its square, exactly where
 // the replay says it is. A screenshot is saved as build/viewer_screenshot.png.
-#include <filesystem>
-#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -14,16 +14,19 @@
 namespace manip {
 namespace {
 
-const char* kChromium = "chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking";
+const char* kChromium =
+    "chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking";
 
 TEST(Viewer, ShowsARecordedGameInTheBrowser) {
-  ASSERT_EQ(test::runCommand("command -v chromium").status, 0) << "chromium is missing: run scripts/install-deps.sh";
+  ASSERT_EQ(test::runCommand("command -v chromium").status, 0)
+      << "chromium is missing: run scripts/install-deps.sh";
   test::TempDir dir;
   for (const char* file : {"index.html", "viewer.js", "viewer.css"})
     std::filesystem::copy_file(test::sourceDir() / "apps/viewer" / file, dir.path() / file);
   const std::string replay_file = (dir.path() / "game.json").string();
   const auto game = test::runCommand((test::binaryDir() / "bin/tictactoe").string() + " --config " +
-                                     (test::sourceDir() / "config/handeye_sim.yaml").string() + " --seed 1 --record " + replay_file);
+                                     (test::sourceDir() / "config/handeye_sim.yaml").string() +
+                                     " --seed 1 --record " + replay_file);
   ASSERT_EQ(game.status, 0) << game.output;
   std::ifstream in(replay_file);
   const auto replay = nlohmann::json::parse(in);
@@ -39,8 +42,10 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
     if (f["t"].get<double>() <= sweep_time) frame = &f;
   ASSERT_NE(frame, nullptr);
 
-  const std::string url = "file://" + (dir.path() / "index.html").string() + "?script=game.js&time=" + std::to_string(sweep_time);
-  const auto dom = test::runCommand(std::string(kChromium) + " --dump-dom '" + url + "' 2>/dev/null");
+  const std::string url = "file://" + (dir.path() / "index.html").string() +
+                          "?script=game.js&time=" + std::to_string(sweep_time);
+  const auto dom =
+      test::runCommand(std::string(kChromium) + " --dump-dom '" + url + "' 2>/dev/null");
   ASSERT_EQ(dom.status, 0);
   EXPECT_THAT(dom.output, ::testing::HasSubstr("data-loaded=\"true\""));
   EXPECT_GE(std::count(dom.output.begin(), dom.output.end(), '\n'), 1);
@@ -56,13 +61,16 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
     const auto& [x, y] = drawn.at(object["name"].get<std::string>());
     EXPECT_NEAR(x, object["position"][0].get<double>(), 1e-4);
     EXPECT_NEAR(y, object["position"][1].get<double>(), 1e-4);
-    for (int s = 0; s < 9; ++s) on_squares += std::hypot(x - test::kSquareX[s], y - test::kSquareY[s]) < 0.010;
+    for (int s = 0; s < 9; ++s)
+      on_squares += std::hypot(x - test::kSquareX[s], y - test::kSquareY[s]) < 0.010;
   }
   EXPECT_EQ(on_squares, static_cast<int>(drawn.size())) << "every piece drawn on a square";
 
   const std::string screenshot = (test::binaryDir() / "viewer_screenshot.png").string();
   std::filesystem::remove(screenshot);
-  const auto shot = test::runCommand(std::string(kChromium) + " --window-size=1000,800 --screenshot=" + screenshot + " '" + url + "' 2>/dev/null");
+  const auto shot = test::runCommand(std::string(kChromium) +
+                                     " --window-size=1000,800 --screenshot=" + screenshot + " '" +
+                                     url + "' 2>/dev/null");
   EXPECT_EQ(shot.status, 0);
   EXPECT_GT(std::filesystem::file_size(screenshot), 5000u);
 }

@@ -18,7 +18,8 @@ nlohmann::json planarFrame(const Eigen::Isometry3d& t) {
 
 nlohmann::json objectsJson(const std::vector<ObjectState>& objects) {
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& o : objects) list.push_back({{"name", o.name}, {"position", {o.pose.x, o.pose.y}}, {"yaw", o.pose.heading}});
+  for (const auto& o : objects)
+    list.push_back({{"name", o.name}, {"position", {o.pose.x, o.pose.y}}, {"yaw", o.pose.heading}});
   return list;
 }
 
@@ -38,7 +39,8 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
   for (const Phase& phase : result.phases) {
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : phase.path) path.push_back(joints(q));
-    phases.push_back({{"name", phase.name}, {"path", path}, {"planning_time_s", phase.planning_time}});
+    phases.push_back(
+        {{"name", phase.name}, {"path", path}, {"planning_time_s", phase.planning_time}});
   }
   out["phases"] = phases;
   out["planning_time_s"] = result.planning_time;
@@ -52,15 +54,21 @@ Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
   for (const LinkInfo& link : arm.links()) {
     nlohmann::json bodies = nlohmann::json::array();
     for (const CollisionBody& body : link.bodies) {
-      nlohmann::json b = {{"shape", toString(body.shape.kind)}, {"origin", planarFrame(body.origin)}};
-      if (body.shape.kind == Shape::Kind::box) b["size"] = {body.shape.box_size.x(), body.shape.box_size.y()};
-      else b["radius"] = body.shape.radius;
+      nlohmann::json b = {{"shape", toString(body.shape.kind)},
+                          {"origin", planarFrame(body.origin)}};
+      if (body.shape.kind == Shape::Kind::box)
+        b["size"] = {body.shape.box_size.x(), body.shape.box_size.y()};
+      else
+        b["radius"] = body.shape.radius;
       bodies.push_back(b);
     }
     links.push_back({{"name", link.name}, {"bodies", bodies}});
   }
-  json_ = {{"format", "manip-replay-1"}, {"links", links}, {"objects", nlohmann::json::array()},
-           {"frames", nlohmann::json::array()}, {"events", nlohmann::json::array()}};
+  json_ = {{"format", "manip-replay-1"},
+           {"links", links},
+           {"objects", nlohmann::json::array()},
+           {"frames", nlohmann::json::array()},
+           {"events", nlohmann::json::array()}};
   addObjects(scene);
 }
 
@@ -69,10 +77,15 @@ void Replay::addObjects(const Scene& scene) {
     bool known = false;
     for (const auto& o : json_["objects"]) known |= o["name"] == object.spec.name;
     if (known) continue;
-    nlohmann::json o = {{"name", object.spec.name}, {"shape", toString(object.spec.shape.kind)}, {"movable", object.movable},
-                        {"position", {object.spec.pose.x, object.spec.pose.y}}, {"yaw", object.spec.pose.heading}};
-    if (object.spec.shape.kind == Shape::Kind::box) o["size"] = {object.spec.shape.box_size.x(), object.spec.shape.box_size.y()};
-    else o["radius"] = object.spec.shape.radius;
+    nlohmann::json o = {{"name", object.spec.name},
+                        {"shape", toString(object.spec.shape.kind)},
+                        {"movable", object.movable},
+                        {"position", {object.spec.pose.x, object.spec.pose.y}},
+                        {"yaw", object.spec.pose.heading}};
+    if (object.spec.shape.kind == Shape::Kind::box)
+      o["size"] = {object.spec.shape.box_size.x(), object.spec.shape.box_size.y()};
+    else
+      o["radius"] = object.spec.shape.radius;
     json_["objects"].push_back(o);
   }
 }
@@ -81,10 +94,13 @@ void Replay::setBoard(const Eigen::Vector2d& centre, double pitch, double angle)
   json_["board"] = {{"centre", {centre.x(), centre.y()}}, {"pitch", pitch}, {"angle", angle}};
 }
 
-double Replay::lastTime() const { return json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>(); }
+double Replay::lastTime() const {
+  return json_["frames"].empty() ? 0.0 : json_["frames"].back()["t"].get<double>();
+}
 
 void Replay::addMessage(const std::string& message) {
-  json_["events"].push_back({{"t", lastTime()}, {"message", message}, {"ok", true}, {"paths", nlohmann::json::array()}});
+  json_["events"].push_back(
+      {{"t", lastTime()}, {"message", message}, {"ok", true}, {"paths", nlohmann::json::array()}});
 }
 
 void Replay::addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects) {
@@ -92,7 +108,11 @@ void Replay::addFrame(double time, const JointVector& q, const std::vector<Objec
   arm_.linkFrames(q, frames);
   nlohmann::json links = nlohmann::json::array();
   for (const auto& frame : frames) links.push_back(planarFrame(frame));
-  json_["frames"].push_back({{"t", time}, {"q", joints(q)}, {"links", links}, {"tool", planarFrame(arm_.toolFrame(q))}, {"objects", objectsJson(objects)}});
+  json_["frames"].push_back({{"t", time},
+                             {"q", joints(q)},
+                             {"links", links},
+                             {"tool", planarFrame(arm_.toolFrame(q))},
+                             {"objects", objectsJson(objects)}});
 }
 
 void Replay::addResult(const GraspResult& result) {
@@ -105,8 +125,12 @@ void Replay::addResult(const GraspResult& result) {
     }
     tool_paths.push_back({{"name", phase.name}, {"points", points}});
   }
-  json_["events"].push_back({{"t", lastTime()}, {"message", result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
-                             {"ok", result.ok}, {"paths", tool_paths}});
+  json_["events"].push_back(
+      {{"t", lastTime()},
+       {"message",
+        result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
+       {"ok", result.ok},
+       {"paths", tool_paths}});
 }
 
 void Replay::write(const std::string& file) const {

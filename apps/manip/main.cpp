@@ -24,27 +24,33 @@ const char* kUsage =
     "commands:\n"
     "  plugins [--config CFG]     list the plugins found, with role, name, API version, library\n"
     "  check-config CFG           load a robot config and every plugin it names\n"
-    "  plan SCENE --config CFG [--json]                  plan the scene's request, execute nothing\n"
-    "  run SCENE --config CFG [--json] [--record FILE]   plan and execute on the config's actuator\n";
+    "  plan SCENE --config CFG [--json]                  plan the scene's request, execute "
+    "nothing\n"
+    "  run SCENE --config CFG [--json] [--record FILE]   plan and execute on the config's "
+    "actuator\n";
 
 int listPlugins(const std::vector<std::string>& args) {
   po::options_description options("manip plugins");
-  options.add_options()("config", po::value<std::string>(), "robot config whose plugin_paths to search");
+  options.add_options()("config", po::value<std::string>(),
+                        "robot config whose plugin_paths to search");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   std::vector<std::string> extra;
-  if (vm.count("config")) extra = manip::RobotConfig::load(vm["config"].as<std::string>()).plugin_paths;
+  if (vm.count("config"))
+    extra = manip::RobotConfig::load(vm["config"].as<std::string>()).plugin_paths;
   const manip::PluginLoader loader(extra);
   const manip::PluginScan scan = loader.scan();
   std::printf("%-18s %-22s %-4s %s\n", "ROLE", "NAME", "API", "LIBRARY");
   for (const auto& role : manip::pluginRoles())
     for (const auto& p : scan.plugins)
       if (p.role == role)
-        std::printf("%-18s %-22s %-4d %s\n", p.role.c_str(), p.name.c_str(), p.api_version, p.library.c_str());
+        std::printf("%-18s %-22s %-4d %s\n", p.role.c_str(), p.name.c_str(), p.api_version,
+                    p.library.c_str());
   for (const auto& p : scan.plugins) {
     const auto& roles = manip::pluginRoles();
     if (std::find(roles.begin(), roles.end(), p.role) == roles.end())
-      std::printf("%-18s %-22s %-4d %s  (unknown role)\n", p.role.c_str(), p.name.c_str(), p.api_version, p.library.c_str());
+      std::printf("%-18s %-22s %-4d %s  (unknown role)\n", p.role.c_str(), p.name.c_str(),
+                  p.api_version, p.library.c_str());
   }
   for (const auto& path : scan.not_plugins) std::printf("(not a plugin)     %s\n", path.c_str());
   std::printf("searched:");
@@ -76,28 +82,38 @@ int checkConfig(const std::vector<std::string>& args) {
 // `manip plan` and `manip run`: the scene's request through the Grasper.
 int planOrRun(const std::vector<std::string>& args, bool execute) {
   po::options_description options(execute ? "manip run" : "manip plan");
-  options.add_options()("scene", po::value<std::string>(), "scene file")("config", po::value<std::string>(), "robot config")(
-      "json", "print one JSON object on stdout");
-  if (execute) options.add_options()("record", po::value<std::string>(), "write a replay for the viewer");
+  options.add_options()("scene", po::value<std::string>(), "scene file")(
+      "config", po::value<std::string>(), "robot config")("json",
+                                                          "print one JSON object on stdout");
+  if (execute)
+    options.add_options()("record", po::value<std::string>(), "write a replay for the viewer");
   po::positional_options_description positional;
   positional.add("scene", 1);
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
   if (!vm.count("scene") || !vm.count("config")) {
-    std::cerr << "manip " << (execute ? "run" : "plan") << ": needs a scene file and --config CFG\n" << kUsage;
+    std::cerr << "manip " << (execute ? "run" : "plan") << ": needs a scene file and --config CFG\n"
+              << kUsage;
     return kBadInput;
   }
   const std::string scene_file = vm["scene"].as<std::string>();
   const manip::Scene scene = manip::Scene::load(scene_file);
-  if (!scene.request) throw manip::ConfigError(scene_file, 1, 1, "the scene has no 'request' to plan");
+  if (!scene.request)
+    throw manip::ConfigError(scene_file, 1, 1, "the scene has no 'request' to plan");
   const auto robot = manip::Robot::load(vm["config"].as<std::string>());
   manip::Grasper grasper(*robot);
   manip::Replay replay(robot->arm(), scene);
   manip::GraspResult result;
   if (execute) {
     manip::Actuator* actuator = robot->actuator();
-    if (!actuator) throw manip::Error(vm["config"].as<std::string>() + ": names no actuator; 'manip run' needs one");
-    if (vm.count("record")) actuator->setFrameCallback([&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+    if (!actuator)
+      throw manip::Error(vm["config"].as<std::string>() +
+                         ": names no actuator; 'manip run' needs one");
+    if (vm.count("record"))
+      actuator->setFrameCallback(
+          [&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) {
+            replay.addFrame(t, q, seen);
+          });
     result = grasper.run(scene, *scene.request);
   } else {
     result = grasper.plan(scene, *scene.request);
@@ -107,14 +123,18 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
   if (vm.count("json")) {
     std::cout << manip::resultJson(robot->arm(), result, execute).dump(2) << "\n";
   } else {
-    std::printf("%s: %s\n", result.ok ? "ok" : manip::toString(result.error), result.message.c_str());
+    std::printf("%s: %s\n", result.ok ? "ok" : manip::toString(result.error),
+                result.message.c_str());
     if (!result.ok) std::printf("  failed at: %s\n", result.failed_step.c_str());
     for (const auto& phase : result.phases)
-      std::printf("  %-10s %3zu waypoints, planned in %.3f ms\n", phase.name.c_str(), phase.path.size(), phase.planning_time * 1e3);
-    std::printf("  planning time %.3f ms%s\n", result.planning_time * 1e3,
-                result.replans ? (", " + std::to_string(result.replans) + " re-plans").c_str() : "");
+      std::printf("  %-10s %3zu waypoints, planned in %.3f ms\n", phase.name.c_str(),
+                  phase.path.size(), phase.planning_time * 1e3);
+    std::printf(
+        "  planning time %.3f ms%s\n", result.planning_time * 1e3,
+        result.replans ? (", " + std::to_string(result.replans) + " re-plans").c_str() : "");
     for (const auto& object : result.objects)
-      std::printf("  %-10s at (%.4f, %.4f), yaw %.3f\n", object.name.c_str(), object.pose.x, object.pose.y, object.pose.heading);
+      std::printf("  %-10s at (%.4f, %.4f), yaw %.3f\n", object.name.c_str(), object.pose.x,
+                  object.pose.y, object.pose.heading);
   }
   return result.ok ? kOk : kRequestFailed;
 }

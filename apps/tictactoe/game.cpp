@@ -10,9 +10,12 @@ namespace tictactoe {
 
 const char* toString(Colour colour) {
   switch (colour) {
-    case Colour::blue: return "blue";
-    case Colour::green: return "green";
-    case Colour::none: break;
+    case Colour::blue:
+      return "blue";
+    case Colour::green:
+      return "green";
+    case Colour::none:
+      break;
   }
   return "none";
 }
@@ -20,9 +23,11 @@ const char* toString(Colour colour) {
 Colour other(Colour colour) { return colour == Colour::blue ? Colour::green : Colour::blue; }
 
 Colour winner(const Board& b) {
-  static constexpr int lines[8][3] = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {0, 3, 6}, {1, 4, 7}, {2, 5, 8}, {0, 4, 8}, {2, 4, 6}};
+  static constexpr int lines[8][3] = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {0, 3, 6},
+                                      {1, 4, 7}, {2, 5, 8}, {0, 4, 8}, {2, 4, 6}};
   for (const auto& line : lines)
-    if (b[line[0]] != Colour::none && b[line[0]] == b[line[1]] && b[line[1]] == b[line[2]]) return b[line[0]];
+    if (b[line[0]] != Colour::none && b[line[0]] == b[line[1]] && b[line[1]] == b[line[2]])
+      return b[line[0]];
   return Colour::none;
 }
 
@@ -50,7 +55,8 @@ Board parseBoard(const Layout& layout, const std::vector<manip::ObjectState>& pi
   board.fill(Colour::none);
   for (const auto& piece : pieces) {
     for (int i = 0; i < 9; ++i)
-      if (std::hypot(piece.pose.x - layout.x[i], piece.pose.y - layout.y[i]) <= layout.square_tolerance)
+      if (std::hypot(piece.pose.x - layout.x[i], piece.pose.y - layout.y[i]) <=
+          layout.square_tolerance)
         board[i] = colourOf(piece.name);
   }
   return board;
@@ -73,7 +79,8 @@ Layout Layout::load(const std::string& file) {
   layout.piece_radius = params.number("piece_radius", layout.piece_radius);
   layout.piece_height = params.number("piece_height", layout.piece_height);
   layout.square_tolerance = params.number("square_tolerance", layout.square_tolerance);
-  if (layout.piece_radius <= 0 || layout.piece_height <= 0) params.fail("piece_radius", "piece sizes must be positive");
+  if (layout.piece_radius <= 0 || layout.piece_height <= 0)
+    params.fail("piece_radius", "piece sizes must be positive");
   params.rejectUnknown();
   return layout;
 }
@@ -154,9 +161,12 @@ Player humanPlayer(std::istream& in, std::ostream& out) {
         out << "Please type a number from 0 to 8.\n";
         continue;
       }
-      if (square < 0 || square > 8) out << "Square " << square << " is not on the board (0-8).\n";
-      else if (board[square] != Colour::none) out << "Square " << square << " is taken.\n";
-      else return square;
+      if (square < 0 || square > 8)
+        out << "Square " << square << " is not on the board (0-8).\n";
+      else if (board[square] != Colour::none)
+        out << "Square " << square << " is taken.\n";
+      else
+        return square;
     }
   };
 }

@@ -28,7 +28,8 @@ std::vector<int> emptySquares(const Board& board);
 // Where things are on the table (shared/spec/handeye-robot.md), metres.
 struct Layout {
   std::array<double, 9> x = {0.336, 0.280, 0.230, 0.280, 0.230, 0.175, 0.230, 0.175, 0.124};
-  std::array<double, 9> y = {-0.230, -0.280, -0.336, -0.175, -0.230, -0.280, -0.125, -0.175, -0.230};
+  std::array<double, 9> y = {-0.230, -0.280, -0.336, -0.175, -0.230,
+                             -0.280, -0.125, -0.175, -0.230};
   double spawn_x = 0.200, spawn_y = 0.200;
   double piece_radius = 0.0185, piece_height = 0.030;
   double square_tolerance = 0.025;  // how far from a square's centre a piece still counts as on it

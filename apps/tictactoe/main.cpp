@@ -15,7 +15,8 @@ namespace {
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
-  return values[std::min(values.size() - 1, static_cast<size_t>(p * static_cast<double>(values.size() - 1) + 0.5))];
+  return values[std::min(values.size() - 1,
+                         static_cast<size_t>(p * static_cast<double>(values.size() - 1) + 0.5))];
 }
 
 Player makePlayer(const std::string& kind, std::mt19937& rng) {
@@ -29,14 +30,21 @@ Player makePlayer(const std::string& kind, std::mt19937& rng) {
 
 int main(int argc, char** argv) {
   po::options_description options("tictactoe: the Hand/Eye robot plays tic-tac-toe");
-  options.add_options()("help,h", "this help")("config", po::value<std::string>()->default_value("config/handeye_sim.yaml"), "robot config")(
+  options.add_options()("help,h", "this help")(
+      "config", po::value<std::string>()->default_value("config/handeye_sim.yaml"), "robot config")(
       "layout", po::value<std::string>(), "board layout file (default: the data sheet's board)")(
-      "games", po::value<int>()->default_value(1), "games to play")("seed", po::value<unsigned>()->default_value(1), "random seed")(
-      "blue", po::value<std::string>()->default_value("random"), "blue player: random | perfect | human")(
-      "green", po::value<std::string>()->default_value("random"), "green player: random | perfect | human")(
-      "first", po::value<std::string>()->default_value("blue"), "who goes first: blue | green | ask")(
-      "supply", po::value<std::string>()->default_value("spawn"), "spawn (next piece appears at the spawn point) | laid-out")(
-      "record", po::value<std::string>(), "write a replay for apps/viewer")("json", "print a JSON summary on stdout");
+      "games", po::value<int>()->default_value(1), "games to play")(
+      "seed", po::value<unsigned>()->default_value(1), "random seed")(
+      "blue", po::value<std::string>()->default_value("random"),
+      "blue player: random | perfect | human")("green",
+                                               po::value<std::string>()->default_value("random"),
+                                               "green player: random | perfect | human")(
+      "first", po::value<std::string>()->default_value("blue"),
+      "who goes first: blue | green | ask")(
+      "supply", po::value<std::string>()->default_value("spawn"),
+      "spawn (next piece appears at the spawn point) | laid-out")(
+      "record", po::value<std::string>(), "write a replay for apps/viewer")(
+      "json", "print a JSON summary on stdout");
   try {
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
@@ -44,24 +52,34 @@ int main(int argc, char** argv) {
       std::cout << options << "\n";
       return 0;
     }
-    const std::string first = vm["first"].as<std::string>(), supply = vm["supply"].as<std::string>();
-    if (first != "blue" && first != "green" && first != "ask") throw manip::Error("--first must be blue, green or ask");
-    if (supply != "spawn" && supply != "laid-out") throw manip::Error("--supply must be spawn or laid-out");
+    const std::string first = vm["first"].as<std::string>(),
+                      supply = vm["supply"].as<std::string>();
+    if (first != "blue" && first != "green" && first != "ask")
+      throw manip::Error("--first must be blue, green or ask");
+    if (supply != "spawn" && supply != "laid-out")
+      throw manip::Error("--supply must be spawn or laid-out");
     const int games = vm["games"].as<int>();
     if (games < 1) throw manip::Error("--games must be at least 1");
     const bool json = vm.count("json") > 0;
     const auto robot = manip::Robot::load(vm["config"].as<std::string>());
-    if (!robot->actuator()) throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
-    const Layout layout = vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
+    if (!robot->actuator())
+      throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+    const Layout layout =
+        vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
     std::mt19937 rng(vm["seed"].as<unsigned>());
-    Player blue = makePlayer(vm["blue"].as<std::string>(), rng), green = makePlayer(vm["green"].as<std::string>(), rng);
+    Player blue = makePlayer(vm["blue"].as<std::string>(), rng),
+           green = makePlayer(vm["green"].as<std::string>(), rng);
     manip::Replay replay(robot->arm(), manip::Scene{});
     manip::Replay* recording = vm.count("record") ? &replay : nullptr;
     // The board as the layout places it: centre of the middle square, pitch from its neighbours.
-    replay.setBoard({layout.x[4], layout.y[4]}, std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
+    replay.setBoard({layout.x[4], layout.y[4]},
+                    std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
                     std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
     if (recording)
-      robot->actuator()->setFrameCallback([&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+      robot->actuator()->setFrameCallback(
+          [&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) {
+            replay.addFrame(t, q, seen);
+          });
     std::ostream& say = json ? std::cerr : std::cout;
 
     int completed = 0, placed = 0, cleared = 0, refused = 0;
@@ -69,7 +87,8 @@ int main(int argc, char** argv) {
     std::vector<double> planning, placement;
     for (int g = 0; g < games; ++g) {
       std::cerr << "game " << g + 1 << " of " << games << "\n";
-      MatchOptions match_options{supply == "spawn" ? Supply::spawn : Supply::laid_out, first, vm["seed"].as<unsigned>() + 1000u * g};
+      MatchOptions match_options{supply == "spawn" ? Supply::spawn : Supply::laid_out, first,
+                                 vm["seed"].as<unsigned>() + 1000u * g};
       Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
       const GameReport report = match.play(std::cin);
       completed += report.completed;
@@ -89,19 +108,34 @@ int main(int argc, char** argv) {
     }
     if (recording) replay.write(vm["record"].as<std::string>());
     if (json) {
-      nlohmann::json out = {{"games", games}, {"completed", completed}, {"boards_cleared", cleared}, {"pieces_placed", placed},
-                            {"failures", failures}, {"results", winners}, {"squares_refused", refused},
-                            {"planning_time_s", {{"p50", percentile(planning, 0.5)}, {"p95", percentile(planning, 0.95)}, {"max", percentile(planning, 1.0)}}},
-                            {"placement_error_m", {{"p50", percentile(placement, 0.5)}, {"max", percentile(placement, 1.0)}}}};
+      nlohmann::json out = {
+          {"games", games},
+          {"completed", completed},
+          {"boards_cleared", cleared},
+          {"pieces_placed", placed},
+          {"failures", failures},
+          {"results", winners},
+          {"squares_refused", refused},
+          {"planning_time_s",
+           {{"p50", percentile(planning, 0.5)},
+            {"p95", percentile(planning, 0.95)},
+            {"max", percentile(planning, 1.0)}}},
+          {"placement_error_m",
+           {{"p50", percentile(placement, 0.5)}, {"max", percentile(placement, 1.0)}}}};
       std::cout << out.dump(2) << "\n";
     } else {
-      std::cout << "\nsummary: " << completed << " of " << games << " games completed, " << placed << " pieces placed, "
-                << cleared << " boards swept clean, " << refused << " squares refused as unreachable\n";
-      for (const auto& [who, count] : winners) std::cout << "  " << (who == "none" ? "draws" : who + " won") << ": " << count << "\n";
-      for (const auto& [kind, count] : failures) std::cout << "  failed: " << kind << " x" << count << "\n";
-      std::printf("  planning time per move: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n", percentile(planning, 0.5) * 1e3,
-                  percentile(planning, 0.95) * 1e3, percentile(planning, 1.0) * 1e3);
-      std::printf("  placement error: p50 %.1f mm, max %.1f mm\n", percentile(placement, 0.5) * 1e3, percentile(placement, 1.0) * 1e3);
+      std::cout << "\nsummary: " << completed << " of " << games << " games completed, " << placed
+                << " pieces placed, " << cleared << " boards swept clean, " << refused
+                << " squares refused as unreachable\n";
+      for (const auto& [who, count] : winners)
+        std::cout << "  " << (who == "none" ? "draws" : who + " won") << ": " << count << "\n";
+      for (const auto& [kind, count] : failures)
+        std::cout << "  failed: " << kind << " x" << count << "\n";
+      std::printf("  planning time per move: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                  percentile(planning, 0.5) * 1e3, percentile(planning, 0.95) * 1e3,
+                  percentile(planning, 1.0) * 1e3);
+      std::printf("  placement error: p50 %.1f mm, max %.1f mm\n", percentile(placement, 0.5) * 1e3,
+                  percentile(placement, 1.0) * 1e3);
     }
     return completed == games ? 0 : 1;
   } catch (const po::error& e) {

@@ -7,8 +7,15 @@ namespace tictactoe {
 
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
              std::ostream& say, std::ostream& progress, manip::Replay* replay)
-    : robot_(robot), grasper_(robot), layout_(layout), blue_(std::move(blue)), green_(std::move(green)),
-      options_(std::move(options)), say_(say), progress_(progress), replay_(replay) {}
+    : robot_(robot),
+      grasper_(robot),
+      layout_(layout),
+      blue_(std::move(blue)),
+      green_(std::move(green)),
+      options_(std::move(options)),
+      say_(say),
+      progress_(progress),
+      replay_(replay) {}
 
 void Match::announce(const std::string& message) {
   say_ << message << "\n";
@@ -16,7 +23,9 @@ void Match::announce(const std::string& message) {
 }
 
 manip::SceneObject makePiece(const Layout& layout, const std::string& name, double x, double y) {
-  return {{name, manip::Shape::cylinder(layout.piece_radius, layout.piece_height), {x, y, 0.0}, 0.0}, true};
+  return {
+      {name, manip::Shape::cylinder(layout.piece_radius, layout.piece_height), {x, y, 0.0}, 0.0},
+      true};
 }
 
 // Laid out: every piece of the game within reach at the start, on an arc away from the board
@@ -25,8 +34,9 @@ void Match::layOutPieces(Colour first) {
   for (int k = 0; k < 9; ++k) {
     const Colour colour = k % 2 == 0 ? first : other(first);
     const double angle = (25.0 + k * 16.0) * M_PI / 180.0, radius = k % 2 == 0 ? 0.30 : 0.36;
-    scene_.objects.push_back(makePiece(layout_, std::string(toString(colour)) + std::to_string(pieces_made_++),
-                                       radius * std::cos(angle), radius * std::sin(angle)));
+    scene_.objects.push_back(
+        makePiece(layout_, std::string(toString(colour)) + std::to_string(pieces_made_++),
+                  radius * std::cos(angle), radius * std::sin(angle)));
   }
 }
 
@@ -42,8 +52,13 @@ std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
     if (colourOf(o.spec.name) != colour) continue;
     bool on_board = false;
     for (int i = 0; i < 9; ++i)
-      on_board |= board[i] != Colour::none && std::hypot(o.spec.pose.x - layout_.x[i], o.spec.pose.y - layout_.y[i]) <= layout_.square_tolerance;
-    if (!on_board) found.emplace_back(std::hypot(o.spec.pose.x - layout_.x[square], o.spec.pose.y - layout_.y[square]), o.spec.name);
+      on_board |= board[i] != Colour::none &&
+                  std::hypot(o.spec.pose.x - layout_.x[i], o.spec.pose.y - layout_.y[i]) <=
+                      layout_.square_tolerance;
+    if (!on_board)
+      found.emplace_back(
+          std::hypot(o.spec.pose.x - layout_.x[square], o.spec.pose.y - layout_.y[square]),
+          o.spec.name);
   }
   std::sort(found.begin(), found.end());
   std::vector<std::string> names;
@@ -105,7 +120,8 @@ GameReport Match::play(std::istream& in) {
         report.board = parseBoard(layout_, seen);
         report.winner = winner(report.board);
         if (report.winner != Colour::none || full(report.board)) {
-          announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins." : "It's a draw.");
+          announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins."
+                                                 : "It's a draw.");
           state = State::sweep;
         } else {
           state = State::choose_square;
@@ -123,7 +139,8 @@ GameReport Match::play(std::istream& in) {
           square = (turn == Colour::blue ? blue_ : green_)(offered, turn);
           reachable = feasible(turn, square);
           if (reachable) break;
-          announce("Sorry! I cannot reach square " + std::to_string(square) + ". Please choose another.");
+          announce("Sorry! I cannot reach square " + std::to_string(square) +
+                   ". Please choose another.");
           ++report.squares_refused;
           offered[square] = other(turn);  // looks taken to the player
         }
@@ -159,7 +176,9 @@ GameReport Match::play(std::istream& in) {
         move.square = square;
         move.planning_time = feasibility_time_;
         feasibility_time_ = 0.0;
-        std::vector<std::string> candidates = options_.supply == Supply::spawn ? std::vector<std::string>{piece} : candidatesFor(turn, square);
+        std::vector<std::string> candidates = options_.supply == Supply::spawn
+                                                  ? std::vector<std::string>{piece}
+                                                  : candidatesFor(turn, square);
         manip::GraspResult result;
         const manip::Request check_only = [&] {
           manip::Request r = manip::Request::moveTo("", {layout_.x[square], layout_.y[square]});
@@ -202,7 +221,9 @@ GameReport Match::play(std::istream& in) {
             if (seen.name == object.spec.name) object.spec.pose = seen.pose;
         scene_.arm = robot_.actuator()->jointState();
         for (const auto& seen : result.objects)
-          if (seen.name == piece) move.placement_error = std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
+          if (seen.name == piece)
+            move.placement_error =
+                std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
         report.moves.push_back(move);
         turn = other(turn);
         state = State::read_board;
@@ -215,7 +236,9 @@ GameReport Match::play(std::istream& in) {
         const manip::GraspResult result = grasper_.run(scene_, sweep);
         if (replay_) replay_->addResult(result);
         report.completed = result.ok && !report.stuck;
-        if (!result.ok) report.failure = std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
+        if (!result.ok)
+          report.failure =
+              std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
         const Board after = parseBoard(layout_, result.objects);
         report.board_cleared = result.ok && emptySquares(after).size() == 9;
         state = State::done;

@@ -23,20 +23,21 @@ struct MoveRecord {
   Colour colour = Colour::none;
   int square = -1;
   bool ok = false;
-  std::string error;           // error kind when not ok
-  double planning_time = 0.0;  // s
+  std::string error;             // error kind when not ok
+  double planning_time = 0.0;    // s
   double placement_error = 0.0;  // m, where the piece ended from the square's centre
 };
 
 struct GameReport {
   bool completed = false;  // played to a win or a draw and swept
   Colour winner = Colour::none;
-  Board board{};           // as parsed before the sweep
+  Board board{};  // as parsed before the sweep
   std::vector<MoveRecord> moves;
-  std::string failure;     // why an uncompleted game stopped
+  std::string failure;  // why an uncompleted game stopped
   bool board_cleared = false;
   int squares_refused = 0;
-  bool stuck = false;       // no empty square could be reached: the board was swept early  // squares the robot could not reach when a player chose them
+  bool stuck = false;  // no empty square could be reached: the board was swept early  // squares
+                       // the robot could not reach when a player chose them
 };
 
 class Match {
@@ -46,8 +47,17 @@ class Match {
   GameReport play(std::istream& in);
 
  private:
-  enum class State { who_goes_first, read_board, parse_board, choose_square, put_down_next_piece, find_pieces,
-                     move_piece, sweep, done };
+  enum class State {
+    who_goes_first,
+    read_board,
+    parse_board,
+    choose_square,
+    put_down_next_piece,
+    find_pieces,
+    move_piece,
+    sweep,
+    done
+  };
 
   void announce(const std::string& message);
   bool feasible(Colour colour, int square);

@@ -1,13 +1,13 @@
 #include "virtual_ax12.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fcntl.h>
-#include <poll.h>
 #include <stdexcept>
-#include <termios.h>
-#include <unistd.h>
 
 namespace manip::test {
 using namespace manip::ax12;
@@ -16,11 +16,13 @@ using Clock = std::chrono::steady_clock;
 namespace {
 // 1 speed unit = 0.111 rpm; 1 tick = 300/1023 deg.
 constexpr double kTicksPerSecondPerUnit = 0.111 * 360.0 / 60.0 / (300.0 / 1023.0);
-}
+}  // namespace
 
-VirtualAx12Bus::VirtualAx12Bus(std::vector<std::uint8_t> ids, double speed_scale) : speed_scale_(speed_scale) {
+VirtualAx12Bus::VirtualAx12Bus(std::vector<std::uint8_t> ids, double speed_scale)
+    : speed_scale_(speed_scale) {
   master_ = posix_openpt(O_RDWR | O_NOCTTY);
-  if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) throw std::runtime_error("cannot open a pseudo-terminal");
+  if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0)
+    throw std::runtime_error("cannot open a pseudo-terminal");
   port_ = ptsname(master_);
   termios raw{};
   tcgetattr(master_, &raw);
@@ -50,19 +52,41 @@ VirtualAx12Bus::~VirtualAx12Bus() {
   close(master_);
 }
 
-void VirtualAx12Bus::dropReplies(int count) { std::lock_guard lock(mutex_); drop_ = count; }
-void VirtualAx12Bus::corruptReplies(int count) { std::lock_guard lock(mutex_); corrupt_ = count; }
-void VirtualAx12Bus::delayReplies(int count, double seconds) { std::lock_guard lock(mutex_); delay_count_ = count; delay_ = seconds; }
-void VirtualAx12Bus::setEcho(bool echo) { std::lock_guard lock(mutex_); echo_ = echo; }
-void VirtualAx12Bus::setErrorBits(std::uint8_t id, std::uint8_t bits) { std::lock_guard lock(mutex_); servos_.at(id).error_bits = bits; }
-void VirtualAx12Bus::silence(std::uint8_t id) { std::lock_guard lock(mutex_); servos_.at(id).silent = true; }
+void VirtualAx12Bus::dropReplies(int count) {
+  std::lock_guard lock(mutex_);
+  drop_ = count;
+}
+void VirtualAx12Bus::corruptReplies(int count) {
+  std::lock_guard lock(mutex_);
+  corrupt_ = count;
+}
+void VirtualAx12Bus::delayReplies(int count, double seconds) {
+  std::lock_guard lock(mutex_);
+  delay_count_ = count;
+  delay_ = seconds;
+}
+void VirtualAx12Bus::setEcho(bool echo) {
+  std::lock_guard lock(mutex_);
+  echo_ = echo;
+}
+void VirtualAx12Bus::setErrorBits(std::uint8_t id, std::uint8_t bits) {
+  std::lock_guard lock(mutex_);
+  servos_.at(id).error_bits = bits;
+}
+void VirtualAx12Bus::silence(std::uint8_t id) {
+  std::lock_guard lock(mutex_);
+  servos_.at(id).silent = true;
+}
 void VirtualAx12Bus::setModel(std::uint8_t id, std::uint16_t model) {
   std::lock_guard lock(mutex_);
   servos_.at(id).table[model_number] = static_cast<std::uint8_t>(model & 0xFF);
   servos_.at(id).table[model_number + 1] = static_cast<std::uint8_t>(model >> 8);
 }
 
-std::vector<Bytes> VirtualAx12Bus::instructions() const { std::lock_guard lock(mutex_); return instructions_; }
+std::vector<Bytes> VirtualAx12Bus::instructions() const {
+  std::lock_guard lock(mutex_);
+  return instructions_;
+}
 
 int VirtualAx12Bus::table(std::uint8_t id, std::uint8_t address, int bytes) const {
   std::lock_guard lock(mutex_);
@@ -85,7 +109,8 @@ void VirtualAx12Bus::run() {
     move(std::chrono::duration<double>(now - last).count());
     last = now;
     while (const auto packet = parser.next()) {
-      Bytes raw = statusPacket(packet->id, packet->error, packet->params);  // the same bytes as sent
+      Bytes raw =
+          statusPacket(packet->id, packet->error, packet->params);  // the same bytes as sent
       instructions_.push_back(raw);
       if (echo_) ::write(master_, raw.data(), raw.size());
       handle(*packet, raw);
@@ -111,7 +136,8 @@ void VirtualAx12Bus::move(double seconds) {
 
 void VirtualAx12Bus::writeTable(Servo& servo, const Bytes& params) {
   const std::uint8_t address = params[0];
-  for (std::size_t i = 1; i < params.size() && address + i - 1 < servo.table.size(); ++i) servo.table[address + i - 1] = params[i];
+  for (std::size_t i = 1; i < params.size() && address + i - 1 < servo.table.size(); ++i)
+    servo.table[address + i - 1] = params[i];
 }
 
 void VirtualAx12Bus::reply(Servo& servo, std::uint8_t id, const Bytes& params) {
@@ -165,7 +191,8 @@ void VirtualAx12Bus::handle(const Status& packet, const Bytes&) {
     case read: {
       if (params.size() != 2) break;
       Bytes data;
-      for (int k = 0; k < params[1] && params[0] + k < static_cast<int>(servo.table.size()); ++k) data.push_back(servo.table[params[0] + k]);
+      for (int k = 0; k < params[1] && params[0] + k < static_cast<int>(servo.table.size()); ++k)
+        data.push_back(servo.table[params[0] + k]);
       if (level >= 1) reply(servo, id, data);
       break;
     }

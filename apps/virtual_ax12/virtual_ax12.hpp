@@ -28,11 +28,11 @@ class VirtualAx12Bus {
 
   // Fault injection; each applies to the next replies, in order.
   void dropReplies(int count);
-  void corruptReplies(int count);               // a wrong checksum
+  void corruptReplies(int count);                // a wrong checksum
   void delayReplies(int count, double seconds);  // longer than the driver waits
-  void setEcho(bool echo);                      // send back every instruction, as some circuits do
+  void setEcho(bool echo);                       // send back every instruction, as some circuits do
   void setErrorBits(std::uint8_t id, std::uint8_t bits);  // in every status of that servo
-  void silence(std::uint8_t id);                // the servo never answers
+  void silence(std::uint8_t id);                          // the servo never answers
   void setModel(std::uint8_t id, std::uint16_t model);
 
   // What the bus saw and holds.
@@ -45,7 +45,7 @@ class VirtualAx12Bus {
     double position = 512.0;  // ticks, as a real number while moving
     std::uint8_t error_bits = 0;
     bool silent = false;
-    ax12::Bytes registered;   // REG_WRITE, applied on ACTION
+    ax12::Bytes registered;  // REG_WRITE, applied on ACTION
   };
   void run();
   void handle(const ax12::Status& packet, const ax12::Bytes& raw);

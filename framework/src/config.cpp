@@ -35,7 +35,8 @@ void rejectUnknownKeys(const std::string& file, const YAML::Node& map,
     if (!known.contains(key)) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      failAt(file, entry.first, "unknown key '" + key + "' in " + section + " (expected one of: " + list + ")");
+      failAt(file, entry.first,
+             "unknown key '" + key + "' in " + section + " (expected one of: " + list + ")");
     }
   }
 }

@@ -29,8 +29,13 @@ struct GraspCandidate {
 class Session {
  public:
   Session(Robot& robot, const GrasperOptions& options, const Scene& scene, const Request& request)
-      : robot_(robot), arm_(robot.arm()), options_(options), scene_(scene), request_(request),
-        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(request.time_limit))) {
+      : robot_(robot),
+        arm_(robot.arm()),
+        options_(options),
+        scene_(scene),
+        request_(request),
+        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(request.time_limit))) {
     result_.request = request.type;
     start_ = scene.arm ? *scene.arm : JointVector::Zero(arm_.dof());
   }
@@ -39,11 +44,19 @@ class Session {
     if (validate() && startFree()) {
       switch (request_.type) {
         case RequestType::move_to:
-        case RequestType::check_movable: moveTo(); break;
+        case RequestType::check_movable:
+          moveTo();
+          break;
         case RequestType::grasp:
-        case RequestType::check_graspable: graspOnly(); break;
-        case RequestType::rest: rest(); break;
-        case RequestType::sweep: sweep(); break;
+        case RequestType::check_graspable:
+          graspOnly();
+          break;
+        case RequestType::rest:
+          rest();
+          break;
+        case RequestType::sweep:
+          sweep();
+          break;
       }
     }
     for (const Phase& phase : result_.phases) result_.planning_time += phase.planning_time;
@@ -62,52 +75,82 @@ class Session {
   bool validate() {
     const std::string step = "validate request";
     if (start_.size() != arm_.dof())
-      return fail(ErrorKind::invalid_request, step, "arm: the scene gives " + std::to_string(start_.size()) + " joint angles, the robot has " + std::to_string(arm_.dof()));
+      return fail(ErrorKind::invalid_request, step,
+                  "arm: the scene gives " + std::to_string(start_.size()) +
+                      " joint angles, the robot has " + std::to_string(arm_.dof()));
     for (int j = 0; j < arm_.dof(); ++j)
       if (start_[j] < arm_.joints()[j].lower || start_[j] > arm_.joints()[j].upper)
-        return fail(ErrorKind::invalid_request, step, "arm: joint '" + arm_.joints()[j].name + "' = " + std::to_string(start_[j]) + " is outside its limits");
-    if (!(request_.time_limit > 0.0)) return fail(ErrorKind::invalid_request, step, "time_limit must be positive");
-    const bool needs_object = request_.type != RequestType::rest && request_.type != RequestType::sweep;
-    const bool needs_target = request_.type == RequestType::move_to || request_.type == RequestType::check_movable;
+        return fail(ErrorKind::invalid_request, step,
+                    "arm: joint '" + arm_.joints()[j].name + "' = " + std::to_string(start_[j]) +
+                        " is outside its limits");
+    if (!(request_.time_limit > 0.0))
+      return fail(ErrorKind::invalid_request, step, "time_limit must be positive");
+    const bool needs_object =
+        request_.type != RequestType::rest && request_.type != RequestType::sweep;
+    const bool needs_target =
+        request_.type == RequestType::move_to || request_.type == RequestType::check_movable;
     if (needs_object) {
-      if (request_.object.empty()) return fail(ErrorKind::invalid_request, step, std::string(toString(request_.type)) + " needs 'object'");
+      if (request_.object.empty())
+        return fail(ErrorKind::invalid_request, step,
+                    std::string(toString(request_.type)) + " needs 'object'");
       object_ = scene_.find(request_.object);
       if (!object_) {
         std::string known;
         for (const auto& o : scene_.objects) known += (known.empty() ? "" : ", ") + o.spec.name;
-        return fail(ErrorKind::invalid_request, step, "object: no object named '" + request_.object + "' in the scene (objects: " + (known.empty() ? "none" : known) + ")");
+        return fail(ErrorKind::invalid_request, step,
+                    "object: no object named '" + request_.object +
+                        "' in the scene (objects: " + (known.empty() ? "none" : known) + ")");
       }
-      if (!object_->movable) return fail(ErrorKind::invalid_request, step, "object: '" + request_.object + "' is a fixed obstacle (movable: false)");
+      if (!object_->movable)
+        return fail(ErrorKind::invalid_request, step,
+                    "object: '" + request_.object + "' is a fixed obstacle (movable: false)");
     }
     if (needs_target) {
-      if (!request_.target) return fail(ErrorKind::invalid_request, step, std::string(toString(request_.type)) + " needs 'target'");
+      if (!request_.target)
+        return fail(ErrorKind::invalid_request, step,
+                    std::string(toString(request_.type)) + " needs 'target'");
       if (!scene_.onTable(*request_.target))
-        return fail(ErrorKind::invalid_request, step, "target: (" + std::to_string(request_.target->x()) + ", " + std::to_string(request_.target->y()) + ") is off the table");
+        return fail(ErrorKind::invalid_request, step,
+                    "target: (" + std::to_string(request_.target->x()) + ", " +
+                        std::to_string(request_.target->y()) + ") is off the table");
     }
     if (request_.rest_state && request_.rest_state->size() != arm_.dof())
-      return fail(ErrorKind::invalid_request, step, "rest_state: needs " + std::to_string(arm_.dof()) + " joint angles");
+      return fail(ErrorKind::invalid_request, step,
+                  "rest_state: needs " + std::to_string(arm_.dof()) + " joint angles");
     if (request_.type == RequestType::sweep) {
       const auto& shoulder = arm_.joints()[0];
       const double end = request_.sweep_start + request_.sweep_angle;
-      if (request_.sweep_angle == 0.0) return fail(ErrorKind::invalid_request, step, "sweep_angle: must not be 0");
-      if (request_.sweep_start < shoulder.lower || request_.sweep_start > shoulder.upper || end < shoulder.lower || end > shoulder.upper)
-        return fail(ErrorKind::invalid_request, step, "sweep_start/sweep_angle: the shoulder would leave its limits [" + std::to_string(shoulder.lower) + ", " + std::to_string(shoulder.upper) + "]");
+      if (request_.sweep_angle == 0.0)
+        return fail(ErrorKind::invalid_request, step, "sweep_angle: must not be 0");
+      if (request_.sweep_start < shoulder.lower || request_.sweep_start > shoulder.upper ||
+          end < shoulder.lower || end > shoulder.upper)
+        return fail(ErrorKind::invalid_request, step,
+                    "sweep_start/sweep_angle: the shoulder would leave its limits [" +
+                        std::to_string(shoulder.lower) + ", " + std::to_string(shoulder.upper) +
+                        "]");
     }
     return true;
   }
 
   bool startFree() {
     if (const auto contact = robot_.world().explain(start_))
-      return fail(ErrorKind::start_in_collision, "check start", "the arm starts in collision: " + contact->describe());
+      return fail(ErrorKind::start_in_collision, "check start",
+                  "the arm starts in collision: " + contact->describe());
     return true;
   }
 
-  double remaining() const { return std::chrono::duration<double>(deadline_ - Clock::now()).count(); }
+  double remaining() const {
+    return std::chrono::duration<double>(deadline_ - Clock::now()).count();
+  }
 
   // Runs the planner for one phase; false (with `kind`) when it finds no path.
-  bool planPhase(const std::string& name, const JointVector& start, const std::vector<JointVector>& goals,
-                 const MotionConstraint* constraint, ErrorKind kind, Path& path) {
-    if (remaining() <= 0.0) return fail(ErrorKind::timeout, name, "the request's time limit of " + std::to_string(request_.time_limit) + " s ran out before the " + name + " phase");
+  bool planPhase(const std::string& name, const JointVector& start,
+                 const std::vector<JointVector>& goals, const MotionConstraint* constraint,
+                 ErrorKind kind, Path& path) {
+    if (remaining() <= 0.0)
+      return fail(ErrorKind::timeout, name,
+                  "the request's time limit of " + std::to_string(request_.time_limit) +
+                      " s ran out before the " + name + " phase");
     PlanningProblem problem;
     problem.start = start;
     problem.goals = goals;
@@ -117,7 +160,9 @@ class Session {
     problem.parameters.seed = request_.seed + static_cast<unsigned>(result_.phases.size());
     problem.parameters.time_limit = std::min(problem.parameters.time_limit, remaining());
     const PlanningResult planned = robot_.planner().plan(problem);
-    result_.phases.push_back({name, planned.path, planned.statistics.planning_time + planned.statistics.smoothing_time, planned.statistics});
+    result_.phases.push_back({name, planned.path,
+                              planned.statistics.planning_time + planned.statistics.smoothing_time,
+                              planned.statistics});
     if (planned.solved()) {
       path = planned.path;
       return true;
@@ -125,7 +170,9 @@ class Session {
     result_.phases.pop_back();
     result_.planning_time += planned.statistics.planning_time;
     if (planned.status == PlanStatus::time_limit && remaining() <= 0.0)
-      return fail(ErrorKind::timeout, name, "the request's time limit of " + std::to_string(request_.time_limit) + " s ran out while planning the " + name + " path");
+      return fail(ErrorKind::timeout, name,
+                  "the request's time limit of " + std::to_string(request_.time_limit) +
+                      " s ran out while planning the " + name + " path");
     return fail(kind, name, "no " + name + " path: " + planned.message);
   }
 
@@ -133,7 +180,9 @@ class Session {
     return MotionValidator(arm_, robot_.world(), constraint, options_.planning.check_resolution);
   }
 
-  int headingCount() const { return std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step))); }
+  int headingCount() const {
+    return std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step)));
+  }
 
   // Step 1: configurations with the object inside the bracket, every heading_step, each with
   // a clear straight approach along the fingers.
@@ -148,7 +197,9 @@ class Session {
       const double heading = -std::numbers::pi + k * options_.heading_step;
       robot_.ik().solve({object.x, object.y, heading}, solutions);
       reachable += solutions.count;
-      const Eigen::Vector2d back = Eigen::Vector2d(object.x, object.y) - options_.approach_distance * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      const Eigen::Vector2d back =
+          Eigen::Vector2d(object.x, object.y) -
+          options_.approach_distance * Eigen::Vector2d(std::cos(heading), std::sin(heading));
       for (int s = 0; s < solutions.count; ++s) {
         const JointVector& grasp = solutions.q[s];
         if (const auto contact = robot_.world().explain(grasp)) {
@@ -160,21 +211,30 @@ class Session {
         robot_.ik().solve({back.x(), back.y(), heading}, backed);
         int nearest = -1;
         for (int b = 0; b < backed.count; ++b)
-          if ((backed.q[b] - grasp).cwiseAbs().maxCoeff() < 0.5 && (nearest < 0 || (backed.q[b] - grasp).norm() < (backed.q[nearest] - grasp).norm())) nearest = b;
+          if ((backed.q[b] - grasp).cwiseAbs().maxCoeff() < 0.5 &&
+              (nearest < 0 || (backed.q[b] - grasp).norm() < (backed.q[nearest] - grasp).norm()))
+            nearest = b;
         if (nearest < 0 || robot_.world().inCollision(backed.q[nearest])) continue;
         candidates.push_back({grasp, backed.q[nearest], {}, heading});
       }
     }
     if (reachable == 0)
-      return fail(ErrorKind::pickup_unreachable, "grasp configurations", "object '" + object_->spec.name + "' at (" + std::to_string(object.x) + ", " + std::to_string(object.y) + ") is out of the arm's reach at every heading");
+      return fail(ErrorKind::pickup_unreachable, "grasp configurations",
+                  "object '" + object_->spec.name + "' at (" + std::to_string(object.x) + ", " +
+                      std::to_string(object.y) + ") is out of the arm's reach at every heading");
     if (candidates.empty())
-      return fail(ErrorKind::no_grasp_state, "grasp configurations", "no collision-free way to hold '" + object_->spec.name + "'" + (why ? " (for example " + why->describe() + ")" : ""));
+      return fail(ErrorKind::no_grasp_state, "grasp configurations",
+                  "no collision-free way to hold '" + object_->spec.name + "'" +
+                      (why ? " (for example " + why->describe() + ")" : ""));
     // The planner tries a direct connection to the first goals: put the likeliest first.
     auto key = [&](const GraspCandidate& c) {
       const double misalignment = travel ? std::abs(wrapAngle(c.heading - *travel)) : 0.0;
-      return std::make_pair(std::round(misalignment / options_.heading_step / 2), (c.pregrasp - start_).norm());
+      return std::make_pair(std::round(misalignment / options_.heading_step / 2),
+                            (c.pregrasp - start_).norm());
     };
-    std::stable_sort(candidates.begin(), candidates.end(), [&](const GraspCandidate& a, const GraspCandidate& b) { return key(a) < key(b); });
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [&](const GraspCandidate& a, const GraspCandidate& b) { return key(a) < key(b); });
     return true;
   }
 
@@ -191,11 +251,13 @@ class Session {
       if (!planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, path)) return false;
       for (const auto& c : candidates) {
         if ((c.pregrasp - path.back()).norm() > 1e-12) continue;
-        Path approach = straightToolLine(arm_, robot_.ik(), check, c.grasp, toolPose2(c.pregrasp), options_.line_step);
+        Path approach = straightToolLine(arm_, robot_.ik(), check, c.grasp, toolPose2(c.pregrasp),
+                                         options_.line_step);
         std::reverse(approach.begin(), approach.end());
         // The line's far end is the same pose as the planner's goal, possibly another of its
         // IK solutions; the two are joined when the motion between them is valid.
-        if (!approach.empty() && (approach.front() - c.pregrasp).cwiseAbs().maxCoeff() > 1e-9 && check.motionValid(c.pregrasp, approach.front()))
+        if (!approach.empty() && (approach.front() - c.pregrasp).cwiseAbs().maxCoeff() > 1e-9 &&
+            check.motionValid(c.pregrasp, approach.front()))
           approach.insert(approach.begin(), c.pregrasp);
         if (!approach.empty() && (approach.front() - c.pregrasp).cwiseAbs().maxCoeff() < 1e-9) {
           Path& phase = result_.phases.back().path;
@@ -209,7 +271,9 @@ class Session {
       result_.phases.pop_back();
       std::erase_if(goals, [&](const JointVector& g) { return (g - path.back()).norm() < 1e-12; });
     }
-    return fail(ErrorKind::no_grasp_path, "grasp", "no reachable hold of '" + object_->spec.name + "' has a clear straight approach along the fingers");
+    return fail(ErrorKind::no_grasp_path, "grasp",
+                "no reachable hold of '" + object_->spec.name +
+                    "' has a clear straight approach along the fingers");
   }
 
   Eigen::Vector2d toolPose2(const JointVector& q) const {
@@ -237,30 +301,42 @@ class Session {
     std::optional<Contact> why;
     const int headings = request_.target_heading ? 1 : headingCount();
     for (int k = 0; k < headings; ++k) {
-      const double heading = request_.target_heading ? *request_.target_heading : -std::numbers::pi + k * options_.heading_step;
+      const double heading = request_.target_heading
+                                 ? *request_.target_heading
+                                 : -std::numbers::pi + k * options_.heading_step;
       robot_.ik().solve({to.x(), to.y(), heading}, solutions);
       reachable += solutions.count;
       for (int s = 0; s < solutions.count; ++s) {
-        if (const auto contact = robot_.world().explain(solutions.q[s])) why = contact;
-        else if (request_.rest == RestType::stay || canBackOff(solutions.q[s])) goals.push_back(solutions.q[s]);
+        if (const auto contact = robot_.world().explain(solutions.q[s]))
+          why = contact;
+        else if (request_.rest == RestType::stay || canBackOff(solutions.q[s]))
+          goals.push_back(solutions.q[s]);
       }
     }
     if (reachable == 0) {
-      fail(ErrorKind::dropoff_unreachable, "deliver configurations", "target (" + std::to_string(to.x()) + ", " + std::to_string(to.y()) + ") is out of the arm's reach");
+      fail(ErrorKind::dropoff_unreachable, "deliver configurations",
+           "target (" + std::to_string(to.x()) + ", " + std::to_string(to.y()) +
+               ") is out of the arm's reach");
       return;
     }
     if (goals.empty()) {
-      fail(ErrorKind::no_deliver_state, "deliver configurations", "no collision-free way to hold '" + name + "' at the target" + (why ? " (for example " + why->describe() + ")" : "") + (request_.rest == RestType::settle ? " and back off from it" : ""));
+      fail(ErrorKind::no_deliver_state, "deliver configurations",
+           "no collision-free way to hold '" + name + "' at the target" +
+               (why ? " (for example " + why->describe() + ")" : "") +
+               (request_.rest == RestType::settle ? " and back off from it" : ""));
       return;
     }
     // Fingers already pointing the way the piece travels first: those are pushed straight.
     std::stable_sort(goals.begin(), goals.end(), [&](const JointVector& a, const JointVector& b) {
-      return std::abs(wrapAngle(toolPose(arm_, a).heading - travel)) < std::abs(wrapAngle(toolPose(arm_, b).heading - travel));
+      return std::abs(wrapAngle(toolPose(arm_, a).heading - travel)) <
+             std::abs(wrapAngle(toolPose(arm_, b).heading - travel));
     });
     // A goal whose straight retreat turns out blocked is dropped and the delivery planned again.
     for (int attempt = 0; attempt < 3; ++attempt) {
       Path path;
-      if (!planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path, path)) return;
+      if (!planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path,
+                     path))
+        return;
       const JointVector delivered = path.back();
       robot_.world().setObjectMode(name, ObjectMode::obstacle, delivered);
       if (request_.rest == RestType::stay) return;
@@ -276,12 +352,15 @@ class Session {
       robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
       if (goals.empty()) break;
     }
-    fail(ErrorKind::no_rest_path, "disengage", "the fingers cannot back off the piece along their axis at any reachable delivery");
+    fail(ErrorKind::no_rest_path, "disengage",
+         "the fingers cannot back off the piece along their axis at any reachable delivery");
   }
 
   Eigen::Vector2d backedOff(const JointVector& q) const {
     const PlanarPose tool = toolPose(arm_, q);
-    return Eigen::Vector2d(tool.x, tool.y) - options_.approach_distance * Eigen::Vector2d(std::cos(tool.heading), std::sin(tool.heading));
+    return Eigen::Vector2d(tool.x, tool.y) -
+           options_.approach_distance *
+               Eigen::Vector2d(std::cos(tool.heading), std::sin(tool.heading));
   }
 
   // A cheap filter for deliver goals: IK reaches the backed-off pose near `q`.
@@ -301,12 +380,16 @@ class Session {
   // Step 5: after backing off along the fingers (leaving the piece), to the rest state.
   void disengage(const Path& retreat) {
     Path path;
-    if (!planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path, path)) return;
+    if (!planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path,
+                   path))
+      return;
     Path& phase = result_.phases.back().path;
     phase.insert(phase.begin(), retreat.begin(), retreat.end() - 1);
   }
 
-  JointVector restState() const { return request_.rest_state ? *request_.rest_state : JointVector::Zero(arm_.dof()); }
+  JointVector restState() const {
+    return request_.rest_state ? *request_.rest_state : JointVector::Zero(arm_.dof());
+  }
 
   void rest() {
     Path path;
@@ -320,20 +403,26 @@ class Session {
   void sweep() {
     JointVector begin = JointVector::Zero(arm_.dof());
     begin[0] = request_.sweep_start;
-    if (arm_.dof() >= 3) begin[arm_.dof() - 1] = std::copysign(std::numbers::pi / 4, request_.sweep_angle);
+    if (arm_.dof() >= 3)
+      begin[arm_.dof() - 1] = std::copysign(std::numbers::pi / 4, request_.sweep_angle);
     JointVector end = begin;
     end[0] += request_.sweep_angle;
     if (const auto contact = robot_.world().explain(begin)) {
-      fail(ErrorKind::no_grasp_state, "sweep start", "the sweep's start pose is in collision: " + contact->describe());
+      fail(ErrorKind::no_grasp_state, "sweep start",
+           "the sweep's start pose is in collision: " + contact->describe());
       return;
     }
     Path path;
     if (!planPhase("approach", start_, {begin}, nullptr, ErrorKind::no_grasp_path, path)) return;
     for (const auto& object : scene_.objects)
-      if (object.movable) robot_.world().setObjectMode(object.spec.name, ObjectMode::ignored, begin);
+      if (object.movable)
+        robot_.world().setObjectMode(object.spec.name, ObjectMode::ignored, begin);
     if (validator().checkMotion(begin, end) != MotionCheck::valid) {
       const auto contact = robot_.world().explain(end);
-      fail(ErrorKind::no_deliver_path, "sweep", "the swing of the shoulder is blocked" + (contact ? ": " + contact->describe() : std::string(" by a fixed obstacle or the arm itself")));
+      fail(ErrorKind::no_deliver_path, "sweep",
+           "the swing of the shoulder is blocked" +
+               (contact ? ": " + contact->describe()
+                        : std::string(" by a fixed obstacle or the arm itself")));
       return;
     }
     result_.phases.push_back({"sweep", {begin, end}, 0.0, {}});
@@ -355,7 +444,8 @@ class Session {
 // profile (the slowest joint at `max_speed`, accelerating at `max_acceleration`), sampled
 // every `sample` seconds. Stopping gently matters for a pushing hand: a bracket that stops
 // harder than friction can stop the piece lets the piece slide on out of it.
-Trajectory timed(const Path& path, double max_speed, double max_acceleration, double sample = 0.02) {
+Trajectory timed(const Path& path, double max_speed, double max_acceleration,
+                 double sample = 0.02) {
   Trajectory trajectory;
   if (path.empty()) return trajectory;
   trajectory.points.push_back(path.front());
@@ -366,7 +456,8 @@ Trajectory timed(const Path& path, double max_speed, double max_acceleration, do
     const double length = delta.cwiseAbs().maxCoeff();
     if (length < 1e-12) continue;
     // Triangular when too short to reach full speed.
-    const double ramp = std::min(max_speed / max_acceleration, std::sqrt(length / max_acceleration));
+    const double ramp =
+        std::min(max_speed / max_acceleration, std::sqrt(length / max_acceleration));
     const double peak = max_acceleration * ramp;
     const double cruise = (length - peak * ramp) / peak;
     const double duration = 2 * ramp + cruise;
@@ -374,9 +465,12 @@ Trajectory timed(const Path& path, double max_speed, double max_acceleration, do
     for (int i = 1; i <= samples; ++i) {
       const double t = duration * i / samples;
       double s;  // distance covered along the segment at t
-      if (t < ramp) s = 0.5 * max_acceleration * t * t;
-      else if (t < ramp + cruise) s = 0.5 * peak * ramp + peak * (t - ramp);
-      else s = length - 0.5 * max_acceleration * (duration - t) * (duration - t);
+      if (t < ramp)
+        s = 0.5 * max_acceleration * t * t;
+      else if (t < ramp + cruise)
+        s = 0.5 * peak * ramp + peak * (t - ramp);
+      else
+        s = length - 0.5 * max_acceleration * (duration - t) * (duration - t);
       trajectory.points.push_back(path[k - 1] + delta * std::clamp(s / length, 0.0, 1.0));
       trajectory.times.push_back(time + t);
     }
@@ -389,19 +483,32 @@ Trajectory timed(const Path& path, double max_speed, double max_acceleration, do
 
 const char* toString(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::none: return "none";
-    case ErrorKind::invalid_request: return "invalid_request";
-    case ErrorKind::no_grasp_state: return "no_grasp_state";
-    case ErrorKind::no_grasp_path: return "no_grasp_path";
-    case ErrorKind::no_deliver_state: return "no_deliver_state";
-    case ErrorKind::no_deliver_path: return "no_deliver_path";
-    case ErrorKind::no_rest_path: return "no_rest_path";
-    case ErrorKind::lost_object: return "lost_object";
-    case ErrorKind::pickup_unreachable: return "pickup_unreachable";
-    case ErrorKind::dropoff_unreachable: return "dropoff_unreachable";
-    case ErrorKind::start_in_collision: return "start_in_collision";
-    case ErrorKind::timeout: return "timeout";
-    case ErrorKind::actuator_fault: return "actuator_fault";
+    case ErrorKind::none:
+      return "none";
+    case ErrorKind::invalid_request:
+      return "invalid_request";
+    case ErrorKind::no_grasp_state:
+      return "no_grasp_state";
+    case ErrorKind::no_grasp_path:
+      return "no_grasp_path";
+    case ErrorKind::no_deliver_state:
+      return "no_deliver_state";
+    case ErrorKind::no_deliver_path:
+      return "no_deliver_path";
+    case ErrorKind::no_rest_path:
+      return "no_rest_path";
+    case ErrorKind::lost_object:
+      return "lost_object";
+    case ErrorKind::pickup_unreachable:
+      return "pickup_unreachable";
+    case ErrorKind::dropoff_unreachable:
+      return "dropoff_unreachable";
+    case ErrorKind::start_in_collision:
+      return "start_in_collision";
+    case ErrorKind::timeout:
+      return "timeout";
+    case ErrorKind::actuator_fault:
+      return "actuator_fault";
   }
   return "?";
 }
@@ -428,7 +535,8 @@ GraspResult Grasper::plan(const Scene& scene, const Request& request) {
   loadWorld(scene);
   GraspResult result = Session(robot_, options_, scene, request).run();
   if (result.ok && result.request == RequestType::move_to)
-    result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) + ", " + std::to_string(request.target->y()) + ")";
+    result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
+                     ", " + std::to_string(request.target->y()) + ")";
   else if (result.ok)
     result.message = std::string(toString(request.type)) + " planned";
   return result;
@@ -437,7 +545,8 @@ GraspResult Grasper::plan(const Scene& scene, const Request& request) {
 bool Grasper::execute(const GraspResult& plan, std::string& fault) {
   Actuator* actuator = robot_.actuator();
   for (const Phase& phase : plan.phases) {
-    const ExecutionResult done = actuator->execute(timed(phase.path, options_.max_joint_speed, options_.max_joint_acceleration));
+    const ExecutionResult done = actuator->execute(
+        timed(phase.path, options_.max_joint_speed, options_.max_joint_acceleration));
     if (!done.ok) {
       fault = phase.name + ": " + done.message;
       return false;
@@ -456,7 +565,8 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
     result.message = "the robot config names no actuator to run on";
     return result;
   }
-  const bool plan_only = request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
+  const bool plan_only =
+      request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
   // The scene is the truth: a simulator is set to it (a real robot ignores this).
   if (actuator->observesObjects() && !plan_only) {
     std::vector<ObjectSpec> objects;
@@ -486,25 +596,32 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
       result.message = fault;
       return result;
     }
-    if (result.request == RequestType::move_to) result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) + ", " + std::to_string(request.target->y()) + ")";
-    else result.message = std::string(toString(request.type)) + " done";
+    if (result.request == RequestType::move_to)
+      result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
+                       ", " + std::to_string(request.target->y()) + ")";
+    else
+      result.message = std::string(toString(request.type)) + " done";
     if (!actuator->observesObjects()) return result;
     result.objects = actuator->observeObjects();
     if (request.type != RequestType::move_to) return result;
     // Step 6: did the piece arrive? If not, look again and plan from what is there.
     const auto seen = std::find_if(result.objects.begin(), result.objects.end(),
                                    [&](const ObjectState& o) { return o.name == request.object; });
-    const double error = seen == result.objects.end()
-                             ? std::numeric_limits<double>::infinity()
-                             : (Eigen::Vector2d(seen->pose.x, seen->pose.y) - *request.target).norm();
+    const double error =
+        seen == result.objects.end()
+            ? std::numeric_limits<double>::infinity()
+            : (Eigen::Vector2d(seen->pose.x, seen->pose.y) - *request.target).norm();
     if (error <= options_.placement_tolerance) return result;
-    if (attempt >= options_.max_replans || seen == result.objects.end() || !scene.onTable({seen->pose.x, seen->pose.y})) {
+    if (attempt >= options_.max_replans || seen == result.objects.end() ||
+        !scene.onTable({seen->pose.x, seen->pose.y})) {
       result.ok = false;
       result.error = ErrorKind::lost_object;
       result.failed_step = "verify";
       result.message = seen == result.objects.end() || !scene.onTable({seen->pose.x, seen->pose.y})
                            ? request.object + " is no longer on the table"
-                           : request.object + " ended " + std::to_string(error * 1000) + " mm from the target after " + std::to_string(attempt + 1) + " attempts";
+                           : request.object + " ended " + std::to_string(error * 1000) +
+                                 " mm from the target after " + std::to_string(attempt + 1) +
+                                 " attempts";
       return result;
     }
     current.arm = actuator->jointState();

@@ -16,8 +16,9 @@ inline PlanarPose toolPose(const ArmModel& arm, const JointVector& q) {
 // to the position `to` keeping its heading, one IK point every `spacing` metres, each the
 // solution nearest the one before (so it stays on one branch). Empty if IK fails or jumps, or
 // any motion along it is invalid.
-inline Path straightToolLine(const ArmModel& arm, const IkSolver& ik, const MotionValidator& validator,
-                             const JointVector& from, const Eigen::Vector2d& to, double spacing) {
+inline Path straightToolLine(const ArmModel& arm, const IkSolver& ik,
+                             const MotionValidator& validator, const JointVector& from,
+                             const Eigen::Vector2d& to, double spacing) {
   const PlanarPose start = toolPose(arm, from);
   const Eigen::Vector2d a(start.x, start.y);
   const int steps = std::max(1, static_cast<int>(std::ceil((to - a).norm() / spacing)));

@@ -33,7 +33,8 @@ MotionCheck MotionValidator::checkMotion(const JointVector& from, const JointVec
   JointVector previous = from, current = from;
   for (int k = 1; k <= steps; ++k) {
     current = from + (to - from) * (static_cast<double>(k) / steps);
-    if (constraint_ && !constraint_->admissible(previous, current)) return MotionCheck::inadmissible;
+    if (constraint_ && !constraint_->admissible(previous, current))
+      return MotionCheck::inadmissible;
     ++collision_checks_;
     if (world_.inCollision(current)) return MotionCheck::collision;
     previous = current;

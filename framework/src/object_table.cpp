@@ -31,9 +31,11 @@ void validateObject(const ObjectSpec& object) {
         throw Error("object '" + object.name + "': a mesh needs at least 4 points");
       break;
   }
-  if (!std::isfinite(object.pose.x) || !std::isfinite(object.pose.y) || !std::isfinite(object.pose.heading))
-    throw Error("object '" + object.name + "': the pose must be finite (got x=" + std::to_string(object.pose.x) +
-                ", y=" + std::to_string(object.pose.y) + ", yaw=" + std::to_string(object.pose.heading) + ")");
+  if (!std::isfinite(object.pose.x) || !std::isfinite(object.pose.y) ||
+      !std::isfinite(object.pose.heading))
+    throw Error("object '" + object.name + "': the pose must be finite (got x=" +
+                std::to_string(object.pose.x) + ", y=" + std::to_string(object.pose.y) +
+                ", yaw=" + std::to_string(object.pose.heading) + ")");
   if (!(std::isfinite(object.padding) && object.padding >= 0.0))
     throw Error("object '" + object.name + "': padding must be zero or positive");
 }
@@ -73,7 +75,8 @@ void ObjectTable::move(int index, const PlanarPose& pose) {
 void ObjectTable::setMode(int index, ObjectMode mode, const ArmModel& arm, const JointVector& q) {
   ObjectEntry& entry = entries_[index];
   if (mode == ObjectMode::attached) {
-    if (q.size() != arm.dof()) throw Error("attaching '" + entry.spec.name + "' needs a joint vector of the arm's size");
+    if (q.size() != arm.dof())
+      throw Error("attaching '" + entry.spec.name + "' needs a joint vector of the arm's size");
     entry.in_tool = planarPart(arm.toolFrame(q)).inverse() * toIsometry(entry.spec.pose);
   } else if (entry.mode == ObjectMode::attached) {
     // Released where it is now carried to.

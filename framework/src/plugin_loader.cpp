@@ -1,14 +1,14 @@
 #include "manip/plugin_loader.hpp"
 
 #define BOOST_DLL_USE_STD_FS
+#include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
-#include <algorithm>
 #include <map>
-#include <set>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 namespace manip {
@@ -83,8 +83,8 @@ std::vector<std::string> defaultSearchPaths() {
 }  // namespace
 
 const std::vector<std::string>& pluginRoles() {
-  static const std::vector<std::string> roles = {"arm_model",         "ik_solver", "collision_world",
-                                                 "motion_constraint", "planner",   "actuator"};
+  static const std::vector<std::string> roles = {
+      "arm_model", "ik_solver", "collision_world", "motion_constraint", "planner", "actuator"};
   return roles;
 }
 

@@ -19,7 +19,9 @@ void failAt(const std::string& file, const YAML::Node& node, const std::string& 
 
 PluginParams::PluginParams(YAML::Node node, std::string file, std::string owner,
                            std::set<std::string> ignored_keys)
-    : node_(std::move(node)), file_(std::move(file)), owner_(std::move(owner)),
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      owner_(std::move(owner)),
       used_(std::move(ignored_keys)) {}
 
 YAML::Node PluginParams::lookup(const std::string& key) {
@@ -81,7 +83,8 @@ std::vector<double> PluginParams::numbers(const std::string& key,
                                           const std::vector<double>& fallback) {
   const YAML::Node value = lookup(key);
   if (!value) return fallback;
-  if (!value.IsSequence()) failAt(file_, value, owner_ + ": '" + key + "' must be a list of numbers");
+  if (!value.IsSequence())
+    failAt(file_, value, owner_ + ": '" + key + "' must be a list of numbers");
   std::vector<double> result;
   for (const auto& item : value) result.push_back(convert<double>(key, item, "a number"));
   return result;
@@ -96,7 +99,8 @@ void PluginParams::rejectUnknown() const {
     if (!used_.contains(key)) {
       std::string known;
       for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-      failAt(file_, entry.first, owner_ + ": unknown parameter '" + key + "' (known: " + known + ")");
+      failAt(file_, entry.first,
+             owner_ + ": unknown parameter '" + key + "' (known: " + known + ")");
     }
   }
 }

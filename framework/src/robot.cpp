@@ -12,8 +12,8 @@ std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& 
   const auto found = config.roles.find(Role::kRole);
   if (found == config.roles.end()) return nullptr;
   const RoleEntry& entry = found->second;
-  PluginParams params(entry.node, config.file,
-                      std::string(Role::kRole) + " '" + entry.plugin + "'", {"plugin"});
+  PluginParams params(entry.node, config.file, std::string(Role::kRole) + " '" + entry.plugin + "'",
+                      {"plugin"});
   PluginContext context{params, base.robot, base.arm, base.ik};
   try {
     return loader.create<Role>(entry.plugin, context);

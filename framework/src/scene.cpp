@@ -14,13 +14,16 @@ namespace {
 struct Reader {
   std::string file;
 
-  void keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& what) const {
+  void keys(const YAML::Node& map, const std::set<std::string>& known,
+            const std::string& what) const {
     if (!map.IsMap()) failAt(file, map, what + " must be a mapping");
     for (const auto& entry : map) {
       if (known.contains(entry.first.Scalar())) continue;
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      failAt(file, entry.first, "unknown key '" + entry.first.Scalar() + "' in " + what + " (expected one of: " + list + ")");
+      failAt(file, entry.first,
+             "unknown key '" + entry.first.Scalar() + "' in " + what +
+                 " (expected one of: " + list + ")");
     }
   }
   double number(const YAML::Node& node, const std::string& what) const {
@@ -31,7 +34,8 @@ struct Reader {
     } catch (const YAML::Exception&) {
       failAt(file, node, what + " must be a number");
     }
-    if (!std::isfinite(value)) failAt(file, node, what + " must be finite (got " + node.Scalar() + ")");
+    if (!std::isfinite(value))
+      failAt(file, node, what + " must be finite (got " + node.Scalar() + ")");
     return value;
   }
   double positive(const YAML::Node& node, const std::string& what) const {
@@ -39,19 +43,24 @@ struct Reader {
     if (value <= 0.0) failAt(file, node, what + " must be positive (got " + node.Scalar() + ")");
     return value;
   }
-  std::vector<double> numbers(const YAML::Node& node, const std::string& what, int count = -1) const {
+  std::vector<double> numbers(const YAML::Node& node, const std::string& what,
+                              int count = -1) const {
     if (!node.IsSequence()) failAt(file, node, what + " must be a list of numbers");
     if (count >= 0 && static_cast<int>(node.size()) != count)
-      failAt(file, node, what + " must have " + std::to_string(count) + " numbers (got " + std::to_string(node.size()) + ")");
+      failAt(file, node,
+             what + " must have " + std::to_string(count) + " numbers (got " +
+                 std::to_string(node.size()) + ")");
     std::vector<double> values;
     for (const auto& item : node) values.push_back(number(item, what));
     return values;
   }
   std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar() || node.Scalar().empty()) failAt(file, node, what + " must be a non-empty string");
+    if (!node.IsScalar() || node.Scalar().empty())
+      failAt(file, node, what + " must be a non-empty string");
     return node.Scalar();
   }
-  const YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const {
+  const YAML::Node required(const YAML::Node& map, const std::string& key,
+                            const std::string& what) const {
     const YAML::Node value = map[key];
     if (!value) failAt(file, map, what + ": missing required key '" + key + "'");
     return value;
@@ -66,12 +75,14 @@ JointVector toJoints(const std::vector<double>& values) {
 
 planar::Shape2 footprint(const ObjectSpec& o) {
   const auto pose = planar::Frame2::fromAngle(o.pose.heading, {o.pose.x, o.pose.y});
-  if (o.shape.kind == Shape::Kind::box) return planar::Shape2::rectangle(o.shape.box_size.x() / 2, o.shape.box_size.y() / 2, pose);
+  if (o.shape.kind == Shape::Kind::box)
+    return planar::Shape2::rectangle(o.shape.box_size.x() / 2, o.shape.box_size.y() / 2, pose);
   return planar::Shape2::circle(o.shape.radius, pose);
 }
 
 SceneObject readObject(const Reader& r, const YAML::Node& node) {
-  r.keys(node, {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"}, "an object");
+  r.keys(node, {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"},
+         "an object");
   SceneObject object;
   ObjectSpec& spec = object.spec;
   spec.name = r.text(r.required(node, "name", "object"), "name");
@@ -98,7 +109,8 @@ SceneObject readObject(const Reader& r, const YAML::Node& node) {
     reject("radius");
     reject("height");
   } else {
-    failAt(r.file, shape, what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
+    failAt(r.file, shape,
+           what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
   }
   const auto position = r.numbers(r.required(node, "position", what), what + " position", 2);
   spec.pose = {position[0], position[1], node["yaw"] ? r.number(node["yaw"], what + " yaw") : 0.0};
@@ -113,35 +125,48 @@ SceneObject readObject(const Reader& r, const YAML::Node& node) {
 }
 
 Request readRequest(const Reader& r, const YAML::Node& node) {
-  r.keys(node, {"type", "object", "target", "target_heading", "rest", "rest_state", "sweep_start", "sweep_angle", "seed", "time_limit"},
+  r.keys(node,
+         {"type", "object", "target", "target_heading", "rest", "rest_state", "sweep_start",
+          "sweep_angle", "seed", "time_limit"},
          "the request");
   static const std::map<std::string, RequestType> types = {
-      {"move_to", RequestType::move_to}, {"grasp", RequestType::grasp},
-      {"rest", RequestType::rest},       {"sweep", RequestType::sweep},
-      {"check_graspable", RequestType::check_graspable}, {"check_movable", RequestType::check_movable}};
+      {"move_to", RequestType::move_to},
+      {"grasp", RequestType::grasp},
+      {"rest", RequestType::rest},
+      {"sweep", RequestType::sweep},
+      {"check_graspable", RequestType::check_graspable},
+      {"check_movable", RequestType::check_movable}};
   Request request;
   const YAML::Node type = r.required(node, "type", "request");
   const auto found = types.find(r.text(type, "request type"));
   if (found == types.end())
-    failAt(r.file, type, "unknown request type '" + type.Scalar() + "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
+    failAt(r.file, type,
+           "unknown request type '" + type.Scalar() +
+               "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
   request.type = found->second;
   if (node["object"]) request.object = r.text(node["object"], "request object");
   if (node["target"]) {
     const auto target = r.numbers(node["target"], "request target", 2);
     request.target = Eigen::Vector2d(target[0], target[1]);
   }
-  if (node["target_heading"]) request.target_heading = r.number(node["target_heading"], "request target_heading");
+  if (node["target_heading"])
+    request.target_heading = r.number(node["target_heading"], "request target_heading");
   if (const YAML::Node rest = node["rest"]) {
     const std::string value = r.text(rest, "request rest");
-    if (value != "stay" && value != "settle") failAt(r.file, rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
+    if (value != "stay" && value != "settle")
+      failAt(r.file, rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
     request.rest = value == "stay" ? RestType::stay : RestType::settle;
   }
-  if (node["rest_state"]) request.rest_state = toJoints(r.numbers(node["rest_state"], "request rest_state"));
-  if (node["sweep_start"]) request.sweep_start = r.number(node["sweep_start"], "request sweep_start");
-  if (node["sweep_angle"]) request.sweep_angle = r.number(node["sweep_angle"], "request sweep_angle");
+  if (node["rest_state"])
+    request.rest_state = toJoints(r.numbers(node["rest_state"], "request rest_state"));
+  if (node["sweep_start"])
+    request.sweep_start = r.number(node["sweep_start"], "request sweep_start");
+  if (node["sweep_angle"])
+    request.sweep_angle = r.number(node["sweep_angle"], "request sweep_angle");
   if (const YAML::Node seed = node["seed"]) {
     const double value = r.number(seed, "request seed");
-    if (value < 0 || value != std::floor(value) || value > 4294967295.0) failAt(r.file, seed, "request seed must be a whole number >= 0");
+    if (value < 0 || value != std::floor(value) || value > 4294967295.0)
+      failAt(r.file, seed, "request seed must be a whole number >= 0");
     request.seed = static_cast<unsigned>(value);
   }
   if (node["time_limit"]) request.time_limit = r.positive(node["time_limit"], "request time_limit");
@@ -152,12 +177,18 @@ Request readRequest(const Reader& r, const YAML::Node& node) {
 
 const char* toString(RequestType type) {
   switch (type) {
-    case RequestType::move_to: return "move_to";
-    case RequestType::grasp: return "grasp";
-    case RequestType::rest: return "rest";
-    case RequestType::sweep: return "sweep";
-    case RequestType::check_graspable: return "check_graspable";
-    case RequestType::check_movable: return "check_movable";
+    case RequestType::move_to:
+      return "move_to";
+    case RequestType::grasp:
+      return "grasp";
+    case RequestType::rest:
+      return "rest";
+    case RequestType::sweep:
+      return "sweep";
+    case RequestType::check_graspable:
+      return "check_graspable";
+    case RequestType::check_movable:
+      return "check_movable";
   }
   return "?";
 }
@@ -192,19 +223,25 @@ Scene Scene::load(const std::string& path) {
     scene.table_size = {size[0], size[1]};
   }
   if (const YAML::Node objects = root["objects"]) {
-    if (!objects.IsSequence() && !objects.IsNull()) failAt(path, objects, "'objects' must be a list");
+    if (!objects.IsSequence() && !objects.IsNull())
+      failAt(path, objects, "'objects' must be a list");
     std::vector<YAML::Node> nodes;
     for (const auto& node : objects) {
       SceneObject object = readObject(r, node);
       for (size_t k = 0; k < scene.objects.size(); ++k) {
         const ObjectSpec& other = scene.objects[k].spec;
-        if (other.name == object.spec.name) failAt(path, node["name"], "duplicate object name '" + object.spec.name + "'");
+        if (other.name == object.spec.name)
+          failAt(path, node["name"], "duplicate object name '" + object.spec.name + "'");
         if (planar::overlap(footprint(other), footprint(object.spec)))
-          failAt(path, node, "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" + where(path, nodes[k]) + "is the other)");
+          failAt(path, node,
+                 "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" +
+                     where(path, nodes[k]) + "is the other)");
       }
       if (!scene.onTable({object.spec.pose.x, object.spec.pose.y}))
-        failAt(path, node["position"], "object '" + object.spec.name + "' is off the table (a " + std::to_string(scene.table_size.x()) +
-                                           " x " + std::to_string(scene.table_size.y()) + " m square around the base)");
+        failAt(path, node["position"],
+               "object '" + object.spec.name + "' is off the table (a " +
+                   std::to_string(scene.table_size.x()) + " x " +
+                   std::to_string(scene.table_size.y()) + " m square around the base)");
       nodes.push_back(node);
       scene.objects.push_back(std::move(object));
     }

@@ -45,33 +45,48 @@ Shape Shape::sphere(double radius) {
 
 const char* toString(Shape::Kind kind) {
   switch (kind) {
-    case Shape::Kind::box: return "box";
-    case Shape::Kind::cylinder: return "cylinder";
-    case Shape::Kind::sphere: return "sphere";
-    case Shape::Kind::mesh: return "mesh";
+    case Shape::Kind::box:
+      return "box";
+    case Shape::Kind::cylinder:
+      return "cylinder";
+    case Shape::Kind::sphere:
+      return "sphere";
+    case Shape::Kind::mesh:
+      return "mesh";
   }
   return "?";
 }
 
 const char* toString(IkFailure failure) {
   switch (failure) {
-    case IkFailure::none: return "none";
-    case IkFailure::too_far: return "target out of reach (too far)";
-    case IkFailure::too_close: return "target out of reach (too close to the base)";
-    case IkFailure::joint_limits: return "every solution violates the joint limits";
-    case IkFailure::invalid_target: return "target is not a finite pose";
+    case IkFailure::none:
+      return "none";
+    case IkFailure::too_far:
+      return "target out of reach (too far)";
+    case IkFailure::too_close:
+      return "target out of reach (too close to the base)";
+    case IkFailure::joint_limits:
+      return "every solution violates the joint limits";
+    case IkFailure::invalid_target:
+      return "target is not a finite pose";
   }
   return "?";
 }
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::solved: return "solved";
-    case PlanStatus::start_invalid: return "start_invalid";
-    case PlanStatus::goals_invalid: return "goals_invalid";
-    case PlanStatus::iteration_limit: return "iteration_limit";
-    case PlanStatus::time_limit: return "time_limit";
-    case PlanStatus::cancelled: return "cancelled";
+    case PlanStatus::solved:
+      return "solved";
+    case PlanStatus::start_invalid:
+      return "start_invalid";
+    case PlanStatus::goals_invalid:
+      return "goals_invalid";
+    case PlanStatus::iteration_limit:
+      return "iteration_limit";
+    case PlanStatus::time_limit:
+      return "time_limit";
+    case PlanStatus::cancelled:
+      return "cancelled";
   }
   return "?";
 }

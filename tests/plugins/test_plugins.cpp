@@ -22,7 +22,8 @@ class TestArm : public manip::ArmModel {
   const std::vector<manip::JointInfo>& joints() const override { return joints_; }
   const std::vector<manip::LinkInfo>& links() const override { return links_; }
   const std::vector<std::pair<int, int>>& selfCollisionPairs() const override { return pairs_; }
-  void linkFrames(const manip::JointVector& q, std::vector<Eigen::Isometry3d>& frames) const override {
+  void linkFrames(const manip::JointVector& q,
+                  std::vector<Eigen::Isometry3d>& frames) const override {
     frames.assign(2, Eigen::Isometry3d::Identity());
     frames[1].rotate(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()));
   }
@@ -59,10 +60,14 @@ class TestWorld : public manip::CollisionWorld {
   void moveObject(const std::string&, const manip::PlanarPose&) override {}
   void removeObject(const std::string&) override {}
   void setObjectMode(const std::string&, manip::ObjectMode, const manip::JointVector&) override {}
-  manip::PlanarPose objectPose(const std::string&, const manip::JointVector&) const override { return {}; }
+  manip::PlanarPose objectPose(const std::string&, const manip::JointVector&) const override {
+    return {};
+  }
   bool inCollision(const manip::JointVector&) const override { return false; }
   std::optional<manip::Contact> explain(const manip::JointVector&) const override { return {}; }
-  std::unique_ptr<manip::CollisionWorld> clone() const override { return std::make_unique<TestWorld>(*this); }
+  std::unique_ptr<manip::CollisionWorld> clone() const override {
+    return std::make_unique<TestWorld>(*this);
+  }
 };
 
 class TestPlanner : public manip::Planner {

@@ -12,8 +12,10 @@
 namespace manip::test {
 
 // Board square centres in the base frame (shared/spec/handeye-robot.md), metres.
-inline constexpr std::array<double, 9> kSquareX = {0.336, 0.280, 0.230, 0.280, 0.230, 0.175, 0.230, 0.175, 0.124};
-inline constexpr std::array<double, 9> kSquareY = {-0.230, -0.280, -0.336, -0.175, -0.230, -0.280, -0.125, -0.175, -0.230};
+inline constexpr std::array<double, 9> kSquareX = {0.336, 0.280, 0.230, 0.280, 0.230,
+                                                   0.175, 0.230, 0.175, 0.124};
+inline constexpr std::array<double, 9> kSquareY = {-0.230, -0.280, -0.336, -0.175, -0.230,
+                                                   -0.280, -0.125, -0.175, -0.230};
 inline constexpr double kPieceRadius = 0.0185, kPieceHeight = 0.030;
 inline constexpr double kSpawnX = 0.200, kSpawnY = 0.200;
 
@@ -24,7 +26,8 @@ inline ObjectSpec gamePiece(const std::string& name, double x, double y) {
 // A full board (nine pieces) and the next piece at the spawn point.
 inline std::vector<ObjectSpec> fullBoardScene() {
   std::vector<ObjectSpec> scene;
-  for (int i = 0; i < 9; ++i) scene.push_back(gamePiece("square" + std::to_string(i), kSquareX[i], kSquareY[i]));
+  for (int i = 0; i < 9; ++i)
+    scene.push_back(gamePiece("square" + std::to_string(i), kSquareX[i], kSquareY[i]));
   scene.push_back(gamePiece("next", kSpawnX, kSpawnY));
   return scene;
 }

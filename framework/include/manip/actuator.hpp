@@ -28,7 +28,8 @@ struct ObjectState {
 };
 
 // Called as execution goes on (a simulator: at its recording rate), for replays.
-using FrameCallback = std::function<void(double time, const JointVector& q, const std::vector<ObjectState>& objects)>;
+using FrameCallback =
+    std::function<void(double time, const JointVector& q, const std::vector<ObjectState>& objects)>;
 
 class MANIP_API Actuator : public Plugin {
  public:

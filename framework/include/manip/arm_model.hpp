@@ -13,9 +13,9 @@ namespace manip {
 
 struct JointInfo {
   std::string name;
-  double lower = 0.0;  // rad
-  double upper = 0.0;  // rad
-  double max_velocity = 0.0;  // rad/s, 0 when the description gives none
+  double lower = 0.0;                               // rad
+  double upper = 0.0;                               // rad
+  double max_velocity = 0.0;                        // rad/s, 0 when the description gives none
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the frame of the link it moves
 };
 

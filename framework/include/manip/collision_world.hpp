@@ -23,7 +23,7 @@ struct ObjectSpec {
 enum class ObjectMode { obstacle, ignored, attached };
 
 struct Contact {
-  std::string first;   // a link name, or "object:<name>"
+  std::string first;  // a link name, or "object:<name>"
   std::string second;
   std::string describe() const { return first + " touches " + second; }
 };

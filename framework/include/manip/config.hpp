@@ -2,29 +2,29 @@
 // description they share. Relative paths resolve against the config file's folder.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "manip/types.hpp"
 
 namespace manip {
 
 struct RobotDescription {
-  std::string urdf;       // absolute path
+  std::string urdf;  // absolute path
   std::string base_link;
   std::string tool_link;
 };
 
 struct RoleEntry {
-  std::string plugin;     // a plugin name or a library path
-  YAML::Node node;        // the whole entry; the plugin reads its keys other than `plugin`
+  std::string plugin;  // a plugin name or a library path
+  YAML::Node node;     // the whole entry; the plugin reads its keys other than `plugin`
 };
 
 struct RobotConfig {
-  std::string file;                       // as given
+  std::string file;  // as given
   RobotDescription robot;
   std::vector<std::string> plugin_paths;  // resolved
   std::map<std::string, RoleEntry> roles;

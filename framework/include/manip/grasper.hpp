@@ -11,7 +11,8 @@
 //
 //   auto robot = manip::Robot::load("config/handeye_sim.yaml");
 //   manip::Grasper grasper(*robot);
-//   auto result = grasper.run(manip::Scene::load("scene.yaml"), manip::Request::moveTo("blue1", {0.23, -0.23}));
+//   auto result = grasper.run(manip::Scene::load("scene.yaml"), manip::Request::moveTo("blue1",
+//   {0.23, -0.23}));
 #pragma once
 
 #include <string>
@@ -23,19 +24,30 @@
 namespace manip {
 
 enum class ErrorKind {
-  none, invalid_request, no_grasp_state, no_grasp_path, no_deliver_state, no_deliver_path, no_rest_path,
-  lost_object, pickup_unreachable, dropoff_unreachable, start_in_collision, timeout, actuator_fault
+  none,
+  invalid_request,
+  no_grasp_state,
+  no_grasp_path,
+  no_deliver_state,
+  no_deliver_path,
+  no_rest_path,
+  lost_object,
+  pickup_unreachable,
+  dropoff_unreachable,
+  start_in_collision,
+  timeout,
+  actuator_fault
 };
 const char* toString(ErrorKind kind);
 
 struct GrasperOptions {
   double heading_step = 5.0 * 3.141592653589793 / 180.0;  // rad, between sampled headings
-  double approach_distance = 0.045;  // m, straight approach and retreat along the fingers
-  double line_step = 0.005;          // m, between IK points on straight tool lines
-  double padding = 0.001;            // m, added to every object while planning
+  double approach_distance = 0.045;    // m, straight approach and retreat along the fingers
+  double line_step = 0.005;            // m, between IK points on straight tool lines
+  double padding = 0.001;              // m, added to every object while planning
   double placement_tolerance = 0.010;  // m, how far from the target a delivered piece may end
   int max_replans = 2;
-  double max_joint_speed = 0.6;      // rad/s when executing
+  double max_joint_speed = 0.6;         // rad/s when executing
   double max_joint_acceleration = 2.0;  // rad/s^2 when executing
   PlanningParameters planning{0.1, 0.005, 20000, 5.0, 1, true};
 };
@@ -43,7 +55,7 @@ struct GrasperOptions {
 struct Phase {
   std::string name;  // grasp, deliver, disengage, rest, approach, sweep
   Path path;
-  double planning_time = 0.0;  // s, planning and smoothing
+  double planning_time = 0.0;     // s, planning and smoothing
   PlanningStatistics statistics;  // from the planner (empty for phases computed directly)
 };
 

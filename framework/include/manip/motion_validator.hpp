@@ -18,8 +18,8 @@ enum class MotionCheck { valid, out_of_limits, collision, inadmissible };
 class MANIP_API MotionValidator {
  public:
   // `resolution` is the largest change of any joint between two checked configurations.
-  MotionValidator(const ArmModel& arm, const CollisionWorld& world, const MotionConstraint* constraint,
-                  double resolution);
+  MotionValidator(const ArmModel& arm, const CollisionWorld& world,
+                  const MotionConstraint* constraint, double resolution);
 
   bool withinLimits(const JointVector& q) const;
   // Within limits and collision-free.

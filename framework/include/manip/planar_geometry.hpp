@@ -15,8 +15,12 @@ struct Frame2 {
   double c = 1.0, s = 0.0;  // cos and sin of the heading
   Eigen::Vector2d t = Eigen::Vector2d::Zero();
 
-  Eigen::Vector2d apply(const Eigen::Vector2d& p) const { return {c * p.x() - s * p.y() + t.x(), s * p.x() + c * p.y() + t.y()}; }
-  Frame2 operator*(const Frame2& o) const { return {c * o.c - s * o.s, s * o.c + c * o.s, apply(o.t)}; }
+  Eigen::Vector2d apply(const Eigen::Vector2d& p) const {
+    return {c * p.x() - s * p.y() + t.x(), s * p.x() + c * p.y() + t.y()};
+  }
+  Frame2 operator*(const Frame2& o) const {
+    return {c * o.c - s * o.s, s * o.c + c * o.s, apply(o.t)};
+  }
   static Frame2 fromAngle(double angle, Eigen::Vector2d t = Eigen::Vector2d::Zero()) {
     return {std::cos(angle), std::sin(angle), t};
   }
@@ -41,16 +45,20 @@ struct Shape2 {
   }
 };
 
-inline bool separatedAlong(const Shape2& a, const Shape2& b, const Eigen::Vector2d& d, double nx, double ny) {
-  const double ra = a.hx * std::abs(a.pose.c * nx + a.pose.s * ny) + a.hy * std::abs(-a.pose.s * nx + a.pose.c * ny);
-  const double rb = b.hx * std::abs(b.pose.c * nx + b.pose.s * ny) + b.hy * std::abs(-b.pose.s * nx + b.pose.c * ny);
+inline bool separatedAlong(const Shape2& a, const Shape2& b, const Eigen::Vector2d& d, double nx,
+                           double ny) {
+  const double ra = a.hx * std::abs(a.pose.c * nx + a.pose.s * ny) +
+                    a.hy * std::abs(-a.pose.s * nx + a.pose.c * ny);
+  const double rb = b.hx * std::abs(b.pose.c * nx + b.pose.s * ny) +
+                    b.hy * std::abs(-b.pose.s * nx + b.pose.c * ny);
   return std::abs(d.x() * nx + d.y() * ny) > ra + rb;
 }
 
 inline bool rectanglesOverlap(const Shape2& a, const Shape2& b) {
   const Eigen::Vector2d d = b.pose.t - a.pose.t;
-  return !(separatedAlong(a, b, d, a.pose.c, a.pose.s) || separatedAlong(a, b, d, -a.pose.s, a.pose.c) ||
-           separatedAlong(a, b, d, b.pose.c, b.pose.s) || separatedAlong(a, b, d, -b.pose.s, b.pose.c));
+  return !(
+      separatedAlong(a, b, d, a.pose.c, a.pose.s) || separatedAlong(a, b, d, -a.pose.s, a.pose.c) ||
+      separatedAlong(a, b, d, b.pose.c, b.pose.s) || separatedAlong(a, b, d, -b.pose.s, b.pose.c));
 }
 
 inline bool rectangleCircleOverlap(const Shape2& rect, const Shape2& circle) {

@@ -15,10 +15,10 @@ class CollisionWorld;
 class MotionConstraint;
 
 struct PlanningParameters {
-  double step_size = 0.1;            // rad, longest edge added to a tree (max-norm)
-  double check_resolution = 0.01;    // rad, spacing of collision checks along an edge
+  double step_size = 0.1;          // rad, longest edge added to a tree (max-norm)
+  double check_resolution = 0.01;  // rad, spacing of collision checks along an edge
   int max_iterations = 20000;
-  double time_limit = 5.0;           // s
+  double time_limit = 5.0;  // s
   unsigned seed = 1;
   bool smooth = true;
 };
@@ -29,10 +29,17 @@ struct PlanningProblem {
   const CollisionWorld* world = nullptr;
   const MotionConstraint* constraint = nullptr;  // null: unconstrained
   PlanningParameters parameters;
-  const std::atomic<bool>* cancel = nullptr;     // set to true from another thread to stop
+  const std::atomic<bool>* cancel = nullptr;  // set to true from another thread to stop
 };
 
-enum class PlanStatus { solved, start_invalid, goals_invalid, iteration_limit, time_limit, cancelled };
+enum class PlanStatus {
+  solved,
+  start_invalid,
+  goals_invalid,
+  iteration_limit,
+  time_limit,
+  cancelled
+};
 const char* toString(PlanStatus status);
 
 struct PlanningStatistics {

@@ -53,12 +53,10 @@ struct PluginDescriptor {
 
 // Role must be an interface with a static `kRole`; Class must be constructible from
 // PluginContext&. The descriptor is the library's only exported symbol.
-#define MANIP_PLUGIN(Role, Name, Class)                                                  \
-  extern "C" BOOST_SYMBOL_EXPORT const ::manip::PluginDescriptor                         \
-      MANIP_PLUGIN_DESCRIPTOR_SYMBOL;                                                    \
-  extern "C" BOOST_SYMBOL_EXPORT const ::manip::PluginDescriptor                         \
-      MANIP_PLUGIN_DESCRIPTOR_SYMBOL = {                                                 \
-          ::manip::kPluginApiVersion, Role::kRole, Name,                                 \
-          [](::manip::PluginContext& context) -> ::manip::Plugin* {                      \
-            return static_cast<Role*>(new Class(context));                               \
-          }};
+#define MANIP_PLUGIN(Role, Name, Class)                                                           \
+  extern "C" BOOST_SYMBOL_EXPORT const ::manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL;  \
+  extern "C" BOOST_SYMBOL_EXPORT const ::manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL = \
+      {::manip::kPluginApiVersion, Role::kRole, Name,                                             \
+       [](::manip::PluginContext& context) -> ::manip::Plugin* {                                  \
+         return static_cast<Role*>(new Class(context));                                           \
+       }};

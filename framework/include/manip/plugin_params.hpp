@@ -4,10 +4,10 @@
 // rejectUnknown(), so a misspelt key is an error with file:line:column, never ignored.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
 #include <set>
 #include <string>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "manip/types.hpp"
 

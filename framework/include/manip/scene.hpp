@@ -19,15 +19,15 @@ enum class RestType { stay, settle };
 
 struct Request {
   RequestType type = RequestType::move_to;
-  std::string object;                       // move_to, grasp, check_graspable, check_movable
-  std::optional<Eigen::Vector2d> target;    // move_to, check_movable
-  std::optional<double> target_heading;     // optional for move_to: the bracket's final heading
+  std::string object;                     // move_to, grasp, check_graspable, check_movable
+  std::optional<Eigen::Vector2d> target;  // move_to, check_movable
+  std::optional<double> target_heading;   // optional for move_to: the bracket's final heading
   RestType rest = RestType::settle;
   std::optional<JointVector> rest_state;    // default: all joints 0
   double sweep_start = 1.5707963267948966;  // sweep: shoulder angle to start from (elbow 0)
   double sweep_angle = -3.141592653589793;  // sweep: signed swing of the shoulder
   unsigned seed = 1;
-  double time_limit = 5.0;                  // s, for the whole request
+  double time_limit = 5.0;  // s, for the whole request
 
   static Request moveTo(std::string object, Eigen::Vector2d target);
   static Request sweep(double start, double angle);

@@ -29,25 +29,29 @@ constexpr btScalar kMargin = btScalar(1e-4);
 
 btTransform toBullet(const Eigen::Isometry3d& t) {
   const Eigen::Matrix3d& r = t.linear();
-  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+  return btTransform(
+      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
 std::shared_ptr<btConvexShape> makeShape(const Shape& shape, double padding) {
   std::shared_ptr<btConvexShape> result;
   switch (shape.kind) {
     case Shape::Kind::box:
-      result = std::make_shared<btBoxShape>(
-          btVector3(shape.box_size.x() / 2 + padding, shape.box_size.y() / 2 + padding, shape.box_size.z() / 2));
+      result = std::make_shared<btBoxShape>(btVector3(shape.box_size.x() / 2 + padding,
+                                                      shape.box_size.y() / 2 + padding,
+                                                      shape.box_size.z() / 2));
       break;
     case Shape::Kind::cylinder:
-      result = std::make_shared<btCylinderShapeZ>(btVector3(shape.radius + padding, shape.radius + padding, shape.height / 2));
+      result = std::make_shared<btCylinderShapeZ>(
+          btVector3(shape.radius + padding, shape.radius + padding, shape.height / 2));
       break;
     case Shape::Kind::sphere:
       return std::make_shared<btSphereShape>(shape.radius + padding);  // its margin is its radius
     case Shape::Kind::mesh: {
       auto hull = std::make_shared<btConvexHullShape>();
-      for (const auto& point : shape.hull_points) hull->addPoint(btVector3(point.x(), point.y(), point.z()), false);
+      for (const auto& point : shape.hull_points)
+        hull->addPoint(btVector3(point.x(), point.y(), point.z()), false);
       hull->recalcLocalAabb();
       hull->optimizeConvexHull();
       hull->setMargin(kMargin + padding);
@@ -61,10 +65,14 @@ std::shared_ptr<btConvexShape> makeShape(const Shape& shape, double padding) {
 // Objects rest on the table: the lowest point of the shape is at z = 0.
 double bottomOf(const Shape& shape) {
   switch (shape.kind) {
-    case Shape::Kind::box: return -shape.box_size.z() / 2;
-    case Shape::Kind::cylinder: return -shape.height / 2;
-    case Shape::Kind::sphere: return -shape.radius;
-    case Shape::Kind::mesh: break;
+    case Shape::Kind::box:
+      return -shape.box_size.z() / 2;
+    case Shape::Kind::cylinder:
+      return -shape.height / 2;
+    case Shape::Kind::sphere:
+      return -shape.radius;
+    case Shape::Kind::mesh:
+      break;
   }
   double lowest = 0.0;
   for (const auto& point : shape.hull_points) lowest = std::min(lowest, point.z());
@@ -144,7 +152,9 @@ class BulletCollision : public CollisionWorld {
     return contact;
   }
 
-  std::unique_ptr<CollisionWorld> clone() const override { return std::make_unique<BulletCollision>(*this); }
+  std::unique_ptr<CollisionWorld> clone() const override {
+    return std::make_unique<BulletCollision>(*this);
+  }
 
  private:
   int toolLink() const { return static_cast<int>(arm_->links().size()) - 1; }
@@ -195,7 +205,8 @@ class BulletCollision : public CollisionWorld {
   bool check(const JointVector& q, Contact* contact) const {
     arm_->linkFrames(q, frames_);
     for (size_t b = 0; b < arm_bodies_.size(); ++b)
-      if (body_link_[b] != 0) arm_bodies_[b].place(toBullet(frames_[body_link_[b]] * body_origin_[b]));
+      if (body_link_[b] != 0)
+        arm_bodies_[b].place(toBullet(frames_[body_link_[b]] * body_origin_[b]));
 
     for (const auto& [link_a, link_b] : arm_->selfCollisionPairs())
       for (size_t a = 0; a < arm_bodies_.size(); ++a)
@@ -207,9 +218,12 @@ class BulletCollision : public CollisionWorld {
     const auto& entries = table_.entries();
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].mode != ObjectMode::obstacle) continue;
-      if (touches_base_[i]) return report(contact, [this] { return arm_->links()[0].name; }, objectOf(i));
+      if (touches_base_[i])
+        return report(
+            contact, [this] { return arm_->links()[0].name; }, objectOf(i));
       for (size_t b = 0; b < arm_bodies_.size(); ++b)
-        if (body_link_[b] != 0 && touching(arm_bodies_[b], objects_[i])) return report(contact, linkOf(b), objectOf(i));
+        if (body_link_[b] != 0 && touching(arm_bodies_[b], objects_[i]))
+          return report(contact, linkOf(b), objectOf(i));
     }
     // A carried object moves with the tool; it may touch the hand that carries it, nothing else.
     const Eigen::Isometry2d tool = planarPart(frames_.back() * arm_->toolOffset());
@@ -218,7 +232,8 @@ class BulletCollision : public CollisionWorld {
       Body carried = objects_[i];
       carried.place(restingPose(entries[i].spec, toPose(tool * entries[i].in_tool)));
       for (size_t b = 0; b < arm_bodies_.size(); ++b)
-        if (body_link_[b] != toolLink() && touching(arm_bodies_[b], carried)) return report(contact, objectOf(i), linkOf(b));
+        if (body_link_[b] != toolLink() && touching(arm_bodies_[b], carried))
+          return report(contact, objectOf(i), linkOf(b));
       for (size_t k = 0; k < entries.size(); ++k)
         if (k != i && entries[k].mode == ObjectMode::obstacle && touching(carried, objects_[k]))
           return report(contact, objectOf(i), objectOf(k));
@@ -228,10 +243,10 @@ class BulletCollision : public CollisionWorld {
 
   const ArmModel* arm_;
   ObjectTable table_;
-  std::vector<int> body_link_;                   // for each arm body, its link
-  std::vector<Eigen::Isometry3d> body_origin_;   // for each arm body, its pose in the link
-  std::vector<Body> objects_;                    // parallel to table_.entries()
-  std::vector<bool> touches_base_;               // parallel to table_.entries()
+  std::vector<int> body_link_;                  // for each arm body, its link
+  std::vector<Eigen::Isometry3d> body_origin_;  // for each arm body, its pose in the link
+  std::vector<Body> objects_;                   // parallel to table_.entries()
+  std::vector<bool> touches_base_;              // parallel to table_.entries()
   // Scratch for one query.
   mutable std::vector<Body> arm_bodies_;
   mutable std::vector<Eigen::Isometry3d> frames_;

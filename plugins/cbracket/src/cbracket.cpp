@@ -34,8 +34,10 @@ class CBracket : public MotionConstraint {
       context.params.fail("max_deviation", "'max_deviation' must be between 0 and pi radians");
     if (rotate_step_ <= 0.0 || rotate_step_ > std::numbers::pi / 4)
       context.params.fail("rotate_step", "'rotate_step' must be between 0 and pi/4 radians");
-    if (tolerance_ < 0.0) context.params.fail("position_tolerance", "'position_tolerance' must not be negative");
-    if (max_joint_jump_ <= 0.0) context.params.fail("max_joint_jump", "'max_joint_jump' must be positive");
+    if (tolerance_ < 0.0)
+      context.params.fail("position_tolerance", "'position_tolerance' must not be negative");
+    if (max_joint_jump_ <= 0.0)
+      context.params.fail("max_joint_jump", "'max_joint_jump' must be positive");
     cos_deviation_ = std::cos(max_deviation_);
     tan_deviation_ = std::tan(max_deviation_);
   }
@@ -47,13 +49,15 @@ class CBracket : public MotionConstraint {
     return distanceToCone(motion, fingers) <= tolerance_;
   }
 
-  bool repair(const JointVector& from, const JointVector& goal, Motion motion, JointVector& repaired) const override {
+  bool repair(const JointVector& from, const JointVector& goal, Motion motion,
+              JointVector& repaired) const override {
     const PlanarPose start = bracket(from), target = bracket(goal);
     // Forward, the fingers should come to point at the goal; backward (growing from the goal)
     // at the node we grew from, which lies away from the goal.
     Eigen::Vector2d wanted(target.x - start.x, target.y - start.y);
     if (motion == Motion::backward) wanted = -wanted;
-    const double wanted_heading = wanted.squaredNorm() > 1e-18 ? std::atan2(wanted.y(), wanted.x()) : target.heading;
+    const double wanted_heading =
+        wanted.squaredNorm() > 1e-18 ? std::atan2(wanted.y(), wanted.x()) : target.heading;
     const double turn = wrapAngle(wanted_heading - start.heading);
     const double step = std::copysign(std::min(rotate_step_, std::abs(turn)), turn);
     if (std::abs(step) < 1e-12) return false;
@@ -75,7 +79,8 @@ class CBracket : public MotionConstraint {
  private:
   PlanarPose bracket(const JointVector& q) const {
     const Eigen::Isometry3d t = arm_->toolFrame(q);
-    return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+    return {t.translation().x(), t.translation().y(),
+            std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
   }
 
   // How far `motion` lies outside the cone of directions within max_deviation of `fingers`.

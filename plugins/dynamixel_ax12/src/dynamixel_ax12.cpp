@@ -28,8 +28,8 @@ constexpr double kRadPerSecondPerSpeedUnit = 0.111 * 2 * M_PI / 60.0;  // 0.111 
 struct Joint {
   std::string name;
   std::uint8_t id = 1;
-  double offset = 0.0;     // rad: joint angle at tick 512
-  double direction = 1.0;  // +1 or -1
+  double offset = 0.0;              // rad: joint angle at tick 512
+  double direction = 1.0;           // +1 or -1
   double lower = 0.0, upper = 0.0;  // rad, the tightest of config, URDF and servo
   bool faulted = false;
   std::string fault;
@@ -42,7 +42,8 @@ class Ax12Actuator : public Actuator {
     PluginParams& p = context.params;
     BusOptions bus;
     bus.port = p.text("port", "");
-    if (bus.port.empty()) p.fail("port", "missing required parameter 'port' (the serial device, such as /dev/ttyUSB0)");
+    if (bus.port.empty())
+      p.fail("port", "missing required parameter 'port' (the serial device, such as /dev/ttyUSB0)");
     bus.baud = static_cast<unsigned>(p.integer("baud", 1000000));
     bus.timeout = p.number("timeout", 0.02);
     bus.retries = p.integer("retries", 2);
@@ -52,9 +53,12 @@ class Ax12Actuator : public Actuator {
     tolerance_ = p.number("position_tolerance", 0.02);
     move_timeout_ = p.number("move_timeout", 5.0);
     time_scale_ = p.number("time_scale", 1.0);
-    if (bus.timeout <= 0 || bus.retries < 0) p.fail("timeout", "'timeout' must be positive and 'retries' not negative");
+    if (bus.timeout <= 0 || bus.retries < 0)
+      p.fail("timeout", "'timeout' must be positive and 'retries' not negative");
     if (speed_limit_ <= 0 || tolerance_ <= 0 || move_timeout_ <= 0 || time_scale_ <= 0)
-      p.fail("speed_limit", "'speed_limit', 'position_tolerance', 'move_timeout' and 'time_scale' must be positive");
+      p.fail(
+          "speed_limit",
+          "'speed_limit', 'position_tolerance', 'move_timeout' and 'time_scale' must be positive");
     readJoints(p);
     bus_ = std::make_unique<SerialBus>(bus);
     startUp();
@@ -62,31 +66,42 @@ class Ax12Actuator : public Actuator {
 
   ~Ax12Actuator() override {
     try {
-      for (const Joint& joint : joints_) bus_->request(joint.id, writePacket(joint.id, torque_enable, {0}));
+      for (const Joint& joint : joints_)
+        bus_->request(joint.id, writePacket(joint.id, torque_enable, {0}));
     } catch (...) {  // shutting down: nothing more to do about a bus that is gone
     }
   }
 
   ExecutionResult execute(const Trajectory& trajectory) override {
     for (const Joint& joint : joints_)
-      if (joint.faulted) return {false, "servo " + std::to_string(joint.id) + " (" + joint.name + ") has a latched fault: " + joint.fault};
+      if (joint.faulted)
+        return {false, "servo " + std::to_string(joint.id) + " (" + joint.name +
+                           ") has a latched fault: " + joint.fault};
     if (trajectory.points.empty()) return {};
     const auto started = Clock::now();
     for (size_t k = 0; k < trajectory.points.size(); ++k) {
       const JointVector& q = trajectory.points[k];
-      if (q.size() != static_cast<int>(joints_.size())) return {false, "dynamixel_ax12: trajectory has the wrong number of joints"};
+      if (q.size() != static_cast<int>(joints_.size()))
+        return {false, "dynamixel_ax12: trajectory has the wrong number of joints"};
       const double dt = k == 0 ? 0.0 : trajectory.times[k] - trajectory.times[k - 1];
       std::vector<std::pair<std::uint8_t, Bytes>> goals;
       for (size_t j = 0; j < joints_.size(); ++j) {
-        const double previous = k == 0 ? present_[j] : trajectory.points[k - 1][static_cast<int>(j)];
-        const double speed = dt > 0 ? std::abs(q[static_cast<int>(j)] - previous) / (dt * time_scale_) : speed_limit_;
-        const std::uint16_t ticks = toTicks(joints_[j], q[static_cast<int>(j)]), units = speedUnits(speed);
-        const Bytes data{static_cast<std::uint8_t>(ticks & 0xFF), static_cast<std::uint8_t>(ticks >> 8),
-                         static_cast<std::uint8_t>(units & 0xFF), static_cast<std::uint8_t>(units >> 8)};
+        const double previous =
+            k == 0 ? present_[j] : trajectory.points[k - 1][static_cast<int>(j)];
+        const double speed = dt > 0
+                                 ? std::abs(q[static_cast<int>(j)] - previous) / (dt * time_scale_)
+                                 : speed_limit_;
+        const std::uint16_t ticks = toTicks(joints_[j], q[static_cast<int>(j)]),
+                            units = speedUnits(speed);
+        const Bytes data{
+            static_cast<std::uint8_t>(ticks & 0xFF), static_cast<std::uint8_t>(ticks >> 8),
+            static_cast<std::uint8_t>(units & 0xFF), static_cast<std::uint8_t>(units >> 8)};
         goals.emplace_back(joints_[j].id, data);
       }
       // Wait for this waypoint's time, then command it.
-      std::this_thread::sleep_until(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(trajectory.times[k] * time_scale_)));
+      std::this_thread::sleep_until(
+          started + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(trajectory.times[k] * time_scale_)));
       bus_->send(syncWritePacket(goal_position, 4, goals));
       if (auto fault = readPresent()) return {false, *fault};
     }
@@ -96,12 +111,15 @@ class Ax12Actuator : public Actuator {
     for (;;) {
       bool there = true;
       for (size_t j = 0; j < joints_.size(); ++j)
-        there = there && std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) <= tolerance_;
+        there = there &&
+                std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) <= tolerance_;
       if (there) return {};
       if (Clock::now() > deadline) {
         for (size_t j = 0; j < joints_.size(); ++j)
           if (std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) > tolerance_)
-            return {false, "servo " + std::to_string(joints_[j].id) + " (" + joints_[j].name + ") did not reach its goal within " + std::to_string(move_timeout_) + " s"};
+            return {false, "servo " + std::to_string(joints_[j].id) + " (" + joints_[j].name +
+                               ") did not reach its goal within " + std::to_string(move_timeout_) +
+                               " s"};
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       if (auto fault = readPresent()) return {false, *fault};
@@ -120,7 +138,8 @@ class Ax12Actuator : public Actuator {
     const auto& arm_joints = arm_->joints();
     const YAML::Node list = p.node("joints");
     if (list && (!list.IsSequence() || list.size() != arm_joints.size()))
-      p.fail("joints", "'joints' must list one entry per arm joint (" + std::to_string(arm_joints.size()) + ")");
+      p.fail("joints", "'joints' must list one entry per arm joint (" +
+                           std::to_string(arm_joints.size()) + ")");
     for (size_t j = 0; j < arm_joints.size(); ++j) {
       Joint joint;
       joint.name = arm_joints[j].name;
@@ -134,7 +153,8 @@ class Ax12Actuator : public Actuator {
         joint.id = static_cast<std::uint8_t>(id);
         joint.offset = entry.number("offset", 0.0);
         joint.direction = entry.number("direction", 1.0);
-        if (joint.direction != 1.0 && joint.direction != -1.0) entry.fail("direction", "'direction' must be 1 or -1");
+        if (joint.direction != 1.0 && joint.direction != -1.0)
+          entry.fail("direction", "'direction' must be 1 or -1");
         joint.lower = std::max(joint.lower, entry.number("lower", joint.lower));
         joint.upper = std::min(joint.upper, entry.number("upper", joint.upper));
         entry.rejectUnknown();
@@ -147,19 +167,24 @@ class Ax12Actuator : public Actuator {
   std::optional<Status> require(const Joint& joint, const Bytes& packet, const std::string& what) {
     auto status = bus_->request(joint.id, packet);
     if (!status)
-      throw Error("dynamixel_ax12: servo " + std::to_string(joint.id) + " (" + joint.name + ") does not answer " + what + " on " +
-                  bus_->options().port + " at " + std::to_string(bus_->options().baud) + " baud (" + std::to_string(bus_->options().retries + 1) + " tries)");
+      throw Error("dynamixel_ax12: servo " + std::to_string(joint.id) + " (" + joint.name +
+                  ") does not answer " + what + " on " + bus_->options().port + " at " +
+                  std::to_string(bus_->options().baud) + " baud (" +
+                  std::to_string(bus_->options().retries + 1) + " tries)");
     return status;
   }
 
   void startUp() {
     for (Joint& joint : joints_) {
       require(joint, instructionPacket(joint.id, ping), "a ping");
-      const auto model = require(joint, readPacket(joint.id, model_number, 2), "a model-number read");
+      const auto model =
+          require(joint, readPacket(joint.id, model_number, 2), "a model-number read");
       const int number = model->params.size() == 2 ? model->params[0] | model->params[1] << 8 : -1;
       if (number != kAx12Model)
-        throw Error("dynamixel_ax12: servo " + std::to_string(joint.id) + " reports model " + std::to_string(number) + ", not an AX-12 (12)");
-      const auto limits = require(joint, readPacket(joint.id, cw_angle_limit, 4), "an angle-limit read");
+        throw Error("dynamixel_ax12: servo " + std::to_string(joint.id) + " reports model " +
+                    std::to_string(number) + ", not an AX-12 (12)");
+      const auto limits =
+          require(joint, readPacket(joint.id, cw_angle_limit, 4), "an angle-limit read");
       if (limits->params.size() == 4) {
         // The servo's own limits, in joint angles (direction may swap them).
         const double a = fromTicks(joint, limits->params[0] | limits->params[1] << 8);
@@ -167,7 +192,9 @@ class Ax12Actuator : public Actuator {
         joint.lower = std::max(joint.lower, std::min(a, b));
         joint.upper = std::min(joint.upper, std::max(a, b));
       }
-      require(joint, writePacket(joint.id, return_delay, {static_cast<std::uint8_t>(return_delay_)}), "a return-delay write");
+      require(joint,
+              writePacket(joint.id, return_delay, {static_cast<std::uint8_t>(return_delay_)}),
+              "a return-delay write");
       require(joint, writePacket(joint.id, torque_enable, {1}), "torque enable");
     }
     if (auto fault = readPresent()) throw Error("dynamixel_ax12: at start-up: " + *fault);
@@ -178,21 +205,26 @@ class Ax12Actuator : public Actuator {
     for (size_t j = 0; j < joints_.size(); ++j) {
       Joint& joint = joints_[j];
       const auto status = bus_->request(joint.id, readPacket(joint.id, present_position, 2));
-      if (!status) return "servo " + std::to_string(joint.id) + " (" + joint.name + ") stopped answering";
+      if (!status)
+        return "servo " + std::to_string(joint.id) + " (" + joint.name + ") stopped answering";
       if (status->error & (overload | overheating)) {
         joint.faulted = true;
         joint.fault = describeErrors(status->error & (overload | overheating));
         return "servo " + std::to_string(joint.id) + " (" + joint.name + ") reports " + joint.fault;
       }
-      if (status->params.size() == 2) present_[j] = fromTicks(joint, status->params[0] | status->params[1] << 8);
+      if (status->params.size() == 2)
+        present_[j] = fromTicks(joint, status->params[0] | status->params[1] << 8);
     }
     return std::nullopt;
   }
 
-  static double clamp(const Joint& joint, double q) { return std::clamp(q, joint.lower, joint.upper); }
+  static double clamp(const Joint& joint, double q) {
+    return std::clamp(q, joint.lower, joint.upper);
+  }
 
   static std::uint16_t toTicks(const Joint& joint, double q) {
-    const double ticks = 512.0 + joint.direction * (clamp(joint, q) - joint.offset) / kRadiansPerTick;
+    const double ticks =
+        512.0 + joint.direction * (clamp(joint, q) - joint.offset) / kRadiansPerTick;
     return static_cast<std::uint16_t>(std::clamp(std::lround(ticks), 0L, 1023L));
   }
   static double fromTicks(const Joint& joint, int ticks) {
@@ -200,7 +232,8 @@ class Ax12Actuator : public Actuator {
   }
   std::uint16_t speedUnits(double rad_per_second) const {
     const double units = std::min(rad_per_second, speed_limit_) / kRadPerSecondPerSpeedUnit;
-    return static_cast<std::uint16_t>(std::clamp(std::lround(units), 1L, 1023L));  // 0 would mean "no limit"
+    return static_cast<std::uint16_t>(
+        std::clamp(std::lround(units), 1L, 1023L));  // 0 would mean "no limit"
   }
 
   const ArmModel* arm_;

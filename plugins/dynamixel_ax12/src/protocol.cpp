@@ -26,10 +26,16 @@ Bytes frame(std::uint8_t id, std::uint8_t code, const Bytes& params) {
 }
 }  // namespace
 
-Bytes instructionPacket(std::uint8_t id, std::uint8_t instruction, const Bytes& params) { return frame(id, instruction, params); }
-Bytes statusPacket(std::uint8_t id, std::uint8_t error, const Bytes& params) { return frame(id, error, params); }
+Bytes instructionPacket(std::uint8_t id, std::uint8_t instruction, const Bytes& params) {
+  return frame(id, instruction, params);
+}
+Bytes statusPacket(std::uint8_t id, std::uint8_t error, const Bytes& params) {
+  return frame(id, error, params);
+}
 
-Bytes word(std::uint16_t value) { return {static_cast<std::uint8_t>(value & 0xFF), static_cast<std::uint8_t>(value >> 8)}; }
+Bytes word(std::uint16_t value) {
+  return {static_cast<std::uint8_t>(value & 0xFF), static_cast<std::uint8_t>(value >> 8)};
+}
 
 Bytes writePacket(std::uint8_t id, std::uint8_t address, const Bytes& data) {
   Bytes params{address};
@@ -37,9 +43,12 @@ Bytes writePacket(std::uint8_t id, std::uint8_t address, const Bytes& data) {
   return instructionPacket(id, write, params);
 }
 
-Bytes readPacket(std::uint8_t id, std::uint8_t address, std::uint8_t length) { return instructionPacket(id, read, {address, length}); }
+Bytes readPacket(std::uint8_t id, std::uint8_t address, std::uint8_t length) {
+  return instructionPacket(id, read, {address, length});
+}
 
-Bytes syncWritePacket(std::uint8_t address, std::uint8_t length, const std::vector<std::pair<std::uint8_t, Bytes>>& data) {
+Bytes syncWritePacket(std::uint8_t address, std::uint8_t length,
+                      const std::vector<std::pair<std::uint8_t, Bytes>>& data) {
   Bytes params{address, length};
   for (const auto& [id, bytes] : data) {
     params.push_back(id);
@@ -49,25 +58,31 @@ Bytes syncWritePacket(std::uint8_t address, std::uint8_t length, const std::vect
 }
 
 std::string describeErrors(std::uint8_t error) {
-  static const char* names[7] = {"input voltage", "angle limit", "overheating", "range", "checksum", "overload", "instruction"};
+  static const char* names[7] = {"input voltage", "angle limit", "overheating", "range",
+                                 "checksum",      "overload",    "instruction"};
   std::string text;
   for (int bit = 0; bit < 7; ++bit)
     if (error & (1 << bit)) text += (text.empty() ? "" : ", ") + std::string(names[bit]);
   return text.empty() ? "none" : text;
 }
 
-void PacketParser::feed(const std::uint8_t* data, std::size_t size) { buffer_.insert(buffer_.end(), data, data + size); }
+void PacketParser::feed(const std::uint8_t* data, std::size_t size) {
+  buffer_.insert(buffer_.end(), data, data + size);
+}
 
 std::optional<Status> PacketParser::next() {
   for (;;) {
     // Resynchronise: find FF FF followed by an ID that is not FF.
     std::size_t start = 0;
-    while (start + 2 < buffer_.size() && !(buffer_[start] == 0xFF && buffer_[start + 1] == 0xFF && buffer_[start + 2] != 0xFF)) ++start;
+    while (start + 2 < buffer_.size() &&
+           !(buffer_[start] == 0xFF && buffer_[start + 1] == 0xFF && buffer_[start + 2] != 0xFF))
+      ++start;
     if (start + 2 >= buffer_.size()) {
       // Keep a possible beginning of a header.
       // Keep trailing FF bytes: they may be the start of the next header.
       std::size_t keep = 0;
-      while (keep < 2 && keep < buffer_.size() && buffer_[buffer_.size() - 1 - keep] == 0xFF) ++keep;
+      while (keep < 2 && keep < buffer_.size() && buffer_[buffer_.size() - 1 - keep] == 0xFF)
+        ++keep;
       dropped_bytes += static_cast<long>(buffer_.size() - keep);
       buffer_.erase(buffer_.begin(), buffer_.end() - static_cast<long>(keep));
       return std::nullopt;

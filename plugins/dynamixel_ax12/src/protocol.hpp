@@ -17,12 +17,26 @@ namespace manip::ax12 {
 using Bytes = std::vector<std::uint8_t>;
 
 inline constexpr std::uint8_t kBroadcast = 0xFE;
-enum Instruction : std::uint8_t { ping = 0x01, read = 0x02, write = 0x03, reg_write = 0x04, action = 0x05, sync_write = 0x83 };
+enum Instruction : std::uint8_t {
+  ping = 0x01,
+  read = 0x02,
+  write = 0x03,
+  reg_write = 0x04,
+  action = 0x05,
+  sync_write = 0x83
+};
 
 // Control table addresses of the AX-12 used here.
 enum Address : std::uint8_t {
-  model_number = 0, return_delay = 5, cw_angle_limit = 6, ccw_angle_limit = 8, torque_enable = 24,
-  goal_position = 30, moving_speed = 32, present_position = 36, status_return_level = 16
+  model_number = 0,
+  return_delay = 5,
+  cw_angle_limit = 6,
+  ccw_angle_limit = 8,
+  torque_enable = 24,
+  goal_position = 30,
+  moving_speed = 32,
+  present_position = 36,
+  status_return_level = 16
 };
 
 inline constexpr std::uint16_t kAx12Model = 12;
@@ -33,7 +47,8 @@ Bytes statusPacket(std::uint8_t id, std::uint8_t error, const Bytes& params = {}
 Bytes writePacket(std::uint8_t id, std::uint8_t address, const Bytes& data);
 Bytes readPacket(std::uint8_t id, std::uint8_t address, std::uint8_t length);
 // One SYNC_WRITE to the broadcast ID: the same `length` bytes at `address` of each servo.
-Bytes syncWritePacket(std::uint8_t address, std::uint8_t length, const std::vector<std::pair<std::uint8_t, Bytes>>& data);
+Bytes syncWritePacket(std::uint8_t address, std::uint8_t length,
+                      const std::vector<std::pair<std::uint8_t, Bytes>>& data);
 Bytes word(std::uint16_t value);  // little endian, as the control table stores it
 
 struct Status {
@@ -44,8 +59,13 @@ struct Status {
 
 // Status error bits, in bit order.
 enum ErrorBit : std::uint8_t {
-  input_voltage = 1 << 0, angle_limit = 1 << 1, overheating = 1 << 2, range = 1 << 3,
-  checksum_error = 1 << 4, overload = 1 << 5, instruction_error = 1 << 6
+  input_voltage = 1 << 0,
+  angle_limit = 1 << 1,
+  overheating = 1 << 2,
+  range = 1 << 3,
+  checksum_error = 1 << 4,
+  overload = 1 << 5,
+  instruction_error = 1 << 6
 };
 std::string describeErrors(std::uint8_t error);  // "overload, overheating"
 

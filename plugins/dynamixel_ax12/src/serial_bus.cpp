@@ -1,11 +1,11 @@
 #include "serial_bus.hpp"
 
-#include <boost/asio/read.hpp>
-#include <boost/asio/write.hpp>
-#include <chrono>
 #include <linux/serial.h>
 #include <sys/ioctl.h>
 #include <termios.h>
+#include <boost/asio/read.hpp>
+#include <boost/asio/write.hpp>
+#include <chrono>
 
 #include "manip/types.hpp"
 
@@ -16,13 +16,17 @@ using Clock = std::chrono::steady_clock;
 SerialBus::SerialBus(const BusOptions& options) : options_(options), port_(io_), scratch_(256) {
   boost::system::error_code error;
   port_.open(options.port, error);
-  if (error) throw Error("dynamixel_ax12: cannot open serial port " + options.port + ": " + error.message());
+  if (error)
+    throw Error("dynamixel_ax12: cannot open serial port " + options.port + ": " + error.message());
   port_.set_option(asio::serial_port_base::baud_rate(options.baud), error);
-  if (error) throw Error("dynamixel_ax12: " + options.port + " does not take " + std::to_string(options.baud) + " baud: " + error.message());
+  if (error)
+    throw Error("dynamixel_ax12: " + options.port + " does not take " +
+                std::to_string(options.baud) + " baud: " + error.message());
   port_.set_option(asio::serial_port_base::character_size(8));
   port_.set_option(asio::serial_port_base::parity(asio::serial_port_base::parity::none));
   port_.set_option(asio::serial_port_base::stop_bits(asio::serial_port_base::stop_bits::one));
-  port_.set_option(asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none));
+  port_.set_option(
+      asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none));
   // USB serial adapters buffer for up to 16 ms unless asked not to; ports without the
   // setting (a pseudo-terminal) simply keep their behaviour.
   serial_struct serial{};
@@ -40,18 +44,21 @@ SerialBus::~SerialBus() {
 void SerialBus::write(const Bytes& packet) {
   boost::system::error_code error;
   asio::write(port_, asio::buffer(packet), error);
-  if (error) throw Error("dynamixel_ax12: writing to " + options_.port + " failed: " + error.message());
+  if (error)
+    throw Error("dynamixel_ax12: writing to " + options_.port + " failed: " + error.message());
 }
 
 bool SerialBus::readSome(double seconds) {
   bool done = false;
   std::size_t got = 0;
-  port_.async_read_some(asio::buffer(scratch_), [&](const boost::system::error_code& error, std::size_t n) {
-    done = true;
-    if (!error) got = n;
-  });
+  port_.async_read_some(asio::buffer(scratch_),
+                        [&](const boost::system::error_code& error, std::size_t n) {
+                          done = true;
+                          if (!error) got = n;
+                        });
   io_.restart();
-  io_.run_for(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(std::max(seconds, 0.0))));
+  io_.run_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(std::max(seconds, 0.0))));
   if (!done) {
     port_.cancel();
     io_.restart();
@@ -74,7 +81,8 @@ void SerialBus::send(const Bytes& packet) {
     Bytes echoed;
     while (echoed.size() < packet.size() && Clock::now() < deadline) {
       boost::system::error_code error;
-      const std::size_t n = port_.read_some(asio::buffer(scratch_.data(), packet.size() - echoed.size()), error);
+      const std::size_t n =
+          port_.read_some(asio::buffer(scratch_.data(), packet.size() - echoed.size()), error);
       echoed.insert(echoed.end(), scratch_.begin(), scratch_.begin() + static_cast<long>(n));
       if (error) break;
     }
@@ -96,7 +104,8 @@ std::optional<Status> SerialBus::request(std::uint8_t id, const Bytes& packet) {
         }
         // The servo saw a corrupted or unknown instruction: count it and send it again once.
         if (status->error & (checksum_error | instruction_error)) {
-          status->error & checksum_error ? ++counters_.servo_checksum_errors : ++counters_.servo_instruction_errors;
+          status->error& checksum_error ? ++counters_.servo_checksum_errors
+                                        : ++counters_.servo_instruction_errors;
           goto next_attempt;
         }
         return status;

@@ -21,7 +21,8 @@ struct BusOptions {
 };
 
 struct BusCounters {
-  long timeouts = 0, retries = 0, bad_checksums = 0, wrong_ids = 0, servo_checksum_errors = 0, servo_instruction_errors = 0;
+  long timeouts = 0, retries = 0, bad_checksums = 0, wrong_ids = 0, servo_checksum_errors = 0,
+       servo_instruction_errors = 0;
 };
 
 class SerialBus {

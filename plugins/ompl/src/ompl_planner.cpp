@@ -7,10 +7,6 @@
 // Used as OMPL's best users do: one SimpleSetup and one planner for the plugin's lifetime,
 // cleared (not rebuilt) between queries, and a plain termination condition instead of
 // solve(seconds), which starts a polling thread on every call.
-#include <atomic>
-#include <chrono>
-#include <functional>
-#include <map>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -30,6 +26,10 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
 
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
@@ -51,13 +51,20 @@ PlannerFactory factory() {
 
 const std::map<std::string, PlannerFactory>& planners() {
   static const std::map<std::string, PlannerFactory> all = {
-      {"RRTConnect", factory<og::RRTConnect>()}, {"RRT", factory<og::RRT>()},
-      {"RRTstar", factory<og::RRTstar>()},       {"BiTRRT", factory<og::BiTRRT>()},
-      {"TRRT", factory<og::TRRT>()},             {"LazyRRT", factory<og::LazyRRT>()},
-      {"PRM", factory<og::PRM>()},               {"PRMstar", factory<og::PRMstar>()},
-      {"LazyPRM", factory<og::LazyPRM>()},       {"KPIECE1", factory<og::KPIECE1>()},
-      {"BKPIECE1", factory<og::BKPIECE1>()},     {"LBKPIECE1", factory<og::LBKPIECE1>()},
-      {"EST", factory<og::EST>()},               {"SBL", factory<og::SBL>()},
+      {"RRTConnect", factory<og::RRTConnect>()},
+      {"RRT", factory<og::RRT>()},
+      {"RRTstar", factory<og::RRTstar>()},
+      {"BiTRRT", factory<og::BiTRRT>()},
+      {"TRRT", factory<og::TRRT>()},
+      {"LazyRRT", factory<og::LazyRRT>()},
+      {"PRM", factory<og::PRM>()},
+      {"PRMstar", factory<og::PRMstar>()},
+      {"LazyPRM", factory<og::LazyPRM>()},
+      {"KPIECE1", factory<og::KPIECE1>()},
+      {"BKPIECE1", factory<og::BKPIECE1>()},
+      {"LBKPIECE1", factory<og::LBKPIECE1>()},
+      {"EST", factory<og::EST>()},
+      {"SBL", factory<og::SBL>()},
   };
   return all;
 }
@@ -65,7 +72,9 @@ const std::map<std::string, PlannerFactory>& planners() {
 // OMPL's uniform sampler with a per-query seed, so the same seed gives the same samples.
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, unsigned seed) : RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
+  SeededSampler(const ob::StateSpace* space, unsigned seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
 };
 
 class OmplPlanner;
@@ -74,7 +83,8 @@ class OmplPlanner;
 // bidirectional planners ask for goal-tree motions from the new state towards the tree.
 class SharedMotionValidator : public ob::MotionValidator {
  public:
-  SharedMotionValidator(const ob::SpaceInformationPtr& si, const manip::MotionValidator* const* current, int dof)
+  SharedMotionValidator(const ob::SpaceInformationPtr& si,
+                        const manip::MotionValidator* const* current, int dof)
       : ob::MotionValidator(si), current_(current), dof_(dof) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
@@ -85,7 +95,8 @@ class SharedMotionValidator : public ob::MotionValidator {
     return valid;
   }
 
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
     toJoints(s1, a_);
     toJoints(s2, b_);
     const double longest = (b_ - a_).cwiseAbs().maxCoeff();
@@ -95,7 +106,8 @@ class SharedMotionValidator : public ob::MotionValidator {
       const JointVector next = a_ + (b_ - a_) * (static_cast<double>(k) / steps);
       if (!(*current_)->motionValid(previous, next)) {
         last_valid.second = static_cast<double>(k - 1) / steps;
-        if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+        if (last_valid.first)
+          si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
         ++invalid_;
         return false;
       }
@@ -138,7 +150,8 @@ class OmplPlanner : public Planner {
       bounds.setHigh(j, arm_->joints()[j].upper);
     }
     space->setBounds(bounds);
-    space->setStateSamplerAllocator([this](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed_); });
+    space->setStateSamplerAllocator(
+        [this](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed_); });
     setup_ = std::make_unique<og::SimpleSetup>(space);
     const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
     setup_->setStateValidityChecker([this](const ob::State* state) {
@@ -150,17 +163,22 @@ class OmplPlanner : public Planner {
     planner_ = found->second(si);
     // Planner parameters pass through by name, as OMPL's own benchmark configs do.
     if (const YAML::Node extra = context.params.node("parameters")) {
-      if (!extra.IsMap()) context.params.fail("parameters", "'parameters' must be a mapping of OMPL planner parameters");
+      if (!extra.IsMap())
+        context.params.fail("parameters",
+                            "'parameters' must be a mapping of OMPL planner parameters");
       for (const auto& entry : extra) {
         const std::string key = entry.first.Scalar();
         if (!planner_->params().hasParam(key)) {
           std::string known;
-          for (const auto& [param, unused] : planner_->params().getParams()) known += (known.empty() ? "" : ", ") + param;
-          failAt(context.params.file(), entry.first, "OMPL " + name_ + " has no parameter '" + key + "' (it has: " + known + ")");
+          for (const auto& [param, unused] : planner_->params().getParams())
+            known += (known.empty() ? "" : ", ") + param;
+          failAt(context.params.file(), entry.first,
+                 "OMPL " + name_ + " has no parameter '" + key + "' (it has: " + known + ")");
         }
         explicit_parameters_.insert(key);
         if (!planner_->params().setParam(key, entry.second.Scalar()))
-          failAt(context.params.file(), entry.second, "OMPL " + name_ + " rejected " + key + " = " + entry.second.Scalar());
+          failAt(context.params.file(), entry.second,
+                 "OMPL " + name_ + " rejected " + key + " = " + entry.second.Scalar());
       }
     }
     setup_->setPlanner(planner_);
@@ -171,18 +189,22 @@ class OmplPlanner : public Planner {
     PlanningResult result;
     if (!problem.world) throw Error("ompl: the planning problem has no collision world");
     const PlanningParameters& parameters = problem.parameters;
-    const MotionValidator validator(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    const MotionValidator validator(*arm_, *problem.world, problem.constraint,
+                                    parameters.check_resolution);
     current_ = &validator;
     seed_ = parameters.seed;
     setup_->clear();
     // RRT-family planners take the native planner's step as their range; EST, KPIECE and
     // SBL read `range` as a sampling radius and keep OMPL's default unless configured.
-    if (name_.find("RRT") != std::string::npos && !explicit_parameters_.contains("range") && planner_->params().hasParam("range"))
+    if (name_.find("RRT") != std::string::npos && !explicit_parameters_.contains("range") &&
+        planner_->params().hasParam("range"))
       planner_->params().setParam("range", std::to_string(parameters.step_size));
     setup_->setup();
 
     const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
-    if (!validator.stateValid(problem.start)) return finish(result, validator, started, PlanStatus::start_invalid, "the start configuration is outside the limits or in collision");
+    if (!validator.stateValid(problem.start))
+      return finish(result, validator, started, PlanStatus::start_invalid,
+                    "the start configuration is outside the limits or in collision");
     ob::ScopedState<> start(si);
     toState(problem.start, start.get());
     setup_->setStartState(start);
@@ -193,27 +215,38 @@ class OmplPlanner : public Planner {
       toState(goal, state.get());
       goals->addState(state);
     }
-    if (goals->getStateCount() == 0) return finish(result, validator, started, PlanStatus::goals_invalid, "none of the goals is inside the limits and collision-free");
+    if (goals->getStateCount() == 0)
+      return finish(result, validator, started, PlanStatus::goals_invalid,
+                    "none of the goals is inside the limits and collision-free");
     setup_->setGoal(goals);
 
-    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(parameters.time_limit));
+    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(parameters.time_limit));
     int evaluations = 0;
     bool out_of_iterations = false;
     const ob::PlannerTerminationCondition stop([&] {
       if (++evaluations > parameters.max_iterations) out_of_iterations = true;
-      return out_of_iterations || Clock::now() > deadline || (problem.cancel && problem.cancel->load());
+      return out_of_iterations || Clock::now() > deadline ||
+             (problem.cancel && problem.cancel->load());
     });
     const ob::PlannerStatus status = setup_->solve(stop);
     result.statistics.iterations = evaluations;
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      if (problem.cancel && problem.cancel->load()) return finish(result, validator, started, PlanStatus::cancelled, "cancelled");
-      if (out_of_iterations) return finish(result, validator, started, PlanStatus::iteration_limit, "OMPL " + name_ + " found no path within the iteration limit");
-      return finish(result, validator, started, PlanStatus::time_limit, "OMPL " + name_ + " found no path within the time limit (" + status.asString() + ")");
+      if (problem.cancel && problem.cancel->load())
+        return finish(result, validator, started, PlanStatus::cancelled, "cancelled");
+      if (out_of_iterations)
+        return finish(result, validator, started, PlanStatus::iteration_limit,
+                      "OMPL " + name_ + " found no path within the iteration limit");
+      return finish(
+          result, validator, started, PlanStatus::time_limit,
+          "OMPL " + name_ + " found no path within the time limit (" + status.asString() + ")");
     }
     if (parameters.smooth && simplify_) {
       const auto smoothing_started = Clock::now();
-      setup_->simplifySolution(ob::PlannerTerminationCondition([&] { return Clock::now() > deadline; }));
-      result.statistics.smoothing_time = std::chrono::duration<double>(Clock::now() - smoothing_started).count();
+      setup_->simplifySolution(
+          ob::PlannerTerminationCondition([&] { return Clock::now() > deadline; }));
+      result.statistics.smoothing_time =
+          std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
     const og::PathGeometric& path = setup_->getSolutionPath();
     for (size_t k = 0; k < path.getStateCount(); ++k) {
@@ -225,19 +258,23 @@ class OmplPlanner : public Planner {
     for (size_t k = 1; k < result.path.size(); ++k) {
       if (!validator.motionValid(result.path[k - 1], result.path[k])) {
         result.path.clear();
-        return finish(result, validator, started, PlanStatus::iteration_limit, "OMPL " + name_ + " returned a path that breaks the motion constraint when run forwards");
+        return finish(result, validator, started, PlanStatus::iteration_limit,
+                      "OMPL " + name_ +
+                          " returned a path that breaks the motion constraint when run forwards");
       }
     }
     return finish(result, validator, started, PlanStatus::solved, "");
   }
 
  private:
-  PlanningResult& finish(PlanningResult& result, const MotionValidator& validator, Clock::time_point started,
-                         PlanStatus status, std::string message) {
+  PlanningResult& finish(PlanningResult& result, const MotionValidator& validator,
+                         Clock::time_point started, PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
     result.statistics.collision_checks = validator.collisionChecks();
-    result.statistics.planning_time = std::chrono::duration<double>(Clock::now() - started).count() - result.statistics.smoothing_time;
+    result.statistics.planning_time =
+        std::chrono::duration<double>(Clock::now() - started).count() -
+        result.statistics.smoothing_time;
     ob::PlannerData data(setup_->getSpaceInformation());
     setup_->getPlannerData(data);
     result.statistics.start_tree_size = static_cast<int>(data.numVertices());

@@ -24,7 +24,8 @@ class Planar3AnalyticIk : public IkSolver {
     if (!context.arm) throw Error("planar3_analytic_ik needs an arm_model");
     const ArmModel& arm = *context.arm;
     if (arm.dof() != 3)
-      throw Error("planar3_analytic_ik solves arms with exactly 3 joints; this arm has " + std::to_string(arm.dof()));
+      throw Error("planar3_analytic_ik solves arms with exactly 3 joints; this arm has " +
+                  std::to_string(arm.dof()));
     std::vector<Eigen::Isometry3d> frames;
     JointVector zero = JointVector::Zero(3);
     arm.linkFrames(zero, frames);
@@ -90,7 +91,8 @@ class Planar3AnalyticIk : public IkSolver {
     const double k1 = l1 + l2 * cos_elbow;
     for (int branch : {1, -1}) {
       const double k2 = branch * l2 * sin_elbow;
-      const double alpha = std::atan2(k1 * wrist.y() - k2 * wrist.x(), k1 * wrist.x() + k2 * wrist.y());
+      const double alpha =
+          std::atan2(k1 * wrist.y() - k2 * wrist.x(), k1 * wrist.x() + k2 * wrist.y());
       const double beta = branch * elbow;  // angle between link 1 and link 2
       const double g1 = alpha - direction_[0];
       const double g2 = beta - (direction_[1] - direction_[0]);

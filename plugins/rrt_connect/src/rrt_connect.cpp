@@ -31,8 +31,10 @@ class RrtConnect : public Planner {
     initial_capacity_ = context.params.integer("initial_capacity", 4096);
     repair_in_extend_ = context.params.flag("repair_in_extend", false);
     direct_attempts_ = context.params.integer("direct_attempts", 3);
-    if (direct_attempts_ < 0) context.params.fail("direct_attempts", "'direct_attempts' must not be negative");
-    if (initial_capacity_ < 16) context.params.fail("initial_capacity", "'initial_capacity' must be at least 16");
+    if (direct_attempts_ < 0)
+      context.params.fail("direct_attempts", "'direct_attempts' must not be negative");
+    if (initial_capacity_ < 16)
+      context.params.fail("initial_capacity", "'initial_capacity' must be at least 16");
   }
 
   PlanningResult plan(const PlanningProblem& problem) override {
@@ -41,8 +43,10 @@ class RrtConnect : public Planner {
     const PlanningParameters& parameters = problem.parameters;
     if (!problem.world) throw Error("rrt_connect: the planning problem has no collision world");
     if (!(parameters.step_size > 0.0)) throw Error("rrt_connect: step_size must be positive");
-    if (problem.start.size() != arm_->dof()) throw Error("rrt_connect: the start has the wrong number of joints");
-    const MotionValidator validator(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    if (problem.start.size() != arm_->dof())
+      throw Error("rrt_connect: the start has the wrong number of joints");
+    const MotionValidator validator(*arm_, *problem.world, problem.constraint,
+                                    parameters.check_resolution);
     validator_ = &validator;
     constraint_ = problem.constraint;
     step_ = parameters.step_size;
@@ -61,7 +65,8 @@ class RrtConnect : public Planner {
       if (parameters.smooth) {
         const auto smoothing_started = Clock::now();
         smooth(result.path);
-        statistics_.smoothing_time = std::chrono::duration<double>(Clock::now() - smoothing_started).count();
+        statistics_.smoothing_time =
+            std::chrono::duration<double>(Clock::now() - smoothing_started).count();
       }
     }
     statistics_.collision_checks = validator.collisionChecks();
@@ -71,7 +76,8 @@ class RrtConnect : public Planner {
   }
 
  private:
-  PlanStatus search(const PlanningProblem& problem, Clock::time_point started, std::string& message) {
+  PlanStatus search(const PlanningProblem& problem, Clock::time_point started,
+                    std::string& message) {
     const PlanningParameters& parameters = problem.parameters;
     if (!validator_->stateValid(problem.start)) {
       message = "the start configuration is outside the limits or in collision";
@@ -81,7 +87,8 @@ class RrtConnect : public Planner {
     for (const JointVector& goal : problem.goals)
       if (goal.size() == arm_->dof() && validator_->stateValid(goal)) goal_tree_.add(goal, -1);
     if (goal_tree_.size() == 0) {
-      message = "none of the " + std::to_string(problem.goals.size()) + " goals is inside the limits and collision-free";
+      message = "none of the " + std::to_string(problem.goals.size()) +
+                " goals is inside the limits and collision-free";
       return PlanStatus::goals_invalid;
     }
 
@@ -106,7 +113,8 @@ class RrtConnect : public Planner {
           return PlanStatus::cancelled;
         }
         if (std::chrono::duration<double>(Clock::now() - started).count() > parameters.time_limit) {
-          message = "no path within the time limit of " + std::to_string(parameters.time_limit) + " s";
+          message =
+              "no path within the time limit of " + std::to_string(parameters.time_limit) + " s";
           return PlanStatus::time_limit;
         }
       }
@@ -116,8 +124,10 @@ class RrtConnect : public Planner {
         a->get(added, reached_);
         int met = -1;
         if (connect(*b, reached_, met) == Growth::reached) {
-          if (a == &start_tree_) extractPath(added, met);
-          else extractPath(met, added);
+          if (a == &start_tree_)
+            extractPath(added, met);
+          else
+            extractPath(met, added);
           return PlanStatus::solved;
         }
       }
@@ -127,12 +137,15 @@ class RrtConnect : public Planner {
     return PlanStatus::iteration_limit;
   }
 
-  Motion motionOf(const Tree& tree) const { return &tree == &start_tree_ ? Motion::forward : Motion::backward; }
+  Motion motionOf(const Tree& tree) const {
+    return &tree == &start_tree_ ? Motion::forward : Motion::backward;
+  }
 
   void sample(JointVector& q) {
     q.resize(arm_->dof());
     for (int j = 0; j < arm_->dof(); ++j)
-      q[j] = std::uniform_real_distribution<double>(arm_->joints()[j].lower, arm_->joints()[j].upper)(rng_);
+      q[j] = std::uniform_real_distribution<double>(arm_->joints()[j].lower,
+                                                    arm_->joints()[j].upper)(rng_);
   }
 
   // One step of at most step_size from node `from` towards `target`, repaired by the

@@ -1,7 +1,7 @@
 // Role `collision_world` in the arm's plane: links and objects as oriented rectangles and
-// circles, compared pair by pair with the separating axis test (manip/planar_geometry.hpp). A bounding
-// circle per link and per object rejects far pairs first, so many objects stay cheap. Queries
-// allocate nothing: all shapes live in vectors sized when the world changes.
+// circles, compared pair by pair with the separating axis test (manip/planar_geometry.hpp). A
+// bounding circle per link and per object rejects far pairs first, so many objects stay cheap.
+// Queries allocate nothing: all shapes live in vectors sized when the world changes.
 #include <limits>
 #include <optional>
 
@@ -23,7 +23,7 @@ Frame2 toFrame2(const Eigen::Isometry3d& t) {
 
 struct LinkGeometry {
   std::string name;
-  std::vector<Shape2> bodies;       // in the link frame
+  std::vector<Shape2> bodies;  // in the link frame
   Eigen::Vector2d bound_centre = Eigen::Vector2d::Zero();
   double bound = 0.0;
 };
@@ -39,9 +39,11 @@ class Sat2dCollision : public CollisionWorld {
       const Eigen::Vector3d axis = frames[j + 1].linear() * arm_->joints()[j].axis;
       if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
         throw Error("sat2d_collision: joint '" + arm_->joints()[j].name +
-                    "' does not turn about z; the plane test needs parallel vertical joints (use bullet_collision)");
+                    "' does not turn about z; the plane test needs parallel vertical joints (use "
+                    "bullet_collision)");
       if (!isUpright(frames[j].linear()) || !isUpright(frames[j + 1].linear()))
-        throw Error("sat2d_collision: the frames around joint '" + arm_->joints()[j].name + "' are not upright");
+        throw Error("sat2d_collision: the frames around joint '" + arm_->joints()[j].name +
+                    "' are not upright");
       axis_sign_.push_back(axis.z() > 0 ? 1.0 : -1.0);
       joint_origin_.push_back(toFrame2(frames[j].inverse() * frames[j + 1]));
     }
@@ -100,22 +102,31 @@ class Sat2dCollision : public CollisionWorld {
     return contact;
   }
 
-  std::unique_ptr<CollisionWorld> clone() const override { return std::make_unique<Sat2dCollision>(*this); }
+  std::unique_ptr<CollisionWorld> clone() const override {
+    return std::make_unique<Sat2dCollision>(*this);
+  }
 
  private:
-  Shape2 toShape2(const Shape& shape, const Eigen::Isometry3d& origin, const std::string& owner, double padding) const {
+  Shape2 toShape2(const Shape& shape, const Eigen::Isometry3d& origin, const std::string& owner,
+                  double padding) const {
     if (shape.kind == Shape::Kind::mesh)
-      throw Error("sat2d_collision cannot represent the mesh of " + owner + " in the plane (use bullet_collision)");
-    if (shape.kind == Shape::Kind::sphere) return Shape2::circle(shape.radius + padding, toFrame2(origin));
-    if (!isUpright(origin.linear()) && !(shape.kind == Shape::Kind::cylinder && std::abs(origin.linear()(2, 2) + 1.0) < 1e-9))
+      throw Error("sat2d_collision cannot represent the mesh of " + owner +
+                  " in the plane (use bullet_collision)");
+    if (shape.kind == Shape::Kind::sphere)
+      return Shape2::circle(shape.radius + padding, toFrame2(origin));
+    if (!isUpright(origin.linear()) &&
+        !(shape.kind == Shape::Kind::cylinder && std::abs(origin.linear()(2, 2) + 1.0) < 1e-9))
       throw Error("sat2d_collision: the " + std::string(toString(shape.kind)) + " of " + owner +
                   " is tilted out of the plane (use bullet_collision)");
-    if (shape.kind == Shape::Kind::cylinder) return Shape2::circle(shape.radius + padding, toFrame2(origin));
-    return Shape2::rectangle(shape.box_size.x() / 2 + padding, shape.box_size.y() / 2 + padding, toFrame2(origin));
+    if (shape.kind == Shape::Kind::cylinder)
+      return Shape2::circle(shape.radius + padding, toFrame2(origin));
+    return Shape2::rectangle(shape.box_size.x() / 2 + padding, shape.box_size.y() / 2 + padding,
+                             toFrame2(origin));
   }
 
   Shape2 toShape(const ObjectSpec& object) const {
-    return toShape2(object.shape, Eigen::Isometry3d::Identity(), "object '" + object.name + "'", object.padding);
+    return toShape2(object.shape, Eigen::Isometry3d::Identity(), "object '" + object.name + "'",
+                    object.padding);
   }
 
   LinkGeometry toLinkGeometry(const LinkInfo& link) const {
@@ -126,7 +137,8 @@ class Sat2dCollision : public CollisionWorld {
     for (const Shape2& body : geometry.bodies) geometry.bound_centre += body.pose.t;
     geometry.bound_centre /= static_cast<double>(geometry.bodies.size());
     for (const Shape2& body : geometry.bodies)
-      geometry.bound = std::max(geometry.bound, (body.pose.t - geometry.bound_centre).norm() + body.bound);
+      geometry.bound =
+          std::max(geometry.bound, (body.pose.t - geometry.bound_centre).norm() + body.bound);
     return geometry;
   }
 
@@ -135,7 +147,8 @@ class Sat2dCollision : public CollisionWorld {
   void placeArm(const JointVector& q) const {
     link_frames_[0] = Frame2{};
     for (size_t j = 0; j < joint_origin_.size(); ++j)
-      link_frames_[j + 1] = link_frames_[j] * joint_origin_[j] * Frame2::fromAngle(axis_sign_[j] * q[static_cast<int>(j)]);
+      link_frames_[j + 1] = link_frames_[j] * joint_origin_[j] *
+                            Frame2::fromAngle(axis_sign_[j] * q[static_cast<int>(j)]);
     for (size_t i = 0; i < links_.size(); ++i) {
       bound_centres_[i] = link_frames_[i].apply(links_[i].bound_centre);
       placed_[i] = false;
@@ -144,7 +157,8 @@ class Sat2dCollision : public CollisionWorld {
 
   const std::vector<Shape2>& bodiesOf(size_t link) const {
     if (!placed_[link]) {
-      for (size_t b = 0; b < links_[link].bodies.size(); ++b) world_bodies_[link][b] = links_[link].bodies[b].placed(link_frames_[link]);
+      for (size_t b = 0; b < links_[link].bodies.size(); ++b)
+        world_bodies_[link][b] = links_[link].bodies[b].placed(link_frames_[link]);
       placed_[link] = true;
     }
     return world_bodies_[link];
@@ -179,7 +193,8 @@ class Sat2dCollision : public CollisionWorld {
     const PlanarPose& pose = table_[i].spec.pose;
     world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
     const bool obstacle = table_[i].mode == ObjectMode::obstacle;
-    obstacle_x_[i] = obstacle ? world_shapes_[i].pose.t.x() : std::numeric_limits<double>::quiet_NaN();
+    obstacle_x_[i] =
+        obstacle ? world_shapes_[i].pose.t.x() : std::numeric_limits<double>::quiet_NaN();
     obstacle_y_[i] = world_shapes_[i].pose.t.y();
     obstacle_bound_[i] = world_shapes_[i].bound;
     link_frames_[0] = Frame2{};
@@ -199,15 +214,18 @@ class Sat2dCollision : public CollisionWorld {
     }
     const auto& entries = table_.entries();
     for (size_t i = 0; i < entries.size(); ++i)
-      if (entries[i].mode == ObjectMode::obstacle && touches_base_[i]) return report(contact, linkOf(0), objectOf(i));
+      if (entries[i].mode == ObjectMode::obstacle && touches_base_[i])
+        return report(contact, linkOf(0), objectOf(i));
     // Bounding circles first, over flat arrays the compiler can vectorise; the exact test only
     // for the few pairs that pass.
     const size_t count = obstacle_x_.size();
     for (size_t link = 1; link < links_.size(); ++link) {
       if (links_[link].bodies.empty()) continue;
-      const double cx = bound_centres_[link].x(), cy = bound_centres_[link].y(), r = links_[link].bound;
+      const double cx = bound_centres_[link].x(), cy = bound_centres_[link].y(),
+                   r = links_[link].bound;
       for (size_t i = 0; i < count; ++i) {
-        const double dx = obstacle_x_[i] - cx, dy = obstacle_y_[i] - cy, reach = r + obstacle_bound_[i];
+        const double dx = obstacle_x_[i] - cx, dy = obstacle_y_[i] - cy,
+                     reach = r + obstacle_bound_[i];
         if (dx * dx + dy * dy > reach * reach || !(dx == dx)) continue;
         for (const Shape2& body : bodiesOf(link))
           if (overlap(body, world_shapes_[i])) return report(contact, linkOf(link), objectOf(i));
@@ -217,8 +235,9 @@ class Sat2dCollision : public CollisionWorld {
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].mode != ObjectMode::attached) continue;
       const Eigen::Isometry2d& in_tool = entries[i].in_tool;
-      const Frame2 carried = link_frames_[tool_link] * tool_offset_ *
-                             Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0), in_tool.translation()};
+      const Frame2 carried =
+          link_frames_[tool_link] * tool_offset_ *
+          Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0), in_tool.translation()};
       const Shape2 shape = local_shapes_[i].placed(carried);
       for (size_t link = 0; link < tool_link; ++link)
         if (linkTouches(link, shape)) return report(contact, objectOf(i), linkOf(link));

@@ -13,18 +13,21 @@ namespace {
 
 btTransform toBullet(const Eigen::Isometry3d& t) {
   const Eigen::Matrix3d& r = t.linear();
-  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+  return btTransform(
+      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
 std::unique_ptr<btCollisionShape> makeShape(const Shape& shape, double margin) {
   std::unique_ptr<btConvexInternalShape> convex;
   switch (shape.kind) {
     case Shape::Kind::box:
-      convex = std::make_unique<btBoxShape>(btVector3(shape.box_size.x() / 2, shape.box_size.y() / 2, shape.box_size.z() / 2));
+      convex = std::make_unique<btBoxShape>(
+          btVector3(shape.box_size.x() / 2, shape.box_size.y() / 2, shape.box_size.z() / 2));
       break;
     case Shape::Kind::cylinder:
-      convex = std::make_unique<btCylinderShapeZ>(btVector3(shape.radius, shape.radius, shape.height / 2));
+      convex = std::make_unique<btCylinderShapeZ>(
+          btVector3(shape.radius, shape.radius, shape.height / 2));
       break;
     case Shape::Kind::sphere:
       return std::make_unique<btSphereShape>(shape.radius);
@@ -42,10 +45,14 @@ std::unique_ptr<btCollisionShape> makeShape(const Shape& shape, double margin) {
 
 double bottomOf(const Shape& shape) {
   switch (shape.kind) {
-    case Shape::Kind::box: return -shape.box_size.z() / 2;
-    case Shape::Kind::cylinder: return -shape.height / 2;
-    case Shape::Kind::sphere: return -shape.radius;
-    case Shape::Kind::mesh: break;
+    case Shape::Kind::box:
+      return -shape.box_size.z() / 2;
+    case Shape::Kind::cylinder:
+      return -shape.height / 2;
+    case Shape::Kind::sphere:
+      return -shape.radius;
+    case Shape::Kind::mesh:
+      break;
   }
   double lowest = 0.0;
   for (const auto& p : shape.hull_points) lowest = std::min(lowest, p.z());
@@ -58,13 +65,16 @@ class Simulator : public Actuator {
     if (!arm_) throw Error("sim needs an arm_model");
     time_step_ = context.params.number("time_step", 1.0 / 480.0);
     friction_ = context.params.number("friction", 0.4);
-    piece_density_ = context.params.number("density", 930.0);  // kg/m^3: a 37 x 30 mm piece weighs about 30 g
+    piece_density_ =
+        context.params.number("density", 930.0);  // kg/m^3: a 37 x 30 mm piece weighs about 30 g
     settle_time_ = context.params.number("settle_time", 0.3);
     record_rate_ = context.params.number("record_rate", 30.0);
-    if (time_step_ <= 0.0 || time_step_ > 0.02) context.params.fail("time_step", "'time_step' must be in (0, 0.02] s");
+    if (time_step_ <= 0.0 || time_step_ > 0.02)
+      context.params.fail("time_step", "'time_step' must be in (0, 0.02] s");
     if (friction_ < 0.0) context.params.fail("friction", "'friction' must not be negative");
     if (piece_density_ <= 0.0) context.params.fail("density", "'density' must be positive");
-    if (settle_time_ < 0.0) context.params.fail("settle_time", "'settle_time' must not be negative");
+    if (settle_time_ < 0.0)
+      context.params.fail("settle_time", "'settle_time' must not be negative");
     if (record_rate_ <= 0.0) context.params.fail("record_rate", "'record_rate' must be positive");
     q_ = JointVector::Zero(arm_->dof());
     resetScene(q_, {});
@@ -78,9 +88,11 @@ class Simulator : public Actuator {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get());
+    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                       solver_.get(), configuration_.get());
     world_->setGravity(btVector3(0, 0, -9.81));
-    addBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(), 0.0, false);
+    addBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(),
+            0.0, false);
 
     // One kinematic compound body per link, placed by forward kinematics.
     const auto& links = arm_->links();
@@ -105,28 +117,33 @@ class Simulator : public Actuator {
       pose.translation() = Eigen::Vector3d(object.pose.x, object.pose.y, -bottomOf(object.shape));
       pose.rotate(Eigen::AngleAxisd(object.pose.heading, Eigen::Vector3d::UnitZ()));
       const double mass = piece_density_ * volume(object.shape);
-      object_bodies_.push_back(addBody(makeShape(object.shape, 0.001), toBullet(pose), mass, false));
+      object_bodies_.push_back(
+          addBody(makeShape(object.shape, 0.001), toBullet(pose), mass, false));
       object_names_.push_back(object.name);
       object_bottoms_.push_back(bottomOf(object.shape));
     }
     // Let the pieces come to rest on the table before anything moves.
-    for (int k = 0; k < static_cast<int>(0.1 / time_step_); ++k) world_->stepSimulation(time_step_, 0, time_step_);
+    for (int k = 0; k < static_cast<int>(0.1 / time_step_); ++k)
+      world_->stepSimulation(time_step_, 0, time_step_);
   }
 
   ExecutionResult execute(const Trajectory& trajectory) override {
     if (trajectory.points.empty()) return {};
-    if (trajectory.points.front().size() != arm_->dof()) return {false, "sim: trajectory has the wrong number of joints"};
+    if (trajectory.points.front().size() != arm_->dof())
+      return {false, "sim: trajectory has the wrong number of joints"};
     const double duration = trajectory.times.back();
     size_t segment = 0;
     for (double t = 0.0; t <= duration + settle_time_; t += time_step_) {
       const double clamped = std::min(t, duration);
-      while (segment + 1 < trajectory.times.size() - 1 && trajectory.times[segment + 1] < clamped) ++segment;
+      while (segment + 1 < trajectory.times.size() - 1 && trajectory.times[segment + 1] < clamped)
+        ++segment;
       if (trajectory.points.size() == 1) {
         q_ = trajectory.points.front();
       } else {
         const double t0 = trajectory.times[segment], t1 = trajectory.times[segment + 1];
         const double s = t1 > t0 ? std::clamp((clamped - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
-        q_ = trajectory.points[segment] + (trajectory.points[segment + 1] - trajectory.points[segment]) * s;
+        q_ = trajectory.points[segment] +
+             (trajectory.points[segment + 1] - trajectory.points[segment]) * s;
       }
       placeArm(q_);
       world_->stepSimulation(time_step_, 0, time_step_);
@@ -147,7 +164,8 @@ class Simulator : public Actuator {
     for (size_t i = 0; i < object_bodies_.size(); ++i) {
       const btTransform& t = object_bodies_[i]->getWorldTransform();
       const btVector3 x = t.getBasis().getColumn(0);
-      states.push_back({object_names_[i], {t.getOrigin().x(), t.getOrigin().y(), std::atan2(x.y(), x.x())}});
+      states.push_back(
+          {object_names_[i], {t.getOrigin().x(), t.getOrigin().y(), std::atan2(x.y(), x.x())}});
     }
     return states;
   }
@@ -160,10 +178,14 @@ class Simulator : public Actuator {
  private:
   static double volume(const Shape& shape) {
     switch (shape.kind) {
-      case Shape::Kind::box: return shape.box_size.prod();
-      case Shape::Kind::cylinder: return 3.141592653589793 * shape.radius * shape.radius * shape.height;
-      case Shape::Kind::sphere: return 4.0 / 3.0 * 3.141592653589793 * std::pow(shape.radius, 3);
-      case Shape::Kind::mesh: break;
+      case Shape::Kind::box:
+        return shape.box_size.prod();
+      case Shape::Kind::cylinder:
+        return 3.141592653589793 * shape.radius * shape.radius * shape.height;
+      case Shape::Kind::sphere:
+        return 4.0 / 3.0 * 3.141592653589793 * std::pow(shape.radius, 3);
+      case Shape::Kind::mesh:
+        break;
     }
     Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = -low;
     for (const auto& p : shape.hull_points) {
@@ -173,11 +195,13 @@ class Simulator : public Actuator {
     return (high - low).prod() * 0.5;  // about half its bounding box
   }
 
-  btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, double mass, bool kinematic) {
+  btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
+                       double mass, bool kinematic) {
     btVector3 inertia(0, 0, 0);
     if (mass > 0.0) shape->calculateLocalInertia(mass, inertia);
     motion_states_.push_back(std::make_unique<btDefaultMotionState>(pose));
-    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states_.back().get(), shape.get(), inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states_.back().get(), shape.get(),
+                                                  inertia);
     info.m_friction = friction_;
     info.m_rollingFriction = 0.0;
     info.m_restitution = 0.0;
@@ -197,9 +221,11 @@ class Simulator : public Actuator {
   void placeArm(const JointVector& q) {
     arm_->linkFrames(q, frames_);
     for (size_t link = 1; link < link_bodies_.size(); ++link)
-      if (link_bodies_[link]) link_bodies_[link]->getMotionState()->setWorldTransform(toBullet(frames_[link]));
+      if (link_bodies_[link])
+        link_bodies_[link]->getMotionState()->setWorldTransform(toBullet(frames_[link]));
     for (size_t link = 0; link < link_bodies_.size(); ++link)
-      if (link_bodies_[link] && link == 0) link_bodies_[link]->setWorldTransform(toBullet(frames_[0]));
+      if (link_bodies_[link] && link == 0)
+        link_bodies_[link]->setWorldTransform(toBullet(frames_[0]));
   }
 
   void clear() {

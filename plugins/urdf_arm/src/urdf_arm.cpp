@@ -3,9 +3,9 @@
 // Fixed joints are folded into the moving link before them (as URDF tools "lump" links), so
 // every link here carries one frame: link 0 is the base, link i+1 is moved by joint i. Links
 // hanging off the chain by fixed joints are folded in too; moving side branches are ignored.
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -20,16 +20,18 @@ namespace {
 Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return t;
 }
 
 std::vector<Eigen::Vector3d> loadMeshPoints(const std::string& file, const Eigen::Vector3d& scale,
                                             const std::string& where) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+  const aiScene* scene =
+      importer.ReadFile(file, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
   if (!scene || !scene->mRootNode)
     throw Error(where + "cannot read mesh " + file + ": " + importer.GetErrorString());
   std::vector<Eigen::Vector3d> points;
@@ -96,10 +98,12 @@ class UrdfArm : public ArmModel {
       if (link->name == base) break;
     }
     if (chain.front()->name != base)
-      throw Error(source.path() + ": the chain is broken: link '" + tool + "' is not below link '" + base + "'");
+      throw Error(source.path() + ": the chain is broken: link '" + tool + "' is not below link '" +
+                  base + "'");
 
     links_.push_back({base, {}});
-    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // chain link frame -> current URDF link
+    Eigen::Isometry3d offset =
+        Eigen::Isometry3d::Identity();  // chain link frame -> current URDF link
     for (size_t i = 0; i < chain.size(); ++i) {
       const urdf::LinkConstSharedPtr& link = chain[i];
       const std::string next = i + 1 < chain.size() ? chain[i + 1]->name : "";
@@ -112,7 +116,7 @@ class UrdfArm : public ArmModel {
         continue;
       }
       if (joint.type != urdf::Joint::REVOLUTE) {
-        const char* kind = joint.type == urdf::Joint::CONTINUOUS ? "continuous"
+        const char* kind = joint.type == urdf::Joint::CONTINUOUS  ? "continuous"
                            : joint.type == urdf::Joint::PRISMATIC ? "prismatic"
                                                                   : "floating or planar";
         throw Error(source.where("joint", joint.name) + "joint '" + joint.name + "' is " + kind +
@@ -122,16 +126,19 @@ class UrdfArm : public ArmModel {
         throw Error(source.where("joint", joint.name) + "revolute joint '" + joint.name +
                     "' needs <limit lower upper> with lower < upper");
       const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-      if (axis.norm() < 1e-9) throw Error(source.where("joint", joint.name) + "joint '" + joint.name + "' has a zero axis");
-      joints_.push_back({joint.name, joint.limits->lower, joint.limits->upper, joint.limits->velocity,
-                         axis.normalized()});
+      if (axis.norm() < 1e-9)
+        throw Error(source.where("joint", joint.name) + "joint '" + joint.name +
+                    "' has a zero axis");
+      joints_.push_back({joint.name, joint.limits->lower, joint.limits->upper,
+                         joint.limits->velocity, axis.normalized()});
       origins_.push_back(offset * origin);
       axes_.push_back(axis.normalized());
       links_.push_back({chain[i + 1]->name, {}});
       link_index_[chain[i + 1]->name] = static_cast<int>(links_.size()) - 1;
       offset.setIdentity();
     }
-    if (joints_.empty()) throw Error(source.path() + ": no revolute joint between '" + base + "' and '" + tool + "'");
+    if (joints_.empty())
+      throw Error(source.path() + ": no revolute joint between '" + base + "' and '" + tool + "'");
     if (static_cast<int>(joints_.size()) > kMaxJoints)
       throw Error(source.path() + ": " + std::to_string(joints_.size()) + " joints; at most " +
                   std::to_string(kMaxJoints) + " are supported");
@@ -172,11 +179,14 @@ class UrdfArm : public ArmModel {
         const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
         std::string file = mesh.filename;
         if (file.starts_with("package://"))
-          throw Error(at + "link '" + link + "': mesh '" + file +
-                      "' uses package://, which needs ROS; give a path relative to the URDF instead");
+          throw Error(
+              at + "link '" + link + "': mesh '" + file +
+              "' uses package://, which needs ROS; give a path relative to the URDF instead");
         if (file.starts_with("file://")) file = file.substr(7);
         if (std::filesystem::path(file).is_relative())
-          file = (std::filesystem::path(source.path()).parent_path() / file).lexically_normal().string();
+          file = (std::filesystem::path(source.path()).parent_path() / file)
+                     .lexically_normal()
+                     .string();
         Shape shape;
         shape.kind = Shape::Kind::mesh;
         shape.source = file;
@@ -192,7 +202,9 @@ class UrdfArm : public ArmModel {
   void buildCollisionPairs(PluginParams& params) {
     std::set<std::pair<int, int>> disabled;
     if (const YAML::Node list = params.node("disabled_collisions")) {
-      if (!list.IsSequence()) params.fail("disabled_collisions", "'disabled_collisions' must be a list of [link, link] pairs");
+      if (!list.IsSequence())
+        params.fail("disabled_collisions",
+                    "'disabled_collisions' must be a list of [link, link] pairs");
       for (const auto& pair : list) {
         if (!pair.IsSequence() || pair.size() != 2)
           failAt(params.file(), pair, "disabled_collisions: each entry must be [link, link]");
@@ -200,7 +212,8 @@ class UrdfArm : public ArmModel {
         for (int k = 0; k < 2; ++k) {
           const auto found = link_index_.find(pair[k].as<std::string>());
           if (found == link_index_.end())
-            failAt(params.file(), pair[k], "disabled_collisions: no link '" + pair[k].as<std::string>() + "' on the chain");
+            failAt(params.file(), pair[k],
+                   "disabled_collisions: no link '" + pair[k].as<std::string>() + "' on the chain");
           index[k] = found->second;
         }
         disabled.insert(std::minmax(index[0], index[1]));
@@ -218,7 +231,7 @@ class UrdfArm : public ArmModel {
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Eigen::Isometry3d> origins_;  // joint j's frame in link j's frame at q = 0
   std::vector<Eigen::Vector3d> axes_;
-  std::map<std::string, int> link_index_;   // every URDF link folded into a chain link
+  std::map<std::string, int> link_index_;  // every URDF link folded into a chain link
   Eigen::Isometry3d tool_offset_ = Eigen::Isometry3d::Identity();
 };
 

@@ -1,12 +1,12 @@
 #include "urdf_source.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <tinyxml.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "manip/types.hpp"
 
@@ -18,7 +18,8 @@ namespace {
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages += (messages.empty() ? "" : "; ") + text;
   }
   std::string messages;
 };
@@ -27,7 +28,8 @@ std::mutex parse_mutex;  // console_bridge's handler is process-wide
 
 }  // namespace
 
-UrdfSource::UrdfSource(const std::string& path) : path_(path), xml_(std::make_unique<TiXmlDocument>()) {
+UrdfSource::UrdfSource(const std::string& path)
+    : path_(path), xml_(std::make_unique<TiXmlDocument>()) {
   std::ifstream in(path);
   if (!std::filesystem::is_regular_file(path) || !in)
     throw Error(path + ": robot description not found or not readable");
@@ -37,7 +39,8 @@ UrdfSource::UrdfSource(const std::string& path) : path_(path), xml_(std::make_un
 
   xml_->Parse(xml.c_str());
   if (xml_->Error())
-    throw Error(path + ":" + std::to_string(xml_->ErrorRow()) + ": not valid XML: " + xml_->ErrorDesc());
+    throw Error(path + ":" + std::to_string(xml_->ErrorRow()) +
+                ": not valid XML: " + xml_->ErrorDesc());
   if (!xml_->RootElement() || std::string(xml_->RootElement()->Value()) != "robot")
     throw Error(path + ":1: not a URDF: the root element must be <robot>");
 

@@ -2,10 +2,10 @@
 // text is parsed once more with TinyXML, which urdfdom itself is built on, to locate elements.
 #pragma once
 
-#include <memory>
-#include <string>
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
+#include <memory>
+#include <string>
 
 class TiXmlDocument;
 
