@@ -109,6 +109,36 @@ void BM_CollisionScaling_Bullet(benchmark::State& state) {
 BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 
+// The c-bracket constraint: one admissibility check of a short step, one repair (CreateNewQ).
+void BM_ConstraintCheck(benchmark::State& state) {
+  const auto constraint =
+      test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
+  const auto& qs = configurations();
+  size_t i = 0, admissible = 0;
+  for (auto _ : state) {
+    const JointVector& from = qs[i++ & 1023];
+    admissible += constraint->admissible(from, from + JointVector::Constant(3, 0.01));
+  }
+  state.counters["admissible"] =
+      benchmark::Counter(static_cast<double>(admissible) / static_cast<double>(i));
+}
+BENCHMARK(BM_ConstraintCheck);
+
+void BM_ConstraintRepair(benchmark::State& state) {
+  const auto constraint =
+      test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
+  const auto& qs = configurations();
+  JointVector repaired;
+  size_t i = 0, done = 0;
+  for (auto _ : state) {
+    done += constraint->repair(qs[i & 1023], qs[(i + 511) & 1023], Motion::forward, repaired);
+    ++i;
+  }
+  state.counters["repaired"] =
+      benchmark::Counter(static_cast<double>(done) / static_cast<double>(i));
+}
+BENCHMARK(BM_ConstraintRepair);
+
 // One planning phase per planner on a game scene: the arm at rest reaches the spawn point
 // (unconstrained), and the pushed piece goes from the spawn point to the centre square with
 // the c-bracket constraint, five pieces already on the board.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "manip/actuator.hpp"
+#include "manip/grasper.hpp"
 #include "protocol.hpp"
 #include "test_support.hpp"
 #include "virtual_ax12.hpp"
@@ -218,6 +219,51 @@ TEST(Ax12EndToEnd, ManipRunMovesAPieceOnTheVirtualBus) {
   for (const auto& packet : bus.instructions()) syncs += packet[4] == ax12::sync_write;
   EXPECT_GT(syncs, 50) << "the trajectory was sent as SYNC_WRITEs";
   EXPECT_EQ(bus.table(1, ax12::torque_enable, 1), 0) << "torque is off after shut-down";
+
+  // At start-up, an overloaded servo is a clear error; during a move, the request ends with
+  // actuator_fault naming the servo and the bit.
+  const auto robot = Robot::load(file);
+  bus.setErrorBits(2, ax12::overload);
+  const Scene scene =
+      Scene::load((test::sourceDir() / "config/scenes/move_to_centre.yaml").string());
+  const GraspResult faulted = Grasper(*robot).run(scene, *scene.request);
+  EXPECT_EQ(toString(faulted.error), std::string("actuator_fault")) << faulted.message;
+  EXPECT_THAT(faulted.message, HasSubstr("servo 2 (elbow) reports overload"));
+  bus.setErrorBits(2, 0);
+  const auto restart =
+      test::runCommand((test::binaryDir() / "bin/manip").string() + " check-config " + file);
+  EXPECT_EQ(restart.status, 0) << restart.output;
+  bus.setErrorBits(3, ax12::overheating);
+  const auto refused =
+      test::runCommand((test::binaryDir() / "bin/manip").string() + " check-config " + file);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.output, HasSubstr("at start-up: servo 3 (wrist) reports overheating"));
+}
+
+}  // namespace
+}  // namespace manip
+
+namespace manip {
+namespace {
+
+// The game runs on any actuator config: a game on the Dynamixel config and the virtual bus.
+TEST(Ax12EndToEnd, TicTacToeOnTheVirtualBus) {
+  test::VirtualAx12Bus bus{{1, 2, 3}, 80.0};
+  test::TempDir dir;
+  std::ifstream in(test::sourceDir() / "config/handeye_dynamixel.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  config.replace(config.find("/dev/ttyUSB0"), 12, bus.port() + "\n    time_scale: 0.01");
+  config.replace(config.find("../robots"), 9, (test::sourceDir() / "robots").string());
+  const std::string file = dir.write("dynamixel.yaml", config);
+  const auto result = test::runCommand((test::binaryDir() / "bin/tictactoe").string() +
+                                       " --config " + file + " --seed 1 --json 2>/dev/null");
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("\"completed\": 1"));
+  int syncs = 0;
+  for (const auto& packet : bus.instructions()) syncs += packet[4] == ax12::sync_write;
+  EXPECT_GT(syncs, 200);
 }
 
 }  // namespace

@@ -143,6 +143,27 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   EXPECT_LT(robot->actuator()->jointState().norm(), 1e-9);
 }
 
+// The native planner is seeded end to end, so the whole run repeats exactly. (OMPL's path
+// simplifier draws from a generator OMPL seeds once per process: see test_planners.cpp.)
+TEST(GrasperSimulation, RunsAreDeterministic) {
+  const auto robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
+  Scene scene;
+  scene.objects.push_back(piece("p", test::kSpawnX, test::kSpawnY));
+  scene.objects.push_back(piece("q", test::kSquareX[0], test::kSquareY[0]));
+  Request request = Request::moveTo("p", {test::kSquareX[4], test::kSquareY[4]});
+  request.time_limit = 120.0;
+  Grasper grasper(*robot);
+  const GraspResult first = grasper.run(scene, request);
+  const GraspResult second = grasper.run(scene, request);
+  ASSERT_TRUE(first.ok && second.ok);
+  ASSERT_EQ(first.objects.size(), second.objects.size());
+  for (size_t i = 0; i < first.objects.size(); ++i) {
+    EXPECT_EQ(first.objects[i].pose.x, second.objects[i].pose.x);
+    EXPECT_EQ(first.objects[i].pose.y, second.objects[i].pose.y);
+    EXPECT_EQ(first.objects[i].pose.heading, second.objects[i].pose.heading);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Configs, GrasperTest,
                          ::testing::Values("handeye_sim.yaml", "handeye_bullet_ompl.yaml"),
                          [](const auto& info) {

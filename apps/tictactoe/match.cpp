@@ -85,6 +85,8 @@ bool Match::feasible(Colour colour, int square) {
     const manip::GraspResult planned = grasper_.plan(trial, request);
     feasibility_time_ += planned.planning_time;
     if (planned.ok) return true;
+    progress_ << "  square " << square << ": " << manip::toString(planned.error) << ": "
+              << planned.message << "\n";
   }
   return false;
 }
@@ -216,14 +218,22 @@ GameReport Match::play(std::istream& in) {
           state = State::done;
           break;
         }
-        for (auto& object : scene_.objects)
+        if (robot_.actuator()->observesObjects()) {
+          for (auto& object : scene_.objects)
+            for (const auto& seen : result.objects)
+              if (seen.name == object.spec.name) object.spec.pose = seen.pose;
           for (const auto& seen : result.objects)
-            if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+            if (seen.name == piece)
+              move.placement_error =
+                  std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
+        } else {
+          // An actuator that cannot see the table (servos without a camera): the piece is
+          // taken to be where it was delivered.
+          for (auto& object : scene_.objects)
+            if (object.spec.name == piece)
+              object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
+        }
         scene_.arm = robot_.actuator()->jointState();
-        for (const auto& seen : result.objects)
-          if (seen.name == piece)
-            move.placement_error =
-                std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
         report.moves.push_back(move);
         turn = other(turn);
         state = State::read_board;
@@ -240,7 +250,8 @@ GameReport Match::play(std::istream& in) {
           report.failure =
               std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
         const Board after = parseBoard(layout_, result.objects);
-        report.board_cleared = result.ok && emptySquares(after).size() == 9;
+        report.board_cleared =
+            result.ok && (!robot_.actuator()->observesObjects() || emptySquares(after).size() == 9);
         state = State::done;
         break;
       }

@@ -173,7 +173,11 @@ class Session {
       return fail(ErrorKind::timeout, name,
                   "the request's time limit of " + std::to_string(request_.time_limit) +
                       " s ran out while planning the " + name + " path");
-    return fail(kind, name, "no " + name + " path: " + planned.message);
+    std::string why = planned.message;
+    if (planned.status == PlanStatus::start_invalid)
+      if (const auto contact = robot_.world().explain(start))
+        why += " (" + contact->describe() + ")";
+    return fail(kind, name, "no " + name + " path: " + why);
   }
 
   MotionValidator validator(const MotionConstraint* constraint = nullptr) const {

@@ -26,10 +26,12 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <map>
+#include <mutex>
 
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
@@ -134,6 +136,12 @@ class OmplPlanner : public Planner {
   explicit OmplPlanner(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("ompl needs an arm_model");
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // OMPL seeds every generator it creates from one process-wide seed, random unless set
+    // before the first is made; setting it makes a process's sequence of queries repeatable.
+    static std::once_flag seeded;
+    const int process_seed = context.params.integer("process_seed", 1);
+    std::call_once(seeded,
+                   [&] { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(process_seed)); });
     name_ = context.params.text("planner", "RRTConnect");
     simplify_ = context.params.flag("simplify", true);
     const auto found = planners().find(name_);
