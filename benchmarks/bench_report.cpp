@@ -68,11 +68,14 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
     if (per.contains("GAME (sum)")) scenarios.insert("GAME (sum)");
   std::ostringstream out;
   char line[256];
-  auto row = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& d, const std::string& e) {
+  auto row = [&](const std::string& a, const std::string& b, const std::string& c,
+                 const std::string& d, const std::string& e) {
     if (markdown)
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s |\n", a.c_str(), b.c_str(), c.c_str(), d.c_str(), e.c_str());
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s |\n", a.c_str(), b.c_str(),
+                    c.c_str(), d.c_str(), e.c_str());
     else
-      std::snprintf(line, sizeof line, "%-22s  %-16s  %10s  %10s  %8s\n", a.c_str(), b.c_str(), c.c_str(), d.c_str(), e.c_str());
+      std::snprintf(line, sizeof line, "%-22s  %-16s  %10s  %10s  %8s\n", a.c_str(), b.c_str(),
+                    c.c_str(), d.c_str(), e.c_str());
     out << line;
   };
   row("planner", "scenario", "median ms", "p95 ms", "solved");
