@@ -1,4 +1,8 @@
 # First-party plugins: one folder each.
+
+# Helpers shared by the plugins built on Bullet.
+add_library(manip_bullet_common INTERFACE)
+target_include_directories(manip_bullet_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/bullet_common)
 add_subdirectory(urdf_arm)
 add_subdirectory(planar3_analytic_ik)
 add_subdirectory(sat2d_collision)

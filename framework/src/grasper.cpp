@@ -16,11 +16,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A way to hold the object: the configuration around it, the one backed off along the
-// fingers, and the straight approach between them.
+// A way to hold the object: the configuration around it and the one backed off along the
+// fingers (the straight approach between them is checked once the planner reaches one).
 struct GraspCandidate {
   JointVector grasp, pregrasp;
-  Path approach;  // pregrasp first
   double heading = 0.0;
 };
 
@@ -219,7 +218,7 @@ class Session {
               (nearest < 0 || (backed.q[b] - grasp).norm() < (backed.q[nearest] - grasp).norm()))
             nearest = b;
         if (nearest < 0 || robot_.world().inCollision(backed.q[nearest])) continue;
-        candidates.push_back({grasp, backed.q[nearest], {}, heading});
+        candidates.push_back({grasp, backed.q[nearest], heading});
       }
     }
     if (reachable == 0)

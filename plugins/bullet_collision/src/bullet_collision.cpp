@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 
+#include "bullet_shapes.hpp"
 #include "manip/arm_model.hpp"
 #include "manip/collision_world.hpp"
 #include "manip/object_table.hpp"
@@ -23,60 +24,14 @@
 namespace manip::bullet {
 namespace {
 
+using bullet_common::toBullet;
+
 // Bullet rounds convex shapes by a margin; keep it well below the 0.5 mm agreement and below
 // half the thinnest part of the c-bracket (a 2.5 mm finger).
 constexpr btScalar kMargin = btScalar(1e-4);
 
-btTransform toBullet(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return btTransform(
-      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
-}
-
 std::shared_ptr<btConvexShape> makeShape(const Shape& shape, double padding) {
-  std::shared_ptr<btConvexShape> result;
-  switch (shape.kind) {
-    case Shape::Kind::box:
-      result = std::make_shared<btBoxShape>(btVector3(shape.box_size.x() / 2 + padding,
-                                                      shape.box_size.y() / 2 + padding,
-                                                      shape.box_size.z() / 2));
-      break;
-    case Shape::Kind::cylinder:
-      result = std::make_shared<btCylinderShapeZ>(
-          btVector3(shape.radius + padding, shape.radius + padding, shape.height / 2));
-      break;
-    case Shape::Kind::sphere:
-      return std::make_shared<btSphereShape>(shape.radius + padding);  // its margin is its radius
-    case Shape::Kind::mesh: {
-      auto hull = std::make_shared<btConvexHullShape>();
-      for (const auto& point : shape.hull_points)
-        hull->addPoint(btVector3(point.x(), point.y(), point.z()), false);
-      hull->recalcLocalAabb();
-      hull->optimizeConvexHull();
-      hull->setMargin(kMargin + padding);
-      return hull;
-    }
-  }
-  result->setMargin(std::min(result->getMargin(), kMargin));
-  return result;
-}
-
-// Objects rest on the table: the lowest point of the shape is at z = 0.
-double bottomOf(const Shape& shape) {
-  switch (shape.kind) {
-    case Shape::Kind::box:
-      return -shape.box_size.z() / 2;
-    case Shape::Kind::cylinder:
-      return -shape.height / 2;
-    case Shape::Kind::sphere:
-      return -shape.radius;
-    case Shape::Kind::mesh:
-      break;
-  }
-  double lowest = 0.0;
-  for (const auto& point : shape.hull_points) lowest = std::min(lowest, point.z());
-  return lowest;
+  return bullet_common::makeConvexShape(shape, padding, kMargin);
 }
 
 // A shape placed in the world, with its axis-aligned bounds. Shapes are immutable once made,
@@ -159,11 +114,8 @@ class BulletCollision : public CollisionWorld {
  private:
   int toolLink() const { return static_cast<int>(arm_->links().size()) - 1; }
 
-  btTransform restingPose(const ObjectSpec& spec, const PlanarPose& pose) const {
-    Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
-    placed.translation() = Eigen::Vector3d(pose.x, pose.y, -bottomOf(spec.shape));
-    placed.rotate(Eigen::AngleAxisd(pose.heading, Eigen::Vector3d::UnitZ()));
-    return toBullet(placed);
+  static btTransform restingPose(const ObjectSpec& spec, const PlanarPose& pose) {
+    return bullet_common::restingPose(spec.shape, pose);
   }
 
   // Places a resting object and decides once whether it touches the (fixed) base.

@@ -42,11 +42,13 @@ class CBracket : public MotionConstraint {
     tan_deviation_ = std::tan(max_deviation_);
   }
 
+  // Planners check consecutive sub-steps, so one step's `to` is the next one's `from`: its
+  // bracket state is kept instead of computed again.
   bool admissible(const JointVector& from, const JointVector& to) const override {
-    const PlanarPose a = bracket(from), b = bracket(to);
-    const Eigen::Vector2d motion(b.x - a.x, b.y - a.y);
-    const Eigen::Vector2d fingers(std::cos(a.heading), std::sin(a.heading));
-    return distanceToCone(motion, fingers) <= tolerance_;
+    const Centre a = from.size() == last_q_.size() && from == last_q_ ? last_ : centre(from);
+    last_ = centre(to);
+    last_q_ = to;
+    return distanceToCone(last_.position - a.position, a.fingers) <= tolerance_;
   }
 
   bool repair(const JointVector& from, const JointVector& goal, Motion motion,
@@ -77,6 +79,17 @@ class CBracket : public MotionConstraint {
   }
 
  private:
+  // The bracket centre and the unit direction its fingers point, in the plane.
+  struct Centre {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d fingers = Eigen::Vector2d::UnitX();
+  };
+  Centre centre(const JointVector& q) const {
+    const Eigen::Isometry3d t = arm_->toolFrame(q);
+    return {t.translation().head<2>(),
+            Eigen::Vector2d(t.linear()(0, 0), t.linear()(1, 0)).normalized()};
+  }
+
   PlanarPose bracket(const JointVector& q) const {
     const Eigen::Isometry3d t = arm_->toolFrame(q);
     return {t.translation().x(), t.translation().y(),
@@ -100,6 +113,8 @@ class CBracket : public MotionConstraint {
   double max_deviation_, rotate_step_, tolerance_, max_joint_jump_;
   double cos_deviation_, tan_deviation_;
   mutable IkSolutions solutions_;  // scratch: repairs allocate nothing
+  mutable JointVector last_q_;     // the last step's end and its bracket centre
+  mutable Centre last_;
 };
 
 }  // namespace

@@ -5,59 +5,14 @@
 #include <btBulletDynamicsCommon.h>
 #include <memory>
 
+#include "bullet_shapes.hpp"
 #include "manip/actuator.hpp"
 #include "manip/arm_model.hpp"
 
 namespace manip::sim {
 namespace {
 
-btTransform toBullet(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return btTransform(
-      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
-}
-
-std::unique_ptr<btCollisionShape> makeShape(const Shape& shape, double margin) {
-  std::unique_ptr<btConvexInternalShape> convex;
-  switch (shape.kind) {
-    case Shape::Kind::box:
-      convex = std::make_unique<btBoxShape>(
-          btVector3(shape.box_size.x() / 2, shape.box_size.y() / 2, shape.box_size.z() / 2));
-      break;
-    case Shape::Kind::cylinder:
-      convex = std::make_unique<btCylinderShapeZ>(
-          btVector3(shape.radius, shape.radius, shape.height / 2));
-      break;
-    case Shape::Kind::sphere:
-      return std::make_unique<btSphereShape>(shape.radius);
-    case Shape::Kind::mesh: {
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& p : shape.hull_points) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
-      hull->recalcLocalAabb();
-      convex = std::move(hull);
-      break;
-    }
-  }
-  convex->setMargin(std::min(convex->getMargin(), margin));
-  return convex;
-}
-
-double bottomOf(const Shape& shape) {
-  switch (shape.kind) {
-    case Shape::Kind::box:
-      return -shape.box_size.z() / 2;
-    case Shape::Kind::cylinder:
-      return -shape.height / 2;
-    case Shape::Kind::sphere:
-      return -shape.radius;
-    case Shape::Kind::mesh:
-      break;
-  }
-  double lowest = 0.0;
-  for (const auto& p : shape.hull_points) lowest = std::min(lowest, p.z());
-  return lowest;
-}
+using bullet_common::toBullet;
 
 class Simulator : public Actuator {
  public:
@@ -101,7 +56,7 @@ class Simulator : public Actuator {
       if (links[link].bodies.empty()) continue;
       auto compound = std::make_unique<btCompoundShape>();
       for (const CollisionBody& body : links[link].bodies) {
-        children_.push_back(makeShape(body.shape, 0.0005));
+        children_.push_back(bullet_common::makeConvexShape(body.shape, 0.0, 0.0005));
         compound->addChildShape(toBullet(body.origin), children_.back().get());
       }
       link_bodies_[link] = addBody(std::move(compound), btTransform::getIdentity(), 0.0, link != 0);
@@ -111,16 +66,12 @@ class Simulator : public Actuator {
 
     object_names_.clear();
     object_bodies_.clear();
-    object_bottoms_.clear();
     for (const ObjectSpec& object : objects) {
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.translation() = Eigen::Vector3d(object.pose.x, object.pose.y, -bottomOf(object.shape));
-      pose.rotate(Eigen::AngleAxisd(object.pose.heading, Eigen::Vector3d::UnitZ()));
       const double mass = piece_density_ * volume(object.shape);
-      object_bodies_.push_back(
-          addBody(makeShape(object.shape, 0.001), toBullet(pose), mass, false));
+      object_bodies_.push_back(addBody(bullet_common::makeConvexShape(object.shape, 0.0, 0.001),
+                                       bullet_common::restingPose(object.shape, object.pose), mass,
+                                       false));
       object_names_.push_back(object.name);
-      object_bottoms_.push_back(bottomOf(object.shape));
     }
     // Let the pieces come to rest on the table before anything moves.
     for (int k = 0; k < static_cast<int>(0.1 / time_step_); ++k)
@@ -254,7 +205,6 @@ class Simulator : public Actuator {
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<btRigidBody*> link_bodies_, object_bodies_;
   std::vector<std::string> object_names_;
-  std::vector<double> object_bottoms_;
   std::vector<Eigen::Isometry3d> frames_;
   JointVector q_;
   double time_ = 0.0, next_frame_ = 0.0;
