@@ -27,19 +27,48 @@ bool MotionValidator::stateValid(const JointVector& q) const {
 }
 
 MotionCheck MotionValidator::checkMotion(const JointVector& from, const JointVector& to) const {
+  if (!constraint_) return checkStraight(from, to);
+  steered_.clear();
+  if (!constraint_->steer(from, to, Motion::forward, steered_)) return MotionCheck::inadmissible;
+  const JointVector* previous = &from;
+  for (const JointVector& next : steered_) {
+    // The constraint built these pieces to be admissible; its continuous test confirms it.
+    if (!constraint_->admissible(*previous, next)) return MotionCheck::inadmissible;
+    if (const MotionCheck check = checkStraight(*previous, next); check != MotionCheck::valid)
+      return check;
+    previous = &next;
+  }
+  return MotionCheck::valid;
+}
+
+MotionCheck MotionValidator::checkStraight(const JointVector& from, const JointVector& to) const {
   if (!withinLimits(to)) return MotionCheck::out_of_limits;  // a box: the whole segment is inside
   const double longest = (to - from).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(longest / resolution_)));
-  JointVector previous = from, current = from;
   for (int k = 1; k <= steps; ++k) {
-    current = from + (to - from) * (static_cast<double>(k) / steps);
-    if (constraint_ && !constraint_->admissible(previous, current))
-      return MotionCheck::inadmissible;
     ++collision_checks_;
-    if (world_.inCollision(current)) return MotionCheck::collision;
-    previous = current;
+    if (world_.inCollision(from + (to - from) * (static_cast<double>(k) / steps)))
+      return MotionCheck::collision;
   }
   return MotionCheck::valid;
+}
+
+bool MotionValidator::appendMotion(const JointVector& from, const JointVector& to,
+                                   Path& path) const {
+  if (!constraint_) {
+    path.push_back(to);
+    return true;
+  }
+  return constraint_->steer(from, to, Motion::forward, path);
+}
+
+bool MotionValidator::expand(const Path& configurations, Path& executed) const {
+  executed.clear();
+  if (configurations.empty()) return true;
+  executed.push_back(configurations.front());
+  for (size_t k = 1; k < configurations.size(); ++k)
+    if (!appendMotion(configurations[k - 1], configurations[k], executed)) return false;
+  return true;
 }
 
 }  // namespace manip

@@ -49,7 +49,7 @@ struct GrasperOptions {
   int max_replans = 2;
   double max_joint_speed = 0.6;         // rad/s when executing
   double max_joint_acceleration = 2.0;  // rad/s^2 when executing
-  PlanningParameters planning{0.1, 0.005, 20000, 5.0, 1, true};
+  PlanningParameters planning{0.1, 0.005, 1000000, 5.0, 1, true};
 };
 
 struct Phase {

@@ -1,28 +1,41 @@
-// Role `motion_constraint`: whether a small step keeps a carried object, and a repaired step
-// when it does not (the seed's c-bracket predicate and CreateNewQ).
+// Role `motion_constraint`: which motions keep a carried object, and how to move so that they
+// do. The seed thesis's c-bracket predicate judged a short step and repaired a bad one by
+// turning the bracket (CreateNewQ); here the constraint judges a straight joint-space motion of
+// any length on the continuous motion, and steers from one configuration to another along a
+// motion the hand can make, so a planner never has to guess which small steps add up.
 #pragma once
+
+#include <memory>
 
 #include "manip/plugin.hpp"
 #include "manip/types.hpp"
 
 namespace manip {
 
-// Which way a step will be executed. A tree grown from the goal adds steps that the robot
-// will later run backwards, from the new node to the node it grew from.
+// Which way a motion will be executed. A planner's tree grown from the goal adds motions that
+// the robot will later run backwards, from the new node to the node it grew from.
 enum class Motion { forward, backward };
 
 class MANIP_API MotionConstraint : public Plugin {
  public:
   static constexpr const char* kRole = "motion_constraint";
 
-  // Is executing the short step from `from` to `to` admissible?
+  // Is the straight joint-space motion from `from` to `to`, executed in that order, admissible
+  // all along, whatever its length? Admissible motions joined end to end stay admissible.
   virtual bool admissible(const JointVector& from, const JointVector& to) const = 0;
-  // A replacement for an inadmissible step that grows from `from` towards `goal` (CreateNewQ).
-  // For Motion::forward the robot will run from -> repaired, for backward repaired -> from;
-  // the repair must be admissible that way. Returns false when there is none (no IK solution
-  // near `from`, say); `repaired` is then unspecified.
-  virtual bool repair(const JointVector& from, const JointVector& goal, Motion motion,
-                      JointVector& repaired) const = 0;
+
+  // A motion the carried object survives between `from` and exactly `to`: the joint waypoints
+  // after `from`, the last one equal to `to`, are appended to `waypoints`, and each straight
+  // piece between consecutive waypoints is admissible when executed the way `motion` says:
+  // forward from -> to, backward to -> from (the waypoints are still listed from `from`).
+  // False when the hand cannot get there that way (say, `to` is on another elbow branch); what
+  // was appended is then still such a motion from `from` towards `to`, so a planner can grow
+  // along it. Deterministic: the same arguments always give the same waypoints.
+  virtual bool steer(const JointVector& from, const JointVector& to, Motion motion,
+                     Path& waypoints) const = 0;
+
+  // An independent copy, for planning on another thread.
+  virtual std::unique_ptr<MotionConstraint> clone() const = 0;
 };
 
 }  // namespace manip

@@ -1,6 +1,12 @@
-// Validity of configurations and of straight joint-space motions between them: joint limits,
-// collisions at a fixed resolution, and the motion constraint on every sub-step. Planners share
+// Validity of configurations and of motions between them: joint limits, collisions at a fixed
+// resolution and, with a motion constraint, the motion the constraint steers. Planners share
 // it, so that the native planner and OMPL are held to exactly the same checks.
+//
+// Without a constraint the motion between two configurations is the straight joint-space
+// line. With one it is the constraint's steered motion (for the c-bracket: pushes along the
+// fingers and tight turns, mapped to joints by IK), and every straight piece of it is checked:
+// admissible by the constraint's own continuous test and collision-free at the resolution.
+// A planner's path is then a list of configurations; expand() turns it into the executed one.
 #pragma once
 
 #include <vector>
@@ -12,7 +18,7 @@
 
 namespace manip {
 
-// Why a motion is not valid, so a planner can tell a step to repair from a step to drop.
+// Why a motion is not valid.
 enum class MotionCheck { valid, out_of_limits, collision, inadmissible };
 
 class MANIP_API MotionValidator {
@@ -24,23 +30,31 @@ class MANIP_API MotionValidator {
   bool withinLimits(const JointVector& q) const;
   // Within limits and collision-free.
   bool stateValid(const JointVector& q) const;
-  // Every sub-step of the motion from `from` to `to` (executed in that order) within limits,
-  // collision-free and, with a constraint, admissible. `from` itself is not checked again.
+  // The motion from `from` to `to` (executed in that order) valid everywhere; `from` itself is
+  // not checked again.
   MotionCheck checkMotion(const JointVector& from, const JointVector& to) const;
   bool motionValid(const JointVector& from, const JointVector& to) const {
     return checkMotion(from, to) == MotionCheck::valid;
   }
+  // The executed motion from `from` to `to`: appends its waypoints after `from` (the last is
+  // `to`) to `path`. False when the constraint cannot steer between them.
+  bool appendMotion(const JointVector& from, const JointVector& to, Path& path) const;
+  // A whole path of planner configurations, expanded into executed waypoints.
+  bool expand(const Path& configurations, Path& executed) const;
 
   long collisionChecks() const { return collision_checks_; }
   const MotionConstraint* constraint() const { return constraint_; }
   double resolution() const { return resolution_; }
 
  private:
+  MotionCheck checkStraight(const JointVector& from, const JointVector& to) const;
+
   const CollisionWorld& world_;
   const MotionConstraint* constraint_;
   double resolution_;
   JointVector lower_, upper_;
   mutable long collision_checks_ = 0;
+  mutable Path steered_;  // scratch for the constraint's waypoints
 };
 
 }  // namespace manip

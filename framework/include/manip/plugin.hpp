@@ -16,7 +16,7 @@
 namespace manip {
 
 // Raised whenever an interface header changes in a way that breaks plugins built before.
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;
 
 class ArmModel;
 class IkSolver;

@@ -1,120 +1,176 @@
-// Role `motion_constraint`: the seed thesis's c-bracket predicate. The hand can only push, so a
-// carried piece stays in the open bracket only while the bracket centre moves roughly the way
-// the fingers point:
-//   i-iv  centre positions and the bracket's heading before the step; direction of motion;
-//         the angle between the two
-//   v     more than `max_deviation` (40 deg) apart: CreateNewQ, a new step that keeps the
-//         centre where it is and turns the bracket by `rotate_step` (5 deg) towards the goal,
-//         solved by IK on the branch of the configuration it starts from.
-// Repeated repairs make the bracket turn about the object until it can push it onwards.
+// Role `motion_constraint`: the c-bracket rule of the seed thesis. The hand can only push, so a
+// carried piece stays in the open bracket only while the bracket centre moves within
+// `max_deviation` (40 deg) of the way the fingers point. The robot's data sheet states the rule
+// on the continuous motion: walk the path finely, and every chord of 1 mm or more must lie
+// within 40 deg of the heading halfway along it.
 //
-// A step whose centre stays within `position_tolerance` of the cone of admissible directions
-// is admissible too: a pure rotation about the centre moves the centre a fraction of a
-// millimetre when interpolated in joint space, and the bracket's clearance (2.75 mm either
-// side of a 37 mm piece) absorbs far more than that.
+// Judging (admissible): a straight joint-space motion is walked in `walk_step` increments and
+// every increment, however short, must (a) move the centre within `push_deviation` of the
+// fingers and (b) turn the fingers by at most `max_turn_rate` per metre travelled. Nothing is
+// allowed per step in absolute terms, so nothing adds up: the old rule's 0.25 mm per 0.01 rad
+// sub-step let 150 sub-steps push a piece 43 mm sideways. (a) and (b) bound every chord of the
+// data sheet's walk (at most 1 mm plus one 0.2 deg step, under 2.7 mm here) to push_deviation
+// + 2.7 mm * max_turn_rate / 2 off its halfway heading, which the constructor checks is within
+// max_deviation: admissible motions joined end to end stay admissible.
+//
+// Steering (steer): the two moves a pushing hand has are pushing along the fingers and turning.
+// The shortest forward path of a car that turns no tighter than `turn_radius` (L. E. Dubins,
+// "On curves of minimal length with a constraint on average curvature", American Journal of
+// Mathematics 79, 1957; dubins.hpp) pushes exactly along the fingers everywhere,
+// never pulls, and reaches any heading at any point. It is mapped to joints by IK on the arm's
+// branch, one waypoint every `waypoint_spacing` of travel or `waypoint_turn` of turning.
+//
+// Why tight arcs instead of the thesis's turn in place (CreateNewQ, 5 deg about the centre):
+// the data sheet's walk moves its anchor only every 1 mm, so a turn in place that starts up to
+// 1 mm after the anchor is judged against the heading before the turn, and a push along the
+// new heading then fails by half the turn. Where the anchor lies depends on the whole path and
+// on the checker's step, which a step-local rule cannot know. A 4 mm arc is judged correctly
+// wherever the anchor lies, and within a few millimetres it is the same manoeuvre.
 #include <cmath>
+#include <algorithm>
+#include <memory>
 #include <numbers>
 
 #include "manip/arm_model.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_constraint.hpp"
+#include "dubins.hpp"
 
 namespace manip::cbracket {
 namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// The longest chord the data sheet's walk judges: 1 mm, plus one walk step of 0.2 deg of the
+// shoulder with the arm stretched (0.48 m * 3.5 mrad = 1.7 mm).
+constexpr double kLongestJudgedChord = 0.0027;
+
+struct Bracket {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double heading = 0.0;
+};
 
 class CBracket : public MotionConstraint {
  public:
   explicit CBracket(PluginContext& context) : arm_(context.arm), ik_(context.ik) {
     if (!arm_ || !ik_) throw Error("cbracket needs an arm_model and an ik_solver");
-    max_deviation_ = context.params.number("max_deviation", 40.0 * std::numbers::pi / 180.0);
-    rotate_step_ = context.params.number("rotate_step", 5.0 * std::numbers::pi / 180.0);
-    tolerance_ = context.params.number("position_tolerance", 0.00025);
-    max_joint_jump_ = context.params.number("max_joint_jump", 0.5);
-    if (max_deviation_ <= 0.0 || max_deviation_ >= std::numbers::pi)
-      context.params.fail("max_deviation", "'max_deviation' must be between 0 and pi radians");
-    if (rotate_step_ <= 0.0 || rotate_step_ > std::numbers::pi / 4)
-      context.params.fail("rotate_step", "'rotate_step' must be between 0 and pi/4 radians");
-    if (tolerance_ < 0.0)
-      context.params.fail("position_tolerance", "'position_tolerance' must not be negative");
-    if (max_joint_jump_ <= 0.0)
-      context.params.fail("max_joint_jump", "'max_joint_jump' must be positive");
-    cos_deviation_ = std::cos(max_deviation_);
-    tan_deviation_ = std::tan(max_deviation_);
+    PluginParams& params = context.params;
+    max_deviation_ = params.number("max_deviation", 40.0 * kDegree);
+    push_deviation_ = params.number("push_deviation", 10.0 * kDegree);
+    turn_radius_ = params.number("turn_radius", 0.004);
+    max_turn_rate_ = params.number("max_turn_rate", 1.25 / turn_radius_);
+    walk_step_ = params.number("walk_step", 0.1 * kDegree);
+    waypoint_spacing_ = params.number("waypoint_spacing", 0.005);
+    waypoint_turn_ = params.number("waypoint_turn", 2.0 * kDegree);
+    max_joint_jump_ = params.number("max_joint_jump", 0.3);
+    if (max_deviation_ <= 0.0 || max_deviation_ >= std::numbers::pi / 2)
+      params.fail("max_deviation", "'max_deviation' must be between 0 and pi/2 radians");
+    if (push_deviation_ < 0.0 || push_deviation_ >= max_deviation_)
+      params.fail("push_deviation", "'push_deviation' must be between 0 and max_deviation");
+    if (!(turn_radius_ > 0.0)) params.fail("turn_radius", "'turn_radius' must be positive");
+    if (max_turn_rate_ * turn_radius_ < 1.0)
+      params.fail("max_turn_rate", "'max_turn_rate' must allow the arcs of 'turn_radius'");
+    if (push_deviation_ + kLongestJudgedChord * max_turn_rate_ / 2 > max_deviation_)
+      params.fail("max_turn_rate",
+                  "push_deviation + 2.7 mm * max_turn_rate / 2 must stay within max_deviation, "
+                  "or chords of the rule's walk could leave the cone (raise turn_radius or lower "
+                  "max_turn_rate or push_deviation)");
+    if (!(walk_step_ > 0.0) || walk_step_ > 0.2 * kDegree)
+      params.fail("walk_step", "'walk_step' must be positive and at most 0.2 deg");
+    if (!(waypoint_spacing_ > 0.0))
+      params.fail("waypoint_spacing", "'waypoint_spacing' must be positive");
+    if (!(waypoint_turn_ > 0.0) || waypoint_turn_ > 10.0 * kDegree)
+      params.fail("waypoint_turn", "'waypoint_turn' must be positive and at most 10 deg");
+    if (!(max_joint_jump_ > 0.0))
+      params.fail("max_joint_jump", "'max_joint_jump' must be positive");
   }
 
-  // Planners check consecutive sub-steps, so one step's `to` is the next one's `from`: its
-  // bracket state is kept instead of computed again.
+  std::unique_ptr<MotionConstraint> clone() const override {
+    return std::make_unique<CBracket>(*this);
+  }
+
   bool admissible(const JointVector& from, const JointVector& to) const override {
-    const Centre a = from.size() == last_q_.size() && from == last_q_ ? last_ : centre(from);
-    last_ = centre(to);
-    last_q_ = to;
-    return distanceToCone(last_.position - a.position, a.fingers) <= tolerance_;
+    const double longest = (to - from).cwiseAbs().maxCoeff();
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
+    Bracket previous = bracket(from);
+    for (int k = 1; k <= steps; ++k) {
+      const Bracket here = bracket(from + (to - from) * (static_cast<double>(k) / steps));
+      const Eigen::Vector2d moved = here.centre - previous.centre;
+      const double turned = wrapAngle(here.heading - previous.heading);
+      const double length = moved.norm();
+      if (std::abs(turned) > max_turn_rate_ * length) return false;  // turning on the spot
+      if (length > 1e-12) {
+        const double middle = previous.heading + turned / 2;
+        const double off = std::abs(wrapAngle(std::atan2(moved.y(), moved.x()) - middle));
+        if (off > push_deviation_) return false;
+      }
+      previous = here;
+    }
+    return true;
   }
 
-  bool repair(const JointVector& from, const JointVector& goal, Motion motion,
-              JointVector& repaired) const override {
-    const PlanarPose start = bracket(from), target = bracket(goal);
-    // Forward, the fingers should come to point at the goal; backward (growing from the goal)
-    // at the node we grew from, which lies away from the goal.
-    Eigen::Vector2d wanted(target.x - start.x, target.y - start.y);
-    if (motion == Motion::backward) wanted = -wanted;
-    const double wanted_heading =
-        wanted.squaredNorm() > 1e-18 ? std::atan2(wanted.y(), wanted.x()) : target.heading;
-    const double turn = wrapAngle(wanted_heading - start.heading);
-    const double step = std::copysign(std::min(rotate_step_, std::abs(turn)), turn);
-    if (std::abs(step) < 1e-12) return false;
-    ik_->solve({start.x, start.y, wrapAngle(start.heading + step)}, solutions_);
-    double best = max_joint_jump_;
-    int chosen = -1;
-    for (int s = 0; s < solutions_.count; ++s) {
-      const double jump = (solutions_.q[s] - from).cwiseAbs().maxCoeff();
-      if (jump <= best) {
-        best = jump;
-        chosen = s;
+  // Backward motions are run from `to` to `from`: they follow the Dubins path of the bracket
+  // turned round (heading + pi), which is the forward path from `to` to `from` traced back.
+  bool steer(const JointVector& from, const JointVector& to, Motion motion,
+             Path& waypoints) const override {
+    const Bracket a = bracket(from), b = bracket(to);
+    const double flip = motion == Motion::backward ? std::numbers::pi : 0.0;
+    const DubinsPath path({a.centre.x(), a.centre.y(), wrapAngle(a.heading + flip)},
+                          {b.centre.x(), b.centre.y(), wrapAngle(b.heading + flip)}, turn_radius_);
+    JointVector previous = from;
+    const size_t first = waypoints.size();
+    double done = 0.0;
+    for (int segment = 0; segment < 3; ++segment) {
+      const double length = path.segmentLength(segment);
+      if (length <= 1e-12) continue;
+      const bool straight = path.turn(segment) == DubinsPath::Turn::straight;
+      const int pieces = std::max(
+          1, static_cast<int>(std::ceil(straight ? length / waypoint_spacing_
+                                                 : length / turn_radius_ / waypoint_turn_)));
+      for (int k = 1; k <= pieces; ++k) {
+        const PlanarPose point = path.at(done + length * k / pieces);
+        if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, previous))
+          return false;
+        waypoints.push_back(previous);
       }
+      done += length;
     }
-    if (chosen < 0) return false;  // the nearest solution is on the other branch, or none
-    repaired = solutions_.q[chosen];
+    // The last IK point is `to`'s pose; it must be `to` itself, not another branch's solution.
+    if ((previous - to).cwiseAbs().maxCoeff() > 1e-6) return false;
+    if (waypoints.size() > first)
+      waypoints.back() = to;
+    else
+      waypoints.push_back(to);
     return true;
   }
 
  private:
-  // The bracket centre and the unit direction its fingers point, in the plane.
-  struct Centre {
-    Eigen::Vector2d position = Eigen::Vector2d::Zero();
-    Eigen::Vector2d fingers = Eigen::Vector2d::UnitX();
-  };
-  Centre centre(const JointVector& q) const {
+  Bracket bracket(const JointVector& q) const {
     const Eigen::Isometry3d t = arm_->toolFrame(q);
-    return {t.translation().head<2>(),
-            Eigen::Vector2d(t.linear()(0, 0), t.linear()(1, 0)).normalized()};
+    return {t.translation().head<2>(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
   }
 
-  PlanarPose bracket(const JointVector& q) const {
-    const Eigen::Isometry3d t = arm_->toolFrame(q);
-    return {t.translation().x(), t.translation().y(),
-            std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
-  }
-
-  // How far `motion` lies outside the cone of directions within max_deviation of `fingers`.
-  double distanceToCone(const Eigen::Vector2d& motion, const Eigen::Vector2d& fingers) const {
-    const double along = motion.dot(fingers);
-    const double across = std::abs(fingers.x() * motion.y() - fingers.y() * motion.x());
-    const double length = std::hypot(along, across);
-    if (length <= 0.0 || along >= length * cos_deviation_) return 0.0;  // inside the cone
-    // Outside: the distance to the nearer edge ray, or to the apex if behind both.
-    const double edge_along = along * cos_deviation_ + across * std::sin(max_deviation_);
-    if (edge_along <= 0.0) return length;
-    return std::abs(across - along * tan_deviation_) * cos_deviation_;
+  // The IK solution for `pose` nearest to `q` (replaced by it), if within max_joint_jump.
+  bool nearestSolution(const PlanarPose& pose, JointVector& q) const {
+    IkSolutions solutions;
+    ik_->solve(pose, solutions);
+    int best = -1;
+    double best_jump = max_joint_jump_;
+    for (int s = 0; s < solutions.count; ++s) {
+      const double jump = (solutions.q[s] - q).cwiseAbs().maxCoeff();
+      if (jump <= best_jump) {
+        best_jump = jump;
+        best = s;
+      }
+    }
+    if (best < 0) return false;
+    q = solutions.q[best];
+    return true;
   }
 
   const ArmModel* arm_;
   const IkSolver* ik_;
-  double max_deviation_, rotate_step_, tolerance_, max_joint_jump_;
-  double cos_deviation_, tan_deviation_;
-  mutable IkSolutions solutions_;  // scratch: repairs allocate nothing
-  mutable JointVector last_q_;     // the last step's end and its bracket centre
-  mutable Centre last_;
+  double max_deviation_, push_deviation_, turn_radius_, max_turn_rate_, walk_step_;
+  double waypoint_spacing_, waypoint_turn_, max_joint_jump_;
 };
 
 }  // namespace

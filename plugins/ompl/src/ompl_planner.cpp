@@ -81,6 +81,55 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 class OmplPlanner;
 
+void toJointVector(const ob::State* state, int dof, JointVector& q) {
+  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  q.resize(dof);
+  for (int j = 0; j < dof; ++j) q[j] = values[j];
+}
+
+// Joint space whose interpolation follows the motion the constraint steers, when the query
+// has a constraint: OMPL's planners and its path simplifier then grow along motions the hand
+// can make (for the c-bracket, pushes and tight turns), as the native planner does, instead
+// of straight joint-space lines that a pushing hand can almost never follow. The point
+// returned is the first of the constraint's waypoints at least the fraction `t` of the way.
+class SteeredJointSpace : public ob::RealVectorStateSpace {
+ public:
+  SteeredJointSpace(int dof, const manip::MotionValidator* const* current)
+      : ob::RealVectorStateSpace(dof), current_(current), dof_(dof) {}
+
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
+    const manip::MotionValidator* validator = *current_;
+    if (!validator || !validator->constraint() || t <= 0.0 || t >= 1.0)
+      return ob::RealVectorStateSpace::interpolate(from, to, t, state);
+    toJointVector(from, dof_, a_);
+    toJointVector(to, dof_, b_);
+    steered_.clear();
+    validator->constraint()->steer(a_, b_, Motion::forward, steered_);  // a partial one will do
+    if (steered_.empty()) return copyState(state, from);
+    double total = 0.0;
+    for (size_t k = 0; k < steered_.size(); ++k)
+      total += (steered_[k] - (k == 0 ? a_ : steered_[k - 1])).norm();
+    double along = 0.0;
+    size_t chosen = steered_.size() - 1;
+    for (size_t k = 0; k < steered_.size(); ++k) {
+      along += (steered_[k] - (k == 0 ? a_ : steered_[k - 1])).norm();
+      if (along >= t * total) {
+        chosen = k;
+        break;
+      }
+    }
+    auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (int j = 0; j < dof_; ++j) values[j] = steered_[chosen][j];
+  }
+
+ private:
+  const manip::MotionValidator* const* current_;
+  int dof_;
+  mutable JointVector a_, b_;
+  mutable Path steered_;
+};
+
 // Checks motions with the framework's validator, in the order OMPL asks for them: its
 // bidirectional planners ask for goal-tree motions from the new state towards the tree.
 class SharedMotionValidator : public ob::MotionValidator {
@@ -101,6 +150,16 @@ class SharedMotionValidator : public ob::MotionValidator {
                    std::pair<ob::State*, double>& last_valid) const override {
     toJoints(s1, a_);
     toJoints(s2, b_);
+    if ((*current_)->constraint()) {
+      // A steered motion is judged whole; the last valid point is not searched for.
+      const bool valid = (*current_)->motionValid(a_, b_);
+      if (!valid) {
+        last_valid.second = 0.0;
+        if (last_valid.first) si_->copyState(last_valid.first, s1);
+      }
+      valid ? ++valid_ : ++invalid_;
+      return valid;
+    }
     const double longest = (b_ - a_).cwiseAbs().maxCoeff();
     const int steps = std::max(1, static_cast<int>(std::ceil(longest / (*current_)->resolution())));
     JointVector previous = a_;
@@ -119,11 +178,7 @@ class SharedMotionValidator : public ob::MotionValidator {
     return true;
   }
 
-  void toJoints(const ob::State* state, JointVector& q) const {
-    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    q.resize(dof_);
-    for (int j = 0; j < dof_; ++j) q[j] = values[j];
-  }
+  void toJoints(const ob::State* state, JointVector& q) const { toJointVector(state, dof_, q); }
 
  private:
   const manip::MotionValidator* const* current_;
@@ -151,7 +206,7 @@ class OmplPlanner : public Planner {
       context.params.fail("planner", "unknown OMPL planner '" + name_ + "' (known: " + known + ")");
     }
     const int dof = arm_->dof();
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+    auto space = std::make_shared<SteeredJointSpace>(dof, &current_);
     ob::RealVectorBounds bounds(dof);
     for (int j = 0; j < dof; ++j) {
       bounds.setLow(j, arm_->joints()[j].lower);
@@ -257,20 +312,20 @@ class OmplPlanner : public Planner {
           std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
     const og::PathGeometric& path = setup_->getSolutionPath();
+    Path configurations;
     for (size_t k = 0; k < path.getStateCount(); ++k) {
       motion_validator_->toJoints(path.getState(static_cast<unsigned>(k)), state_);
-      result.path.push_back(state_);
+      configurations.push_back(state_);
     }
     // Planners that grow undirected roadmaps (PRM and kin) may return motions the constraint
     // only allows the other way round: check the path the way it will be executed.
-    for (size_t k = 1; k < result.path.size(); ++k) {
-      if (!validator.motionValid(result.path[k - 1], result.path[k])) {
-        result.path.clear();
+    for (size_t k = 1; k < configurations.size(); ++k) {
+      if (!validator.motionValid(configurations[k - 1], configurations[k]))
         return finish(result, validator, started, PlanStatus::iteration_limit,
                       "OMPL " + name_ +
                           " returned a path that breaks the motion constraint when run forwards");
-      }
     }
+    validator.expand(configurations, result.path);
     return finish(result, validator, started, PlanStatus::solved, "");
   }
 

@@ -2,14 +2,20 @@
 // to Single-Query Path Planning", ICRA 2000), as the seed thesis uses it for the Grasper:
 //  - one tree grows from the start, one from the goal set (every valid goal is a root of the
 //    goal tree, so any of them will do; the seed used a temporary shared root instead);
-//  - a motion constraint is obeyed in extend, in connect and in smoothing: an inadmissible
-//    step is replaced by the constraint's repair (the seed's CreateNewQ), and the goal tree's
-//    steps are checked in the direction the robot will run them;
-//  - random shortcut smoothing, 2N attempts for an N-point path, then redundant waypoints go.
-// The search loop allocates nothing once the trees have grown to their size: trees are flat
-// arrays kept between queries, joint vectors have fixed capacity.
+//  - with a motion constraint, every edge is the constraint's steered motion instead of a
+//    straight line: a tree grows by `step_size` along the motion the constraint steers towards
+//    the sample, and the goal tree along motions the robot will run backwards. The seed's
+//    CreateNewQ (turn the bracket when a step would pull) is part of that steering;
+//  - random shortcut smoothing, 2N attempts for an N-point path, each shortcut one motion of
+//    the same validator, then redundant waypoints go; the constrained path is expanded into
+//    the constraint's waypoints at the end;
+//  - the time limit is the budget: after `restart_after` fruitless iterations the trees start
+//    again from new samples, until a path is found or the time (or max_iterations) is spent.
+// The unconstrained search loop allocates nothing once the trees have grown to their size:
+// trees are flat arrays kept between queries, joint vectors have fixed capacity.
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <random>
 
 #include "manip/arm_model.hpp"
@@ -29,8 +35,10 @@ class RrtConnect : public Planner {
   explicit RrtConnect(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("rrt_connect needs an arm_model");
     initial_capacity_ = context.params.integer("initial_capacity", 4096);
-    repair_in_extend_ = context.params.flag("repair_in_extend", false);
     direct_attempts_ = context.params.integer("direct_attempts", 3);
+    restart_after_ = context.params.integer("restart_after", 5000);
+    if (restart_after_ < 1)
+      context.params.fail("restart_after", "'restart_after' must be at least 1");
     if (direct_attempts_ < 0)
       context.params.fail("direct_attempts", "'direct_attempts' must not be negative");
     if (initial_capacity_ < 16)
@@ -61,13 +69,14 @@ class RrtConnect : public Planner {
     statistics_.goal_tree_size = goal_tree_.size();
     statistics_.planning_time = std::chrono::duration<double>(Clock::now() - started).count();
     if (result.status == PlanStatus::solved) {
-      result.path = path_;
-      if (parameters.smooth) {
-        const auto smoothing_started = Clock::now();
-        smooth(result.path);
-        statistics_.smoothing_time =
-            std::chrono::duration<double>(Clock::now() - smoothing_started).count();
+      const auto smoothing_started = Clock::now();
+      if (parameters.smooth) smooth(path_);
+      if (!validator.expand(path_, result.path)) {
+        result.status = PlanStatus::cancelled;  // cannot happen: every edge was steered before
+        result.message = "the constraint could not steer along a path it had steered before";
       }
+      statistics_.smoothing_time =
+          std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
     statistics_.collision_checks = validator.collisionChecks();
     result.statistics = statistics_;
@@ -105,8 +114,10 @@ class RrtConnect : public Planner {
 
     Tree* a = &start_tree_;
     Tree* b = &goal_tree_;
+    const int roots = goal_tree_.size();
     for (int iteration = 1; iteration <= parameters.max_iterations; ++iteration) {
       statistics_.iterations = iteration;
+      if (iteration % restart_after_ == 0) restart(roots);
       if ((iteration & 31) == 0) {
         if (problem.cancel && problem.cancel->load()) {
           message = "cancelled";
@@ -137,6 +148,13 @@ class RrtConnect : public Planner {
     return PlanStatus::iteration_limit;
   }
 
+  // Both trees back to their roots; the random stream goes on, so the next search differs.
+  void restart(int goal_roots) {
+    start_tree_.truncate(1);
+    goal_tree_.truncate(goal_roots);
+    ++statistics_.restarts;
+  }
+
   Motion motionOf(const Tree& tree) const {
     return &tree == &start_tree_ ? Motion::forward : Motion::backward;
   }
@@ -148,38 +166,47 @@ class RrtConnect : public Planner {
                                                     arm_->joints()[j].upper)(rng_);
   }
 
-  // One step of at most step_size from node `from` towards `target`, repaired by the
-  // constraint when inadmissible. The step is checked the way it will be executed.
+  // One step of at most step_size from node `from` towards `target`, checked the way it will
+  // be executed.
   Growth extend(Tree& tree, int from, const JointVector& target, int& added) {
     tree.get(from, from_);
     const Motion motion = motionOf(tree);
-    Growth growth = step(from_, target, motion, to_);
+    const Growth growth =
+        constraint_ ? steeredStep(from_, target, motion, to_) : step(from_, target, motion, to_);
     if (growth == Growth::trapped) return growth;
     added = tree.add(to_, from);
     return growth;
   }
 
-  // Computes the step from `from` towards `target` into `to`, validated. Returns reached when
+  // The straight step from `from` towards `target` into `to`, validated. Returns reached when
   // `to` is the target, advanced when it got closer, trapped when no valid step exists.
   Growth step(const JointVector& from, const JointVector& target, Motion motion, JointVector& to) {
     const double distance = (target - from).norm();
-    bool reaches = distance <= step_;
+    const bool reaches = distance <= step_;
     to = reaches ? target : JointVector(from + (target - from) * (step_ / distance));
-    MotionCheck check = checkStep(from, to, motion);
-    bool repaired = false;
-    if (check == MotionCheck::inadmissible && repairAllowed()) {
-      if (!constraint_->repair(from, target, motion, to)) return Growth::trapped;
-      ++statistics_.constraint_repairs;
-      repaired = true;
-      reaches = false;
-      check = checkStep(from, to, motion);
+    if (checkStep(from, to, motion) != MotionCheck::valid) return Growth::trapped;
+    return reaches ? Growth::reached : Growth::advanced;
+  }
+
+  // The step along the constraint's steered motion from `from` towards `target`: the first of
+  // its waypoints at least step_size (in joint space) along it, or the target.
+  Growth steeredStep(const JointVector& from, const JointVector& target, Motion motion,
+                     JointVector& to) {
+    steered_.clear();
+    const bool whole = constraint_->steer(from, target, motion, steered_);
+    if (steered_.empty()) return Growth::trapped;
+    size_t cut = steered_.size() - 1;
+    double along = 0.0;
+    for (size_t k = 0; k < steered_.size(); ++k) {
+      along += (steered_[k] - (k == 0 ? from : steered_[k - 1])).norm();
+      if (along >= step_) {
+        cut = k;
+        break;
+      }
     }
-    if (check != MotionCheck::valid) return Growth::trapped;
-    if (reaches) return Growth::reached;
-    // A repair turns the bracket in place; it counts as progress only if it brings the arm
-    // closer to the target in joint space (the seed's step vii), else growth stops here.
-    if (repaired && (target - to).norm() >= distance) return Growth::trapped;
-    return Growth::advanced;
+    to = steered_[cut];
+    if (checkStep(from, to, motion) != MotionCheck::valid) return Growth::trapped;
+    return whole && cut + 1 == steered_.size() ? Growth::reached : Growth::advanced;
   }
 
   // The step as the robot will run it: forwards in the start tree, backwards in the goal tree.
@@ -189,21 +216,18 @@ class RrtConnect : public Planner {
     return validator_->checkMotion(to, from);
   }
 
-  bool repairAllowed() const { return constraint_ && (connecting_ || repair_in_extend_); }
-
+  // Extends towards `target` until it is reached or growth stops. A steered motion gets
+  // shorter with every step, but a cap keeps a degenerate one from cycling.
   Growth connect(Tree& tree, const JointVector& target, int& last) {
     int node = tree.nearest(target);
-    connecting_ = true;
-    for (;;) {
+    for (int steps = 0; steps < kMaxConnectSteps; ++steps) {
       int added = -1;
       const Growth growth = extend(tree, node, target, added);
       if (added >= 0) last = added;
-      if (growth != Growth::advanced) {
-        connecting_ = false;
-        return added >= 0 ? growth : Growth::trapped;
-      }
+      if (growth != Growth::advanced) return added >= 0 ? growth : Growth::trapped;
       node = added;
     }
+    return Growth::trapped;
   }
 
   // The path from the start tree's root to `in_start`, then from `in_goal` (the same
@@ -223,22 +247,34 @@ class RrtConnect : public Planner {
 
   // Smoothing: waypoints that their neighbours can reach directly are dropped (halving the
   // path until each piece is one valid motion), then the seed's random shortcuts, 2N attempts
-  // for N points, each replacing a segment when a straight constrained extension from its
-  // first to its last configuration is shorter; then dropping again.
+  // for N points, each replacing a stretch by one valid motion when that is shorter; then
+  // dropping again.
   void smooth(Path& path) {
     dropRedundant(path);
     const int attempts = 2 * static_cast<int>(path.size());
     for (int attempt = 0; attempt < attempts && path.size() > 2; ++attempt) {
       const int last = static_cast<int>(path.size()) - 1;
-      int i = std::uniform_int_distribution<int>(0, last - 2)(rng_);
-      int j = std::uniform_int_distribution<int>(i + 2, last)(rng_);
+      const int i = std::uniform_int_distribution<int>(0, last - 2)(rng_);
+      const int j = std::uniform_int_distribution<int>(i + 2, last)(rng_);
       double old_length = 0.0;
-      for (int k = i; k < j; ++k) old_length += (path[k + 1] - path[k]).norm();
-      if (!shortcut(path[i], path[j], old_length)) continue;
+      for (int k = i; k < j; ++k) old_length += motionLength(path[k], path[k + 1]);
+      if (motionLength(path[i], path[j]) >= old_length) continue;
+      if (!validator_->motionValid(path[i], path[j])) continue;
       path.erase(path.begin() + i + 1, path.begin() + j);
-      path.insert(path.begin() + i + 1, segment_.begin(), segment_.end());
     }
     dropRedundant(path);
+  }
+
+  // Joint-space length of the motion the robot makes between two configurations.
+  double motionLength(const JointVector& from, const JointVector& to) {
+    if (!constraint_) return (to - from).norm();
+    steered_.clear();
+    if (!constraint_->steer(from, to, Motion::forward, steered_))
+      return std::numeric_limits<double>::infinity();
+    double length = 0.0;
+    for (size_t k = 0; k < steered_.size(); ++k)
+      length += (steered_[k] - (k == 0 ? from : steered_[k - 1])).norm();
+    return length;
   }
 
   void dropRedundant(Path& path) {
@@ -260,28 +296,11 @@ class RrtConnect : public Planner {
     keepNeeded(path, middle, j);
   }
 
-  // The interior points of a constrained straight extension from `from` to `to` into segment_,
-  // if it reaches `to` and is shorter than `limit`.
-  bool shortcut(const JointVector& from, const JointVector& to, double limit) {
-    segment_.clear();
-    current_ = from;
-    double length = 0.0;
-    for (;;) {
-      const Growth growth = step(current_, to, Motion::forward, next_);
-      if (growth == Growth::trapped) return false;
-      length += (next_ - current_).norm();
-      if (length >= limit) return false;
-      if (growth == Growth::reached) return true;
-      segment_.push_back(next_);
-      current_ = next_;
-    }
-  }
-
   const ArmModel* arm_;
+  static constexpr int kMaxConnectSteps = 100000;
   int initial_capacity_;
-  bool repair_in_extend_;  // the seed repairs in extend too; measured slower (see README)
-  int direct_attempts_;    // goals tried by a direct connect before sampling
-  bool connecting_ = false;
+  int direct_attempts_;  // goals tried by a direct connect before sampling
+  int restart_after_;    // iterations without a path before the trees start again
   std::vector<char> keep_;
   // Per query.
   const MotionValidator* validator_ = nullptr;
@@ -291,8 +310,8 @@ class RrtConnect : public Planner {
   std::mt19937 rng_;
   // Kept between queries so a warm planner does not allocate.
   Tree start_tree_, goal_tree_;
-  Path path_, segment_;
-  JointVector random_, reached_, from_, to_, current_, next_;
+  Path path_, steered_;
+  JointVector random_, reached_, from_, to_;
 };
 
 }  // namespace

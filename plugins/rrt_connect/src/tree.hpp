@@ -19,6 +19,12 @@ class Tree {
     if (parents_.capacity() < capacity) parents_.reserve(capacity);
   }
 
+  // Keeps the first `count` nodes (roots come first, so they stay).
+  void truncate(int count) {
+    coordinates_.resize(static_cast<size_t>(count) * dof_);
+    parents_.resize(static_cast<size_t>(count));
+  }
+
   int add(const JointVector& q, int parent) {
     for (int j = 0; j < dof_; ++j) coordinates_.push_back(q[j]);
     parents_.push_back(parent);
