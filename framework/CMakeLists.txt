@@ -1,4 +1,5 @@
 add_library(manip SHARED
+  src/check/push_rule.cpp
   src/config.cpp
   src/grasper.cpp
   src/motion_validator.cpp
