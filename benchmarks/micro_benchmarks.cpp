@@ -109,7 +109,7 @@ void BM_CollisionScaling_Bullet(benchmark::State& state) {
 BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 
-// The c-bracket constraint: one admissibility check of a short step, one repair (CreateNewQ).
+// The c-bracket constraint: the continuous check of a 0.01 rad step, and steering.
 void BM_ConstraintCheck(benchmark::State& state) {
   const auto constraint =
       test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
@@ -124,20 +124,28 @@ void BM_ConstraintCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_ConstraintCheck);
 
-void BM_ConstraintRepair(benchmark::State& state) {
+// Steering between two holds 5 cm apart on one branch: a Dubins path mapped to joints by IK,
+// every piece checked admissible.
+void BM_ConstraintSteer(benchmark::State& state) {
   const auto constraint =
       test::makePlugin<MotionConstraint>("cbracket", "{}", nullptr, &handEye(), &handEyeIk());
-  const auto& qs = configurations();
-  JointVector repaired;
-  size_t i = 0, done = 0;
+  IkSolutions a, b;
+  handEyeIk().solve({0.25, 0.10, -0.6}, a);
+  handEyeIk().solve({0.28, 0.06, -0.9}, b);
+  int same = 0;
+  while (b.branch[same] != a.branch[0]) ++same;
+  Path waypoints;
+  size_t steered = 0, i = 0;
   for (auto _ : state) {
-    done += constraint->repair(qs[i & 1023], qs[(i + 511) & 1023], Motion::forward, repaired);
+    waypoints.clear();
+    steered += constraint->steer(a.q[0], b.q[same], Motion::forward, waypoints);
     ++i;
   }
-  state.counters["repaired"] =
-      benchmark::Counter(static_cast<double>(done) / static_cast<double>(i));
+  state.counters["steered"] =
+      benchmark::Counter(static_cast<double>(steered) / static_cast<double>(i));
+  state.counters["waypoints"] = static_cast<double>(waypoints.size());
 }
-BENCHMARK(BM_ConstraintRepair);
+BENCHMARK(BM_ConstraintSteer);
 
 // One planning phase per planner on a game scene: the arm at rest reaches the spawn point
 // (unconstrained), and the pushed piece goes from the spawn point to the centre square with

@@ -105,6 +105,12 @@ PushRule keepingTheCentreOnTurns() {
   return rule;
 }
 
+PushRule literalTurnClause() {
+  PushRule rule;
+  rule.turn_moves_centre = true;
+  return rule;
+}
+
 // How far the chord from -> to points off the fingers at `from`.
 double offFingers(const PlanarPose& from, const PlanarPose& to) {
   return std::abs(
@@ -241,7 +247,7 @@ TEST(PushRule, RejectsACurvedArcThatDriftsSideways) {
 // that turns even slightly is never judged. The arc here is the one above on a 100 mm radius:
 // its joint steps are 3 % over walk_step, so each 0.3 mm waypoint is walked as two 0.15 mm
 // steps and re-anchored. Keeping the anchor's centre through a turn (turn_moves_centre =
-// false) lets the creep add up to a judged chord.
+// false, the default) lets the creep add up to a judged chord.
 TEST(PushRule, LiteralTurnClauseLetsACreepThatTurnsThrough) {
   Path pull;  // 10 mm backwards in 0.2 mm waypoints while turning 10 deg
   appendIk(
@@ -254,7 +260,7 @@ TEST(PushRule, LiteralTurnClauseLetsACreepThatTurnsThrough) {
       50);
   const Path drift = path(arc(kStart, 0.1, 54 * kDeg, 12 * kMm), 40);
   for (const Path& p : {pull, drift}) {
-    EXPECT_TRUE(judge(p).ok());
+    EXPECT_TRUE(judge(p, literalTurnClause()).ok());
     const PushReport strict = judge(p, keepingTheCentreOnTurns());
     ASSERT_FALSE(strict.ok());
     EXPECT_GT(strict.violation->deviation, 50 * kDeg);

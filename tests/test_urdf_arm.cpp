@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "test_support.hpp"
 
 using ::testing::HasSubstr;
@@ -99,6 +101,60 @@ std::string loadError(const std::string& urdf_text, const std::string& base = "b
     return e.what();
   }
   return "no error";
+}
+
+// The closed form agrees with the general chain, for the Hand/Eye arm and for a bent planar
+// arm whose joints turn about -z with offsets and turns in every fixed transform.
+TEST(UrdfArm, PlanarClosedFormAgreesWithTheGeneralChain) {
+  const std::string bent = R"(<?xml version="1.0"?>
+<robot name="bent">
+  <link name="base"/>
+  <joint name="a" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0.01 -0.02 0.03" rpy="0 0 0.3"/>
+    <axis xyz="0 0 -1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <link name="l1"/>
+  <joint name="b" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.2 0.01 0" rpy="0 0 -0.5"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <link name="l2"/>
+  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/>
+    <origin xyz="0.15 0.02 -0.01" rpy="0 0 0.7"/></joint>
+  <link name="tip"/>
+</robot>
+)";
+  test::TempDir dir;
+  const std::vector<std::unique_ptr<ArmModel>> arms = [&] {
+    std::vector<std::unique_ptr<ArmModel>> all;
+    all.push_back(test::loadArm());
+    all.push_back(test::loadArm(dir.write("bent.urdf", bent), "base", "tip"));
+    return all;
+  }();
+  std::mt19937 rng(11);
+  for (const auto& arm : arms) {
+    const PlanarChain* planar = arm->planarChain();
+    ASSERT_NE(planar, nullptr);
+    for (int trial = 0; trial < 10000; ++trial) {
+      JointVector q(arm->dof());
+      for (int j = 0; j < arm->dof(); ++j)
+        q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
+                                                      arm->joints()[j].upper)(rng);
+      const Eigen::Isometry3d general = arm->toolFrame(q);
+      const PlanarPose closed = planar->toolPose(q);
+      ASSERT_NEAR(closed.x, general.translation().x(), 1e-12);
+      ASSERT_NEAR(closed.y, general.translation().y(), 1e-12);
+      ASSERT_NEAR(wrapAngle(closed.heading - std::atan2(general.linear()(1, 0),
+                                                        general.linear()(0, 0))),
+                  0.0, 1e-12);
+    }
+  }
+}
+
+TEST(UrdfArm, NoClosedFormForAnArmThatLeavesThePlane) {
+  std::string tilted = smallUrdf();
+  tilted.replace(tilted.rfind(R"(<axis xyz="0 0 1"/>)"), 19, R"(<axis xyz="0 1 0"/>)");
+  test::TempDir dir;
+  const auto arm = test::loadArm(dir.write("arm.urdf", tilted), "base", "l2");
+  EXPECT_EQ(arm->planarChain(), nullptr);
 }
 
 TEST(UrdfArm, ReadsOtherChains) {

@@ -39,8 +39,16 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
   for (const Phase& phase : result.phases) {
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : phase.path) path.push_back(joints(q));
-    phases.push_back(
-        {{"name", phase.name}, {"path", path}, {"planning_time_s", phase.planning_time}});
+    const PlanningStatistics& stats = phase.statistics;
+    phases.push_back({{"name", phase.name},
+                      {"path", path},
+                      {"planning_time_s", phase.planning_time},
+                      {"statistics",
+                       {{"iterations", stats.iterations},
+                        {"restarts", stats.restarts},
+                        {"start_tree_size", stats.start_tree_size},
+                        {"goal_tree_size", stats.goal_tree_size},
+                        {"collision_checks", stats.collision_checks}}}});
   }
   out["phases"] = phases;
   out["planning_time_s"] = result.planning_time;

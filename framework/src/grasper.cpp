@@ -21,6 +21,7 @@ using Clock = std::chrono::steady_clock;
 struct GraspCandidate {
   JointVector grasp, pregrasp;
   double heading = 0.0;
+  int branch = 0;  // the IK branch: a carried piece cannot change it
 };
 
 // One request being planned: the steps of the thesis as methods, each filling the result or
@@ -145,7 +146,7 @@ class Session {
   // Runs the planner for one phase; false (with `kind`) when it finds no path.
   bool planPhase(const std::string& name, const JointVector& start,
                  const std::vector<JointVector>& goals, const MotionConstraint* constraint,
-                 ErrorKind kind, Path& path) {
+                 ErrorKind kind, Path& path, double share = 1.0) {
     if (remaining() <= 0.0)
       return fail(ErrorKind::timeout, name,
                   "the request's time limit of " + std::to_string(request_.time_limit) +
@@ -157,7 +158,8 @@ class Session {
     problem.constraint = constraint;
     problem.parameters = options_.planning;
     problem.parameters.seed = request_.seed + static_cast<unsigned>(result_.phases.size());
-    problem.parameters.time_limit = std::min(problem.parameters.time_limit, remaining());
+    // The request's time is the budget: a phase may use all that is left (or its share).
+    problem.parameters.time_limit = remaining() * share;
     const PlanningResult planned = robot_.planner().plan(problem);
     result_.phases.push_back({name, planned.path,
                               planned.statistics.planning_time + planned.statistics.smoothing_time,
@@ -218,7 +220,7 @@ class Session {
               (nearest < 0 || (backed.q[b] - grasp).norm() < (backed.q[nearest] - grasp).norm()))
             nearest = b;
         if (nearest < 0 || robot_.world().inCollision(backed.q[nearest])) continue;
-        candidates.push_back({grasp, backed.q[nearest], heading});
+        candidates.push_back({grasp, backed.q[nearest], heading, solutions.branch[s]});
       }
     }
     if (reachable == 0)
@@ -245,6 +247,10 @@ class Session {
   bool graspPhase(JointVector& grasped, std::optional<double> travel = std::nullopt) {
     std::vector<GraspCandidate> candidates;
     if (!graspCandidates(candidates, travel)) return false;
+    return graspPhase(candidates, grasped);
+  }
+
+  bool graspPhase(std::vector<GraspCandidate> candidates, JointVector& grasped) {
     std::vector<JointVector> goals;
     for (const auto& c : candidates) goals.push_back(c.pregrasp);
     const MotionValidator check = validator();
@@ -289,16 +295,68 @@ class Session {
     graspPhase(grasped);
   }
 
-  // Steps 3 to 5.
+  // Steps 3 to 5. A carried piece keeps the arm on the IK branch it was grasped on, and a
+  // delivery that is impossible on one branch may be a straight push on the other: holds are
+  // tried branch by branch, the request's remaining time shared between them.
   void moveTo() {
     const Eigen::Vector2d from(object_->spec.pose.x, object_->spec.pose.y), to = *request_.target;
     const double travel = std::atan2(to.y() - from.y(), to.x() - from.x());
-    JointVector grasped;
-    if (!graspPhase(grasped, travel)) return;
-    const std::string& name = object_->spec.name;
-    robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
-
+    std::vector<GraspCandidate> candidates;
+    if (!graspCandidates(candidates, travel)) return;
     std::vector<JointVector> goals;
+    if (!deliverGoals(travel, goals)) return;
+    std::vector<int> branches;
+    for (const auto& c : candidates)
+      if (std::find(branches.begin(), branches.end(), c.branch) == branches.end())
+        branches.push_back(c.branch);
+    for (size_t b = 0; b < branches.size(); ++b) {
+      std::vector<GraspCandidate> held;
+      for (const auto& c : candidates)
+        if (c.branch == branches[b]) held.push_back(c);
+      std::vector<JointVector> reachable;
+      for (const auto& g : goals)
+        if (branchOf(g) == branches[b]) reachable.push_back(g);
+      if (reachable.empty()) continue;
+      const size_t phases = result_.phases.size();
+      JointVector grasped;
+      result_.error = ErrorKind::none;
+      if (graspPhase(held, grasped) &&
+          deliver(grasped, reachable, 1.0 / static_cast<double>(branches.size() - b)))
+        return;
+      if (result_.error == ErrorKind::timeout) return;
+      // Undo this branch's phases and put the piece back where it was.
+      while (result_.phases.size() > phases) {
+        result_.planning_time += result_.phases.back().planning_time;
+        result_.phases.pop_back();
+      }
+      robot_.world().setObjectMode(object_->spec.name, ObjectMode::obstacle,
+                                   JointVector::Zero(arm_.dof()));
+      robot_.world().moveObject(object_->spec.name, object_->spec.pose);
+    }
+    if (result_.error == ErrorKind::none)
+      fail(ErrorKind::no_deliver_state, "deliver configurations",
+           "no way to hold '" + object_->spec.name +
+               "' at the target on the IK branch of any collision-free grasp");
+  }
+
+  int branchOf(const JointVector& q) const {
+    const PlanarPose tool = toolPose(arm_, q);
+    IkSolutions solutions;
+    robot_.ik().solve(tool, solutions);
+    int best = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < solutions.count; ++s)
+      if (const double d = (solutions.q[s] - q).norm(); d < nearest) {
+        nearest = d;
+        best = solutions.branch[s];
+      }
+    return best;
+  }
+
+  // Step 3: holds at the target, fingers pointing the way the piece travels first.
+  bool deliverGoals(double travel, std::vector<JointVector>& goals) {
+    const Eigen::Vector2d to = *request_.target;
+    const std::string& name = object_->spec.name;
     IkSolutions solutions;
     int reachable = 0;
     std::optional<Contact> why;
@@ -316,38 +374,37 @@ class Session {
           goals.push_back(solutions.q[s]);
       }
     }
-    if (reachable == 0) {
-      fail(ErrorKind::dropoff_unreachable, "deliver configurations",
-           "target (" + std::to_string(to.x()) + ", " + std::to_string(to.y()) +
-               ") is out of the arm's reach");
-      return;
-    }
-    if (goals.empty()) {
-      fail(ErrorKind::no_deliver_state, "deliver configurations",
-           "no collision-free way to hold '" + name + "' at the target" +
-               (why ? " (for example " + why->describe() + ")" : "") +
-               (request_.rest == RestType::settle ? " and back off from it" : ""));
-      return;
-    }
-    // Fingers already pointing the way the piece travels first: those are pushed straight.
+    if (reachable == 0)
+      return fail(ErrorKind::dropoff_unreachable, "deliver configurations",
+                  "target (" + std::to_string(to.x()) + ", " + std::to_string(to.y()) +
+                      ") is out of the arm's reach");
+    if (goals.empty())
+      return fail(ErrorKind::no_deliver_state, "deliver configurations",
+                  "no collision-free way to hold '" + name + "' at the target" +
+                      (why ? " (for example " + why->describe() + ")" : "") +
+                      (request_.rest == RestType::settle ? " and back off from it" : ""));
     std::stable_sort(goals.begin(), goals.end(), [&](const JointVector& a, const JointVector& b) {
       return std::abs(wrapAngle(toolPose(arm_, a).heading - travel)) <
              std::abs(wrapAngle(toolPose(arm_, b).heading - travel));
     });
+    return true;
+  }
+
+  // Steps 4 and 5 from `grasped`, within `share` of the remaining time.
+  bool deliver(const JointVector& grasped, std::vector<JointVector> goals, double share) {
+    const std::string& name = object_->spec.name;
+    robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
     // A goal whose straight retreat turns out blocked is dropped and the delivery planned again.
     for (int attempt = 0; attempt < 3; ++attempt) {
       Path path;
       if (!planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path,
-                     path))
-        return;
+                     path, share))
+        return false;
       const JointVector delivered = path.back();
       robot_.world().setObjectMode(name, ObjectMode::obstacle, delivered);
-      if (request_.rest == RestType::stay) return;
+      if (request_.rest == RestType::stay) return true;
       Path retreat = retreatFrom(delivered);
-      if (!retreat.empty()) {
-        disengage(retreat);
-        return;
-      }
+      if (!retreat.empty()) return disengage(retreat);
       result_.planning_time += result_.phases.back().planning_time;
       result_.phases.pop_back();
       std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
@@ -355,8 +412,8 @@ class Session {
       robot_.world().setObjectMode(name, ObjectMode::attached, grasped);
       if (goals.empty()) break;
     }
-    fail(ErrorKind::no_rest_path, "disengage",
-         "the fingers cannot back off the piece along their axis at any reachable delivery");
+    return fail(ErrorKind::no_rest_path, "disengage",
+                "the fingers cannot back off the piece along their axis at any reachable delivery");
   }
 
   Eigen::Vector2d backedOff(const JointVector& q) const {
@@ -381,13 +438,14 @@ class Session {
   }
 
   // Step 5: after backing off along the fingers (leaving the piece), to the rest state.
-  void disengage(const Path& retreat) {
+  bool disengage(const Path& retreat) {
     Path path;
     if (!planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path,
                    path))
-      return;
+      return false;
     Path& phase = result_.phases.back().path;
     phase.insert(phase.begin(), retreat.begin(), retreat.end() - 1);
+    return true;
   }
 
   JointVector restState() const {

@@ -26,14 +26,25 @@ bool MotionValidator::stateValid(const JointVector& q) const {
   return !world_.inCollision(q);
 }
 
-MotionCheck MotionValidator::checkMotion(const JointVector& from, const JointVector& to) const {
-  if (!constraint_) return checkStraight(from, to);
+MotionCheck MotionValidator::checkMotion(const JointVector& from, const JointVector& to,
+                                         Path* executed) const {
+  if (!constraint_) {
+    const MotionCheck check = checkStraight(from, to);
+    if (executed && check == MotionCheck::valid) executed->push_back(to);
+    return check;
+  }
   steered_.clear();
   if (!constraint_->steer(from, to, Motion::forward, steered_)) return MotionCheck::inadmissible;
+  const MotionCheck check = checkPieces(from, steered_);
+  if (executed && check == MotionCheck::valid)
+    executed->insert(executed->end(), steered_.begin(), steered_.end());
+  return check;
+}
+
+MotionCheck MotionValidator::checkPieces(const JointVector& from,
+                                         std::span<const JointVector> waypoints) const {
   const JointVector* previous = &from;
-  for (const JointVector& next : steered_) {
-    // The constraint built these pieces to be admissible; its continuous test confirms it.
-    if (!constraint_->admissible(*previous, next)) return MotionCheck::inadmissible;
+  for (const JointVector& next : waypoints) {
     if (const MotionCheck check = checkStraight(*previous, next); check != MotionCheck::valid)
       return check;
     previous = &next;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "manip/planar_chain.hpp"
 #include "manip/plugin.hpp"
 #include "manip/types.hpp"
 
@@ -45,6 +46,9 @@ class MANIP_API ArmModel : public Plugin {
   virtual Eigen::Isometry3d toolFrame(const JointVector& q) const = 0;
   // The tool frame relative to the frame of the last link.
   virtual const Eigen::Isometry3d& toolOffset() const = 0;
+
+  // Closed-form planar kinematics, when every joint turns about the base z axis; null else.
+  virtual const PlanarChain* planarChain() const { return nullptr; }
 
   int dof() const { return static_cast<int>(joints().size()); }
 };

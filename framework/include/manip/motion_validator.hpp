@@ -4,11 +4,12 @@
 //
 // Without a constraint the motion between two configurations is the straight joint-space
 // line. With one it is the constraint's steered motion (for the c-bracket: pushes along the
-// fingers and tight turns, mapped to joints by IK), and every straight piece of it is checked:
-// admissible by the constraint's own continuous test and collision-free at the resolution.
-// A planner's path is then a list of configurations; expand() turns it into the executed one.
+// fingers and tight turns, mapped to joints by IK), whose straight pieces the constraint has
+// made admissible; each is checked within limits and collision-free at the resolution. A
+// planner's path is then a list of configurations; expand() turns it into the executed one.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "manip/arm_model.hpp"
@@ -31,8 +32,12 @@ class MANIP_API MotionValidator {
   // Within limits and collision-free.
   bool stateValid(const JointVector& q) const;
   // The motion from `from` to `to` (executed in that order) valid everywhere; `from` itself is
-  // not checked again.
-  MotionCheck checkMotion(const JointVector& from, const JointVector& to) const;
+  // not checked again. With `executed`, its waypoints after `from` are appended there.
+  MotionCheck checkMotion(const JointVector& from, const JointVector& to,
+                          Path* executed = nullptr) const;
+  // Straight pieces from `from` through each of `waypoints` in turn, within limits and
+  // collision-free (their admissibility is the caller's, who steered them).
+  MotionCheck checkPieces(const JointVector& from, std::span<const JointVector> waypoints) const;
   bool motionValid(const JointVector& from, const JointVector& to) const {
     return checkMotion(from, to) == MotionCheck::valid;
   }

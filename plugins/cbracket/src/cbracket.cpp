@@ -40,13 +40,15 @@ namespace manip::cbracket {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr int kMaxHalvings = 6;
 // The longest chord the data sheet's walk judges: 1 mm, plus one walk step of 0.2 deg of the
 // shoulder with the arm stretched (0.48 m * 3.5 mrad = 1.7 mm).
 constexpr double kLongestJudgedChord = 0.0027;
 
 struct Bracket {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double heading = 0.0;
+  Eigen::Vector2d fingers = Eigen::Vector2d::UnitX();  // unit
+  double heading() const { return std::atan2(fingers.y(), fingers.x()); }
 };
 
 class CBracket : public MotionConstraint {
@@ -57,10 +59,10 @@ class CBracket : public MotionConstraint {
     max_deviation_ = params.number("max_deviation", 40.0 * kDegree);
     push_deviation_ = params.number("push_deviation", 10.0 * kDegree);
     turn_radius_ = params.number("turn_radius", 0.004);
-    max_turn_rate_ = params.number("max_turn_rate", 1.25 / turn_radius_);
+    max_turn_rate_ = params.number("max_turn_rate", 1.5 / turn_radius_);
     walk_step_ = params.number("walk_step", 0.1 * kDegree);
     waypoint_spacing_ = params.number("waypoint_spacing", 0.005);
-    waypoint_turn_ = params.number("waypoint_turn", 2.0 * kDegree);
+    waypoint_turn_ = params.number("waypoint_turn", 1.0 * kDegree);
     max_joint_jump_ = params.number("max_joint_jump", 0.3);
     if (max_deviation_ <= 0.0 || max_deviation_ >= std::numbers::pi / 2)
       params.fail("max_deviation", "'max_deviation' must be between 0 and pi/2 radians");
@@ -82,12 +84,16 @@ class CBracket : public MotionConstraint {
       params.fail("waypoint_turn", "'waypoint_turn' must be positive and at most 10 deg");
     if (!(max_joint_jump_ > 0.0))
       params.fail("max_joint_jump", "'max_joint_jump' must be positive");
+    cos_push_deviation_ = std::cos(push_deviation_);
   }
 
   std::unique_ptr<MotionConstraint> clone() const override {
     return std::make_unique<CBracket>(*this);
   }
 
+  // No trigonometry in the walk: with unit finger directions f0, f1 at the ends of a walk
+  // step, the turn is at most |f0 x f1| / (f0 . f1) (tan >= angle), and the step's direction is
+  // compared with f0 + f1, the direction halfway.
   bool admissible(const JointVector& from, const JointVector& to) const override {
     const double longest = (to - from).cwiseAbs().maxCoeff();
     const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
@@ -95,13 +101,14 @@ class CBracket : public MotionConstraint {
     for (int k = 1; k <= steps; ++k) {
       const Bracket here = bracket(from + (to - from) * (static_cast<double>(k) / steps));
       const Eigen::Vector2d moved = here.centre - previous.centre;
-      const double turned = wrapAngle(here.heading - previous.heading);
       const double length = moved.norm();
-      if (std::abs(turned) > max_turn_rate_ * length) return false;  // turning on the spot
+      const double along = previous.fingers.dot(here.fingers);
+      const double across = std::abs(previous.fingers.x() * here.fingers.y() -
+                                     previous.fingers.y() * here.fingers.x());
+      if (along <= 0.0 || across > max_turn_rate_ * length * along) return false;
       if (length > 1e-12) {
-        const double middle = previous.heading + turned / 2;
-        const double off = std::abs(wrapAngle(std::atan2(moved.y(), moved.x()) - middle));
-        if (off > push_deviation_) return false;
+        const Eigen::Vector2d middle = previous.fingers + here.fingers;
+        if (moved.dot(middle) < cos_push_deviation_ * length * middle.norm()) return false;
       }
       previous = here;
     }
@@ -114,8 +121,30 @@ class CBracket : public MotionConstraint {
              Path& waypoints) const override {
     const Bracket a = bracket(from), b = bracket(to);
     const double flip = motion == Motion::backward ? std::numbers::pi : 0.0;
-    const DubinsPath path({a.centre.x(), a.centre.y(), wrapAngle(a.heading + flip)},
-                          {b.centre.x(), b.centre.y(), wrapAngle(b.heading + flip)}, turn_radius_);
+    // The shortest path first; a longer word when the shorter ones leave the joint limits
+    // (the wrist's +-150 deg) or the branch.
+    const size_t first = waypoints.size();
+    auto word = [&](int rank) {
+      return DubinsPath({a.centre.x(), a.centre.y(), wrapAngle(a.heading() + flip)},
+                        {b.centre.x(), b.centre.y(), wrapAngle(b.heading() + flip)}, turn_radius_,
+                        rank);
+    };
+    for (int rank = 0; rank < 6; ++rank) {
+      const DubinsPath path = word(rank);
+      if (!path.valid()) break;
+      waypoints.resize(first);
+      if (followPath(path, flip, from, to, motion, waypoints)) return true;
+    }
+    // None gets there: leave the shortest word's start, which a planner can still grow along.
+    waypoints.resize(first);
+    followPath(word(0), flip, from, to, motion, waypoints);
+    return false;
+  }
+
+ private:
+  // The waypoints of one Dubins path, from `from` to exactly `to`.
+  bool followPath(const DubinsPath& path, double flip, const JointVector& from,
+                  const JointVector& to, Motion motion, Path& waypoints) const {
     JointVector previous = from;
     const size_t first = waypoints.size();
     double done = 0.0;
@@ -126,12 +155,10 @@ class CBracket : public MotionConstraint {
       const int pieces = std::max(
           1, static_cast<int>(std::ceil(straight ? length / waypoint_spacing_
                                                  : length / turn_radius_ / waypoint_turn_)));
-      for (int k = 1; k <= pieces; ++k) {
-        const PlanarPose point = path.at(done + length * k / pieces);
-        if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, previous))
+      for (int k = 1; k <= pieces; ++k)
+        if (!follow(path, flip, done + length * (k - 1) / pieces, done + length * k / pieces,
+                    motion, previous, waypoints, 0))
           return false;
-        waypoints.push_back(previous);
-      }
       done += length;
     }
     // The last IK point is `to`'s pose; it must be `to` itself, not another branch's solution.
@@ -143,10 +170,35 @@ class CBracket : public MotionConstraint {
     return true;
   }
 
- private:
+  // Appends the IK point at `to_distance` along `path` after `previous` (which sits at
+  // `from_distance`), halving the piece where the straight joint motion between the two would
+  // not be admissible: near a stretched or folded arm a few IK points are not dense enough.
+  bool follow(const DubinsPath& path, double flip, double from_distance, double to_distance,
+              Motion motion, JointVector& previous, Path& waypoints, int depth) const {
+    const PlanarPose point = path.at(to_distance);
+    JointVector next = previous;
+    if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, next)) return false;
+    const bool ok =
+        motion == Motion::forward ? admissible(previous, next) : admissible(next, previous);
+    if (!ok) {
+      if (depth >= kMaxHalvings) return false;
+      const double middle = (from_distance + to_distance) / 2;
+      return follow(path, flip, from_distance, middle, motion, previous, waypoints, depth + 1) &&
+             follow(path, flip, middle, to_distance, motion, previous, waypoints, depth + 1);
+    }
+    waypoints.push_back(next);
+    previous = next;
+    return true;
+  }
+
   Bracket bracket(const JointVector& q) const {
+    if (const PlanarChain* planar = arm_->planarChain()) {
+      const PlanarPose pose = planar->toolPose(q);
+      return {{pose.x, pose.y}, {std::cos(pose.heading), std::sin(pose.heading)}};
+    }
     const Eigen::Isometry3d t = arm_->toolFrame(q);
-    return {t.translation().head<2>(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+    return {t.translation().head<2>(),
+            Eigen::Vector2d(t.linear()(0, 0), t.linear()(1, 0)).normalized()};
   }
 
   // The IK solution for `pose` nearest to `q` (replaced by it), if within max_joint_jump.
@@ -170,7 +222,7 @@ class CBracket : public MotionConstraint {
   const ArmModel* arm_;
   const IkSolver* ik_;
   double max_deviation_, push_deviation_, turn_radius_, max_turn_rate_, walk_step_;
-  double waypoint_spacing_, waypoint_turn_, max_joint_jump_;
+  double waypoint_spacing_, waypoint_turn_, max_joint_jump_, cos_push_deviation_;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 // fails for poses hundreds of turn radii apart, as a 4 mm radius across a 0.4 m board is).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -22,25 +23,29 @@ class DubinsPath {
  public:
   enum class Turn { left, straight, right };
 
-  // The shortest path from `from` to `to` for the turn radius `radius` (> 0).
-  DubinsPath(const PlanarPose& from, const PlanarPose& to, double radius)
+  // The `rank`-th shortest of the six words from `from` to `to` for the turn radius `radius`
+  // (> 0): rank 0 is the shortest path. valid() is false when fewer words exist.
+  DubinsPath(const PlanarPose& from, const PlanarPose& to, double radius, int rank = 0)
       : start_(from), radius_(radius) {
     const double dx = (to.x - from.x) / radius, dy = (to.y - from.y) / radius;
     const double d = std::hypot(dx, dy);
     const double theta = d > 1e-12 ? std::atan2(dy, dx) : 0.0;
     const Frame f{d, mod2pi(from.heading - theta), mod2pi(to.heading - theta)};
-    double best = std::numeric_limits<double>::infinity();
+    std::array<std::pair<double, int>, 6> words;
+    std::array<std::array<double, 3>, 6> lengths;
+    int found = 0;
     for (int word = 0; word < 6; ++word) {
-      std::array<double, 3> lengths;
-      if (!solve(word, f, lengths)) continue;
-      const double total = lengths[0] + lengths[1] + lengths[2];
-      if (total < best) {
-        best = total;
-        lengths_ = lengths;
-        turns_ = kWords[word];
-      }
+      if (!solve(word, f, lengths[word])) continue;
+      words[found++] = {lengths[word][0] + lengths[word][1] + lengths[word][2], word};
     }
+    std::sort(words.begin(), words.begin() + found);
+    valid_ = rank < found;
+    if (!valid_) return;
+    lengths_ = lengths[words[rank].second];
+    turns_ = kWords[words[rank].second];
   }
+
+  bool valid() const { return valid_; }
 
   // Length in metres.
   double length() const { return (lengths_[0] + lengths_[1] + lengths_[2]) * radius_; }
@@ -73,10 +78,18 @@ class DubinsPath {
       {Turn::left, Turn::right, Turn::left},
   }};
 
+  // Into [0, 2 pi); a turn a rounding error short of a full circle is no turn at all.
   static double mod2pi(double angle) {
     const double two_pi = 2.0 * std::numbers::pi;
-    const double wrapped = std::fmod(angle, two_pi);
-    return wrapped < 0.0 ? wrapped + two_pi : wrapped;
+    double wrapped = std::fmod(angle, two_pi);
+    if (wrapped < 0.0) wrapped += two_pi;
+    return wrapped > two_pi - 1e-9 ? 0.0 : wrapped;
+  }
+  // A squared straight length: rounding may push a zero length just below 0.
+  static bool straightLength(double p2, double& p) {
+    if (p2 < -1e-12) return false;
+    p = std::sqrt(std::max(p2, 0.0));
+    return true;
   }
 
   // Segment lengths (in radii) of one word, if it exists for this frame.
@@ -86,31 +99,32 @@ class DubinsPath {
     const double cab = std::cos(f.alpha - f.beta), d = f.d;
     switch (word) {
       case 0: {  // LSL
-        const double p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb);
-        if (p2 < 0) return false;
+        double p;
+        if (!straightLength(2 + d * d - 2 * cab + 2 * d * (sa - sb), p)) return false;
+        // One circle: the direction between the circles' centres is undefined, one arc does.
+        if (p < 1e-9) return out = {mod2pi(f.beta - f.alpha), 0.0, 0.0}, true;
         const double phi = std::atan2(cb - ca, d + sa - sb);
-        out = {mod2pi(phi - f.alpha), std::sqrt(p2), mod2pi(f.beta - phi)};
+        out = {mod2pi(phi - f.alpha), p, mod2pi(f.beta - phi)};
         return true;
       }
       case 1: {  // RSR
-        const double p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa);
-        if (p2 < 0) return false;
+        double p;
+        if (!straightLength(2 + d * d - 2 * cab + 2 * d * (sb - sa), p)) return false;
+        if (p < 1e-9) return out = {mod2pi(f.alpha - f.beta), 0.0, 0.0}, true;
         const double phi = std::atan2(ca - cb, d - sa + sb);
-        out = {mod2pi(f.alpha - phi), std::sqrt(p2), mod2pi(phi - f.beta)};
+        out = {mod2pi(f.alpha - phi), p, mod2pi(phi - f.beta)};
         return true;
       }
       case 2: {  // LSR
-        const double p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb);
-        if (p2 < 0) return false;
-        const double p = std::sqrt(p2);
+        double p;
+        if (!straightLength(-2 + d * d + 2 * cab + 2 * d * (sa + sb), p)) return false;
         const double phi = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
         out = {mod2pi(phi - f.alpha), p, mod2pi(phi - f.beta)};
         return true;
       }
       case 3: {  // RSL
-        const double p2 = -2 + d * d + 2 * cab - 2 * d * (sa + sb);
-        if (p2 < 0) return false;
-        const double p = std::sqrt(p2);
+        double p;
+        if (!straightLength(-2 + d * d + 2 * cab - 2 * d * (sa + sb), p)) return false;
         const double phi = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
         out = {mod2pi(f.alpha - phi), p, mod2pi(f.beta - phi)};
         return true;
@@ -152,6 +166,7 @@ class DubinsPath {
 
   PlanarPose start_;
   double radius_;
+  bool valid_ = false;
   std::array<double, 3> lengths_{0.0, 0.0, 0.0};
   std::array<Turn, 3> turns_{Turn::left, Turn::straight, Turn::left};
 };

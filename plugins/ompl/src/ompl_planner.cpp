@@ -1,8 +1,15 @@
 // Role `planner` through OMPL: any of its geometric planners by name (RRTConnect by default),
 // held to the same checks as the native planner. The state validity checker and the motion
 // validator are the framework's MotionValidator (limits, collisions at the same resolution,
-// the motion constraint on every sub-step), the goal set is a GoalStates, and OMPL's path
-// simplifier runs through the same validator, so a simplified path stays constraint-valid.
+// and with a motion constraint the motion it steers between two states), the goal set is a
+// GoalStates, and OMPL's path simplifier runs through the same validator, so a simplified path
+// stays constraint-valid; the path returned is expanded into the steered waypoints.
+//
+// OMPL's planners extend along straight joint-space lines and measure progress by joint
+// distance, and their nearest-neighbour structures need a symmetric metric, so the steering
+// cannot replace OMPL's interpolation (tried: RRTConnect's connect loop then circles, since a
+// steered motion may first swing away in joint space). Each extension is a short joint-space
+// step whose carried motion is the constraint's steered motion between its ends.
 //
 // Used as OMPL's best users do: one SimpleSetup and one planner for the plugin's lifetime,
 // cleared (not rebuilt) between queries, and a plain termination condition instead of
@@ -87,49 +94,6 @@ void toJointVector(const ob::State* state, int dof, JointVector& q) {
   for (int j = 0; j < dof; ++j) q[j] = values[j];
 }
 
-// Joint space whose interpolation follows the motion the constraint steers, when the query
-// has a constraint: OMPL's planners and its path simplifier then grow along motions the hand
-// can make (for the c-bracket, pushes and tight turns), as the native planner does, instead
-// of straight joint-space lines that a pushing hand can almost never follow. The point
-// returned is the first of the constraint's waypoints at least the fraction `t` of the way.
-class SteeredJointSpace : public ob::RealVectorStateSpace {
- public:
-  SteeredJointSpace(int dof, const manip::MotionValidator* const* current)
-      : ob::RealVectorStateSpace(dof), current_(current), dof_(dof) {}
-
-  void interpolate(const ob::State* from, const ob::State* to, double t,
-                   ob::State* state) const override {
-    const manip::MotionValidator* validator = *current_;
-    if (!validator || !validator->constraint() || t <= 0.0 || t >= 1.0)
-      return ob::RealVectorStateSpace::interpolate(from, to, t, state);
-    toJointVector(from, dof_, a_);
-    toJointVector(to, dof_, b_);
-    steered_.clear();
-    validator->constraint()->steer(a_, b_, Motion::forward, steered_);  // a partial one will do
-    if (steered_.empty()) return copyState(state, from);
-    double total = 0.0;
-    for (size_t k = 0; k < steered_.size(); ++k)
-      total += (steered_[k] - (k == 0 ? a_ : steered_[k - 1])).norm();
-    double along = 0.0;
-    size_t chosen = steered_.size() - 1;
-    for (size_t k = 0; k < steered_.size(); ++k) {
-      along += (steered_[k] - (k == 0 ? a_ : steered_[k - 1])).norm();
-      if (along >= t * total) {
-        chosen = k;
-        break;
-      }
-    }
-    auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    for (int j = 0; j < dof_; ++j) values[j] = steered_[chosen][j];
-  }
-
- private:
-  const manip::MotionValidator* const* current_;
-  int dof_;
-  mutable JointVector a_, b_;
-  mutable Path steered_;
-};
-
 // Checks motions with the framework's validator, in the order OMPL asks for them: its
 // bidirectional planners ask for goal-tree motions from the new state towards the tree.
 class SharedMotionValidator : public ob::MotionValidator {
@@ -206,7 +170,7 @@ class OmplPlanner : public Planner {
       context.params.fail("planner", "unknown OMPL planner '" + name_ + "' (known: " + known + ")");
     }
     const int dof = arm_->dof();
-    auto space = std::make_shared<SteeredJointSpace>(dof, &current_);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
     ob::RealVectorBounds bounds(dof);
     for (int j = 0; j < dof; ++j) {
       bounds.setLow(j, arm_->joints()[j].lower);

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <span>
 #include <random>
 
 #include "manip/arm_model.hpp"
@@ -70,11 +71,9 @@ class RrtConnect : public Planner {
     statistics_.planning_time = std::chrono::duration<double>(Clock::now() - started).count();
     if (result.status == PlanStatus::solved) {
       const auto smoothing_started = Clock::now();
-      if (parameters.smooth) smooth(path_);
-      if (!validator.expand(path_, result.path)) {
-        result.status = PlanStatus::cancelled;  // cannot happen: every edge was steered before
-        result.message = "the constraint could not steer along a path it had steered before";
-      }
+      if (parameters.smooth) smooth();
+      result.path.assign(path_.begin(), path_.begin() + 1);
+      for (const Path& edge : edges_) result.path.insert(result.path.end(), edge.begin(), edge.end());
       statistics_.smoothing_time =
           std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
@@ -169,10 +168,9 @@ class RrtConnect : public Planner {
   // One step of at most step_size from node `from` towards `target`, checked the way it will
   // be executed.
   Growth extend(Tree& tree, int from, const JointVector& target, int& added) {
+    if (constraint_) return grow(tree, from, target, 1, added);
     tree.get(from, from_);
-    const Motion motion = motionOf(tree);
-    const Growth growth =
-        constraint_ ? steeredStep(from_, target, motion, to_) : step(from_, target, motion, to_);
+    const Growth growth = step(from_, target, motionOf(tree), to_);
     if (growth == Growth::trapped) return growth;
     added = tree.add(to_, from);
     return growth;
@@ -188,25 +186,31 @@ class RrtConnect : public Planner {
     return reaches ? Growth::reached : Growth::advanced;
   }
 
-  // The step along the constraint's steered motion from `from` towards `target`: the first of
-  // its waypoints at least step_size (in joint space) along it, or the target.
-  Growth steeredStep(const JointVector& from, const JointVector& target, Motion motion,
-                     JointVector& to) {
+  // Up to `max_steps` nodes along the motion the constraint steers from node `from` towards
+  // `target`, one every step_size of joint-space travel; `last` is the last node added. The
+  // motion is steered once and checked piece by piece as it grows; each node keeps the
+  // waypoints from its parent, so the path returned is the motion that was checked.
+  Growth grow(Tree& tree, int from, const JointVector& target, int max_steps, int& last) {
+    const Motion motion = motionOf(tree);
     steered_.clear();
-    const bool whole = constraint_->steer(from, target, motion, steered_);
-    if (steered_.empty()) return Growth::trapped;
-    size_t cut = steered_.size() - 1;
+    const bool whole = constraint_->steer(tree.get(from, from_), target, motion, steered_);
+    int node = from;
+    int steps = 0;
+    size_t edge_start = 0;  // first waypoint after `node`
     double along = 0.0;
-    for (size_t k = 0; k < steered_.size(); ++k) {
-      along += (steered_[k] - (k == 0 ? from : steered_[k - 1])).norm();
-      if (along >= step_) {
-        cut = k;
-        break;
-      }
+    for (size_t k = 0; k < steered_.size() && steps < max_steps; ++k) {
+      const JointVector& previous = k == 0 ? from_ : steered_[k - 1];
+      if (validator_->checkPieces(previous, {&steered_[k], 1}) != MotionCheck::valid) break;
+      along += (steered_[k] - previous).norm();
+      const bool end = k + 1 == steered_.size();
+      if (along < step_ && !end) continue;
+      node = last = tree.add(steered_[k], node, {steered_.data() + edge_start, k + 1 - edge_start});
+      edge_start = k + 1;
+      along = 0.0;
+      ++steps;
+      if (end && whole) return Growth::reached;
     }
-    to = steered_[cut];
-    if (checkStep(from, to, motion) != MotionCheck::valid) return Growth::trapped;
-    return whole && cut + 1 == steered_.size() ? Growth::reached : Growth::advanced;
+    return steps > 0 ? Growth::advanced : Growth::trapped;
   }
 
   // The step as the robot will run it: forwards in the start tree, backwards in the goal tree.
@@ -216,88 +220,120 @@ class RrtConnect : public Planner {
     return validator_->checkMotion(to, from);
   }
 
-  // Extends towards `target` until it is reached or growth stops. A steered motion gets
-  // shorter with every step, but a cap keeps a degenerate one from cycling.
+  // Extends towards `target` until it is reached or growth stops.
   Growth connect(Tree& tree, const JointVector& target, int& last) {
-    int node = tree.nearest(target);
-    for (int steps = 0; steps < kMaxConnectSteps; ++steps) {
+    const int start = tree.nearest(target);
+    if (constraint_) return grow(tree, start, target, std::numeric_limits<int>::max(), last);
+    int node = start;
+    for (;;) {
       int added = -1;
       const Growth growth = extend(tree, node, target, added);
       if (added >= 0) last = added;
       if (growth != Growth::advanced) return added >= 0 ? growth : Growth::trapped;
       node = added;
     }
-    return Growth::trapped;
   }
 
   // The path from the start tree's root to `in_start`, then from `in_goal` (the same
-  // configuration) down to its goal root.
+  // configuration) down to its goal root: its nodes in path_, and in edges_ the waypoints of
+  // each motion between consecutive nodes, in the order the robot runs them.
   void extractPath(int in_start, int in_goal) {
     path_.clear();
+    edges_.clear();
     for (int node = in_start; node >= 0; node = start_tree_.parent(node)) {
-      start_tree_.get(node, from_);
-      path_.push_back(from_);
+      path_.push_back(start_tree_.get(node, from_));
+      if (start_tree_.parent(node) >= 0) edges_.push_back(edgeOf(start_tree_, node, false));
     }
     std::reverse(path_.begin(), path_.end());
-    for (int node = goal_tree_.parent(in_goal); node >= 0; node = goal_tree_.parent(node)) {
-      goal_tree_.get(node, from_);
-      path_.push_back(from_);
+    std::reverse(edges_.begin(), edges_.end());
+    for (int node = in_goal; goal_tree_.parent(node) >= 0; node = goal_tree_.parent(node)) {
+      path_.push_back(goal_tree_.get(goal_tree_.parent(node), from_));
+      edges_.push_back(edgeOf(goal_tree_, node, true));
     }
   }
 
-  // Smoothing: waypoints that their neighbours can reach directly are dropped (halving the
-  // path until each piece is one valid motion), then the seed's random shortcuts, 2N attempts
-  // for N points, each replacing a stretch by one valid motion when that is shorter; then
-  // dropping again.
-  void smooth(Path& path) {
-    dropRedundant(path);
-    const int attempts = 2 * static_cast<int>(path.size());
-    for (int attempt = 0; attempt < attempts && path.size() > 2; ++attempt) {
-      const int last = static_cast<int>(path.size()) - 1;
+  // The executed waypoints of the motion between `node` and its parent: parent to node in the
+  // start tree; node to parent in the goal tree, whose edges are listed from the parent.
+  Path edgeOf(const Tree& tree, int node, bool backwards) const {
+    JointVector q;
+    const std::span<const JointVector> edge = tree.edge(node);
+    if (edge.empty()) return {tree.get(backwards ? tree.parent(node) : node, q)};
+    if (!backwards) return Path(edge.begin(), edge.end());
+    Path reversed(edge.rbegin() + 1, edge.rend());
+    reversed.push_back(tree.get(tree.parent(node), q));
+    return reversed;
+  }
+
+  // Smoothing: waypoints that their neighbours can reach by one valid motion are dropped
+  // (halving the path until each piece is one motion), then the seed's random shortcuts, 2N
+  // attempts for an N-point path, each replacing a stretch by one valid motion when that is
+  // shorter; then dropping again.
+  void smooth() {
+    dropRedundant();
+    const int attempts = 2 * static_cast<int>(path_.size());
+    for (int attempt = 0; attempt < attempts && path_.size() > 2; ++attempt) {
+      const int last = static_cast<int>(path_.size()) - 1;
       const int i = std::uniform_int_distribution<int>(0, last - 2)(rng_);
       const int j = std::uniform_int_distribution<int>(i + 2, last)(rng_);
       double old_length = 0.0;
-      for (int k = i; k < j; ++k) old_length += motionLength(path[k], path[k + 1]);
-      if (motionLength(path[i], path[j]) >= old_length) continue;
-      if (!validator_->motionValid(path[i], path[j])) continue;
-      path.erase(path.begin() + i + 1, path.begin() + j);
+      for (int k = i; k < j; ++k) old_length += length(path_[k], edges_[k]);
+      shortcut_.clear();
+      if (validator_->checkMotion(path_[i], path_[j], &shortcut_) != MotionCheck::valid) continue;
+      if (length(path_[i], shortcut_) >= old_length) continue;
+      replace(i, j, shortcut_);
     }
-    dropRedundant(path);
+    dropRedundant();
   }
 
-  // Joint-space length of the motion the robot makes between two configurations.
-  double motionLength(const JointVector& from, const JointVector& to) {
-    if (!constraint_) return (to - from).norm();
-    steered_.clear();
-    if (!constraint_->steer(from, to, Motion::forward, steered_))
-      return std::numeric_limits<double>::infinity();
-    double length = 0.0;
-    for (size_t k = 0; k < steered_.size(); ++k)
-      length += (steered_[k] - (k == 0 ? from : steered_[k - 1])).norm();
-    return length;
+  // Joint-space length of the motion from `from` through `waypoints`.
+  static double length(const JointVector& from, const Path& waypoints) {
+    double total = 0.0;
+    for (size_t k = 0; k < waypoints.size(); ++k)
+      total += (waypoints[k] - (k == 0 ? from : waypoints[k - 1])).norm();
+    return total;
   }
 
-  void dropRedundant(Path& path) {
-    if (path.size() < 3) return;
-    keep_.assign(path.size(), 0);
+  // Nodes i+1 .. j-1 go; `motion` becomes the edge from i to j.
+  void replace(size_t i, size_t j, const Path& motion) {
+    path_.erase(path_.begin() + i + 1, path_.begin() + j);
+    edges_.erase(edges_.begin() + i + 1, edges_.begin() + j);
+    edges_[i] = motion;
+  }
+
+  void dropRedundant() {
+    if (path_.size() < 3) return;
+    keep_.assign(path_.size(), 0);
     keep_.front() = keep_.back() = 1;
-    keepNeeded(path, 0, path.size() - 1);
-    size_t kept = 0;
-    for (size_t k = 0; k < path.size(); ++k)
-      if (keep_[k]) path[kept++] = path[k];
-    path.resize(kept);
+    keepNeeded(0, path_.size() - 1);
+    // Between consecutive kept nodes either nothing was dropped, or keepNeeded found the
+    // direct motion valid: it becomes their edge.
+    Path nodes{path_.front()};
+    std::vector<Path> edges;
+    size_t previous = 0;
+    for (size_t k = 1; k < path_.size(); ++k) {
+      if (!keep_[k]) continue;
+      if (k == previous + 1) {
+        edges.push_back(std::move(edges_[previous]));
+      } else {
+        edges.emplace_back();
+        validator_->checkMotion(path_[previous], path_[k], &edges.back());
+      }
+      nodes.push_back(path_[k]);
+      previous = k;
+    }
+    path_ = std::move(nodes);
+    edges_ = std::move(edges);
   }
 
-  void keepNeeded(const Path& path, size_t i, size_t j) {
-    if (j - i < 2 || validator_->motionValid(path[i], path[j])) return;
+  void keepNeeded(size_t i, size_t j) {
+    if (j - i < 2 || validator_->motionValid(path_[i], path_[j])) return;
     const size_t middle = (i + j) / 2;
     keep_[middle] = 1;
-    keepNeeded(path, i, middle);
-    keepNeeded(path, middle, j);
+    keepNeeded(i, middle);
+    keepNeeded(middle, j);
   }
 
   const ArmModel* arm_;
-  static constexpr int kMaxConnectSteps = 100000;
   int initial_capacity_;
   int direct_attempts_;  // goals tried by a direct connect before sampling
   int restart_after_;    // iterations without a path before the trees start again
@@ -310,7 +346,8 @@ class RrtConnect : public Planner {
   std::mt19937 rng_;
   // Kept between queries so a warm planner does not allocate.
   Tree start_tree_, goal_tree_;
-  Path path_, steered_;
+  Path path_, steered_, shortcut_;
+  std::vector<Path> edges_;  // edges_[k]: the executed waypoints from path_[k] to path_[k + 1]
   JointVector random_, reached_, from_, to_;
 };
 

@@ -8,6 +8,7 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "manip/arm_model.hpp"
@@ -60,7 +61,10 @@ class UrdfArm : public ArmModel {
     const UrdfSource source(robot.urdf);
     buildChain(source, robot.base_link, robot.tool_link);
     buildCollisionPairs(context.params);
+    buildPlanarChain();
   }
+
+  const PlanarChain* planarChain() const override { return planar_ ? &*planar_ : nullptr; }
 
   const std::vector<JointInfo>& joints() const override { return joints_; }
   const std::vector<LinkInfo>& links() const override { return links_; }
@@ -143,6 +147,25 @@ class UrdfArm : public ArmModel {
       throw Error(source.path() + ": " + std::to_string(joints_.size()) + " joints; at most " +
                   std::to_string(kMaxJoints) + " are supported");
     tool_offset_ = offset;
+  }
+
+  // The closed form, when every joint axis and every fixed rotation is about the base z axis.
+  void buildPlanarChain() {
+    auto aboutZ = [](const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-12; };
+    auto inPlane = [](const Eigen::Isometry3d& t) {
+      return PlanarChain::Joint{t.translation().x(), t.translation().y(),
+                                std::atan2(t.linear()(1, 0), t.linear()(0, 0)), 1.0};
+    };
+    PlanarChain chain;
+    for (size_t j = 0; j < origins_.size(); ++j) {
+      if (!aboutZ(origins_[j].linear()) || std::abs(std::abs(axes_[j].z()) - 1.0) > 1e-12) return;
+      PlanarChain::Joint joint = inPlane(origins_[j]);
+      joint.sign = axes_[j].z() > 0 ? 1.0 : -1.0;
+      chain.joints.push_back(joint);
+    }
+    if (!aboutZ(tool_offset_.linear())) return;
+    chain.tool = inPlane(tool_offset_);
+    planar_ = std::move(chain);
   }
 
   // Adds the collision bodies of `link`, and of links fixed to it off the chain, to the newest
@@ -233,6 +256,7 @@ class UrdfArm : public ArmModel {
   std::vector<Eigen::Vector3d> axes_;
   std::map<std::string, int> link_index_;  // every URDF link folded into a chain link
   Eigen::Isometry3d tool_offset_ = Eigen::Isometry3d::Identity();
+  std::optional<PlanarChain> planar_;
 };
 
 }  // namespace

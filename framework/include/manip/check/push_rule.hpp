@@ -28,7 +28,7 @@ struct PushRule {
   // The data sheet's literal reading: a turn in place moves the anchor's centre with its
   // heading. That lets a slow creep re-anchor at every step as long as the heading changes at
   // all; false keeps the centre where the turn began, so a creep during a turn adds up.
-  bool turn_moves_centre = true;
+  bool turn_moves_centre = false;
 };
 
 struct MANIP_API PushViolation {
