@@ -16,7 +16,8 @@ std::string manipTool() { return (test::binaryDir() / "bin" / "manip").string();
 TEST(Cli, PluginsListsRoleNameVersionAndLibrary) {
   const auto result = test::runCommand(manipTool() + " plugins");
   EXPECT_EQ(result.status, 0) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("arm_model          test_arm               1"));
+  EXPECT_THAT(result.output, HasSubstr("arm_model          test_arm               " +
+                                       std::to_string(kPluginApiVersion)));
   EXPECT_THAT(result.output, HasSubstr("libmanip_plugin_test_arm.so"));
   EXPECT_THAT(result.output, HasSubstr("(not a plugin)"));
 }

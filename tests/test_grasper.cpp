@@ -143,6 +143,43 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   EXPECT_LT(robot->actuator()->jointState().norm(), 1e-9);
 }
 
+// Six neighbours placed (squares 0, 1, 2, 3, 5, 6) and the next piece to the centre: the 38 mm
+// between neighbours is narrower than the bracket, so the only way in is the corridor past the
+// empty squares 7 and 8, pushed the whole way. (It failed in 43 ms before the time limit was
+// the planner's budget; the benchmark scenario is the same scene.)
+TEST_P(GrasperTest, ReachesTheCentreBetweenSixNeighbours) {
+  const Scene scene =
+      Scene::load((test::sourceDir() / "benchmarks/scenarios/crowded_centre.yaml").string());
+  Request request = *scene.request;
+  request.time_limit = 120.0;
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  recheck(*robot, scene, request, planned);
+}
+
+// Another planar 3R arm (other lengths, limits and names, tests/robots/long_arm.urdf), set up
+// by its config alone: the plan obeys the push rule and the simulator lands the piece.
+TEST(SecondArm, PlansAndPushesThroughItsConfigAlone) {
+  const auto robot = Robot::load((test::sourceDir() / "tests/config/long_arm.yaml").string());
+  EXPECT_EQ(robot->arm().joints()[1].name, "j_mid");
+  Scene scene;
+  scene.objects.push_back(piece("p", 0.22, 0.18));
+  scene.objects.push_back(piece("in_the_way", 0.30, 0.0));
+  Request request = Request::moveTo("p", {0.30, -0.16});
+  request.time_limit = 120.0;
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  recheck(*robot, scene, request, planned);
+  const GraspResult ran = grasper.run(scene, request);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  for (const auto& seen : ran.objects) {
+    if (seen.name == "p") {
+      EXPECT_LT(std::hypot(seen.pose.x - 0.30, seen.pose.y + 0.16), 0.010);
+    }
+  }
+}
+
 // The native planner is seeded end to end, so the whole run repeats exactly. (OMPL's path
 // simplifier draws from a generator OMPL seeds once per process: see test_planners.cpp.)
 TEST(GrasperSimulation, RunsAreDeterministic) {

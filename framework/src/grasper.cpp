@@ -157,7 +157,8 @@ class Session {
     problem.world = &robot_.world();
     problem.constraint = constraint;
     problem.parameters = options_.planning;
-    problem.parameters.seed = request_.seed + static_cast<unsigned>(result_.phases.size());
+    problem.parameters.seed =
+        request_.seed + static_cast<unsigned>(result_.phases.size()) + 1000u * round_;
     // The request's time is the budget: a phase may use all that is left (or its share).
     problem.parameters.time_limit = remaining() * share;
     const PlanningResult planned = robot_.planner().plan(problem);
@@ -309,34 +310,46 @@ class Session {
     for (const auto& c : candidates)
       if (std::find(branches.begin(), branches.end(), c.branch) == branches.end())
         branches.push_back(c.branch);
-    for (size_t b = 0; b < branches.size(); ++b) {
-      std::vector<GraspCandidate> held;
-      for (const auto& c : candidates)
-        if (c.branch == branches[b]) held.push_back(c);
-      std::vector<JointVector> reachable;
-      for (const auto& g : goals)
-        if (branchOf(g) == branches[b]) reachable.push_back(g);
-      if (reachable.empty()) continue;
-      const size_t phases = result_.phases.size();
-      JointVector grasped;
-      result_.error = ErrorKind::none;
-      if (graspPhase(held, grasped) &&
-          deliver(grasped, reachable, 1.0 / static_cast<double>(branches.size() - b)))
-        return;
-      if (result_.error == ErrorKind::timeout) return;
-      // Undo this branch's phases and put the piece back where it was.
-      while (result_.phases.size() > phases) {
-        result_.planning_time += result_.phases.back().planning_time;
-        result_.phases.pop_back();
+    // A first round gives each branch a tenth of the time, so a branch where the piece cannot
+    // be pushed through does not hold up one where it can; a second round shares what is left.
+    for (const double first_share : {0.1, 0.0}) {
+      for (size_t b = 0; b < branches.size(); ++b) {
+        const double share =
+            first_share > 0.0 ? first_share : 1.0 / static_cast<double>(branches.size() - b);
+        if (tryBranch(branches[b], candidates, goals, share)) return;
+        if (result_.error == ErrorKind::timeout || result_.failed_step == "disengage") return;
       }
-      robot_.world().setObjectMode(object_->spec.name, ObjectMode::obstacle,
-                                   JointVector::Zero(arm_.dof()));
-      robot_.world().moveObject(object_->spec.name, object_->spec.pose);
+      ++round_;
     }
     if (result_.error == ErrorKind::none)
       fail(ErrorKind::no_deliver_state, "deliver configurations",
            "no way to hold '" + object_->spec.name +
                "' at the target on the IK branch of any collision-free grasp");
+  }
+
+  // Grasp and delivery with the arm on one IK branch; on failure the phases are undone and the
+  // piece is put back, the error kept.
+  bool tryBranch(int branch, const std::vector<GraspCandidate>& candidates,
+                 const std::vector<JointVector>& goals, double share) {
+    std::vector<GraspCandidate> held;
+    for (const auto& c : candidates)
+      if (c.branch == branch) held.push_back(c);
+    std::vector<JointVector> reachable;
+    for (const auto& g : goals)
+      if (branchOf(g) == branch) reachable.push_back(g);
+    if (reachable.empty()) return false;
+    const size_t phases = result_.phases.size();
+    JointVector grasped;
+    result_.error = ErrorKind::none;
+    if (graspPhase(held, grasped) && deliver(grasped, reachable, share)) return true;
+    while (result_.phases.size() > phases) {
+      result_.planning_time += result_.phases.back().planning_time;
+      result_.phases.pop_back();
+    }
+    robot_.world().setObjectMode(object_->spec.name, ObjectMode::obstacle,
+                                 JointVector::Zero(arm_.dof()));
+    robot_.world().moveObject(object_->spec.name, object_->spec.pose);
+    return false;
   }
 
   int branchOf(const JointVector& q) const {
@@ -353,8 +366,19 @@ class Session {
     return best;
   }
 
-  // Step 3: holds at the target, fingers pointing the way the piece travels first.
+  // Step 3: holds at the target, fingers pointing the way the piece travels first. The piece is
+  // checked there as it will be: moved to the target, inside the bracket.
   bool deliverGoals(double travel, std::vector<JointVector>& goals) {
+    const Eigen::Vector2d to = *request_.target;
+    const std::string& name = object_->spec.name;
+    robot_.world().moveObject(name, {to.x(), to.y(), object_->spec.pose.heading});
+    const bool found = holdsAtTarget(travel, goals);
+    robot_.world().setObjectMode(name, ObjectMode::obstacle, JointVector::Zero(arm_.dof()));
+    robot_.world().moveObject(name, object_->spec.pose);
+    return found;
+  }
+
+  bool holdsAtTarget(double travel, std::vector<JointVector>& goals) {
     const Eigen::Vector2d to = *request_.target;
     const std::string& name = object_->spec.name;
     IkSolutions solutions;
@@ -368,7 +392,10 @@ class Session {
       robot_.ik().solve({to.x(), to.y(), heading}, solutions);
       reachable += solutions.count;
       for (int s = 0; s < solutions.count; ++s) {
-        if (const auto contact = robot_.world().explain(solutions.q[s]))
+        robot_.world().setObjectMode(name, ObjectMode::attached, solutions.q[s]);
+        const auto contact = robot_.world().explain(solutions.q[s]);
+        robot_.world().setObjectMode(name, ObjectMode::obstacle, solutions.q[s]);
+        if (contact)
           why = contact;
         else if (request_.rest == RestType::stay || canBackOff(solutions.q[s]))
           goals.push_back(solutions.q[s]);
@@ -499,6 +526,7 @@ class Session {
   Clock::time_point deadline_;
   JointVector start_;
   GraspResult result_;
+  unsigned round_ = 0;  // attempts at the whole move so far: each plans with other seeds
 };
 
 // A trajectory through the waypoints of a path. Waypoints where the path keeps its direction

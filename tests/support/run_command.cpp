@@ -8,7 +8,8 @@ namespace manip::test {
 
 CommandResult runCommand(const std::string& command) {
   CommandResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  // In a subshell, so that a command's own stderr redirection wins over the merge.
+  FILE* pipe = popen(("( " + command + " ) 2>&1").c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   size_t n = 0;

@@ -154,7 +154,9 @@ class OmplPlanner : public Planner {
  public:
   explicit OmplPlanner(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("ompl needs an arm_model");
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // Errors only: the path OMPL returns is re-checked here, so its simplifier's warning that a
+    // path "may slightly touch on an invalid region" would only be noise on the caller's stderr.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     // OMPL seeds every generator it creates from one process-wide seed, random unless set
     // before the first is made; setting it makes a process's sequence of queries repeatable.
     static std::once_flag seeded;
