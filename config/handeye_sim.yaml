@@ -9,5 +9,5 @@ plugins:
   ik_solver:         { plugin: planar3_analytic_ik }
   collision_world:   { plugin: sat2d_collision }
   planner:           { plugin: rrt_connect }
-  motion_constraint: { plugin: cbracket, max_deviation: 0.6981, turn_radius: 0.004 }
+  motion_constraint: { plugin: cbracket, max_deviation: 0.6981 }
   actuator:          { plugin: sim }

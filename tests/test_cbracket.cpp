@@ -52,7 +52,7 @@ TEST_F(CBracketTest, MovingWhereTheFingersPointIsAdmissible) {  // figure 16
   const JointVector from = at(0.30, 0.00, -M_PI / 2);           // fingers point along -y
   EXPECT_TRUE(constraint->admissible(from, at(0.30, -0.01, -M_PI / 2)));
   EXPECT_TRUE(admissibleAll(line(0.30, 0.00, -M_PI / 2, 0.0, -0.05, 10)));
-  // 5 deg off, well inside the cone the planner keeps to (push_deviation, 10 deg).
+  // 5 deg off, well inside the cone the planner keeps to (push_deviation, 27 deg).
   EXPECT_TRUE(constraint->admissible(from, at(0.30 + 0.01 * std::tan(5 * kDeg), -0.01, -M_PI / 2)));
 }
 
@@ -79,10 +79,10 @@ TEST_F(CBracketTest, NoPerStepAllowanceAddsUp) {
 TEST_F(CBracketTest, TurningOnTheSpotIsRefusedTurningAlongAnArcIsNot) {
   const JointVector from = at(0.30, 0.00, -M_PI / 2);
   EXPECT_FALSE(constraint->admissible(from, at(0.30, 0.00, -M_PI / 2 + 0.3)));
-  // 30 deg to the left along a 4 mm arc, the turn_radius.
-  const double r = 0.004, h = -M_PI / 2, l = 30 * kDeg;
-  const JointVector to = at(0.30 + r * (std::sin(h + l) - std::sin(h)),
-                            -r * (std::cos(h + l) - std::cos(h)), h + l);
+  // 30 deg to the left along an 8 mm arc, the turn_radius.
+  const double r = 0.008, h = -M_PI / 2, l = 30 * kDeg;
+  const JointVector to =
+      at(0.30 + r * (std::sin(h + l) - std::sin(h)), -r * (std::cos(h + l) - std::cos(h)), h + l);
   Path arc{from};
   ASSERT_TRUE(constraint->steer(from, to, Motion::forward, arc));
   EXPECT_TRUE(admissibleAll(arc));
@@ -156,8 +156,7 @@ TEST(Dubins, EndsAtTheGoalPoseAlongAContinuousPath) {
     for (int k = 1; k <= 2000; ++k) {
       const PlanarPose here = path.at(path.length() * k / 2000);
       const double direction = std::atan2(here.y - previous.y, here.x - previous.x);
-      const double middle =
-          previous.heading + wrapAngle(here.heading - previous.heading) / 2;
+      const double middle = previous.heading + wrapAngle(here.heading - previous.heading) / 2;
       if (std::hypot(here.y - previous.y, here.x - previous.x) > 1e-9) {
         ASSERT_LT(std::abs(wrapAngle(direction - middle)), 0.05) << trial;
       }
@@ -180,8 +179,8 @@ TEST_F(CBracketTest, ParametersAreValidated) {
   EXPECT_THROW(test::makePlugin<MotionConstraint>("cbracket", "{turn_radius: 0.001}", nullptr,
                                                   arm.get(), ik.get()),
                ConfigError);
-  const auto strict = test::makePlugin<MotionConstraint>("cbracket", "{push_deviation: 0.02}",
-                                                         nullptr, arm.get(), ik.get());
+  const auto strict = test::makePlugin<MotionConstraint>(
+      "cbracket", "{push_deviation: 0.06, max_push_offset: 0.02}", nullptr, arm.get(), ik.get());
   EXPECT_FALSE(strict->admissible(at(0.30, 0.00, -M_PI / 2),
                                   at(0.30 + 0.01 * std::tan(5 * kDeg), -0.01, -M_PI / 2)));
 }

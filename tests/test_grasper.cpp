@@ -147,7 +147,10 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
 // between neighbours is narrower than the bracket, so the only way in is the corridor past the
 // empty squares 7 and 8, pushed the whole way. (It failed in 43 ms before the time limit was
 // the planner's budget; the benchmark scenario is the same scene.)
-TEST_P(GrasperTest, ReachesTheCentreBetweenSixNeighbours) {
+// The native planner's steered growth finds it; OMPL's planners, extending along straight
+// joint-space lines, do not within minutes (see docs/architecture.md), so this runs native.
+TEST(GrasperCorridor, ReachesTheCentreBetweenSixNeighbours) {
+  const auto robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
   const Scene scene =
       Scene::load((test::sourceDir() / "benchmarks/scenarios/crowded_centre.yaml").string());
   Request request = *scene.request;
@@ -163,9 +166,10 @@ TEST(SecondArm, PlansAndPushesThroughItsConfigAlone) {
   const auto robot = Robot::load((test::sourceDir() / "tests/config/long_arm.yaml").string());
   EXPECT_EQ(robot->arm().joints()[1].name, "j_mid");
   Scene scene;
-  scene.objects.push_back(piece("p", 0.22, 0.18));
-  scene.objects.push_back(piece("in_the_way", 0.30, 0.0));
-  Request request = Request::moveTo("p", {0.30, -0.16});
+  scene.objects.push_back(piece("p", 0.30, 0.20));
+  scene.objects.push_back(piece("placed", 0.36, -0.05));
+  scene.arm = (JointVector(3) << -0.5, 0.0, 0.0).finished();
+  Request request = Request::moveTo("p", {0.33, -0.18});
   request.time_limit = 120.0;
   Grasper grasper(*robot);
   const GraspResult planned = grasper.plan(scene, request);
@@ -175,7 +179,7 @@ TEST(SecondArm, PlansAndPushesThroughItsConfigAlone) {
   ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
   for (const auto& seen : ran.objects) {
     if (seen.name == "p") {
-      EXPECT_LT(std::hypot(seen.pose.x - 0.30, seen.pose.y + 0.16), 0.010);
+      EXPECT_LT(std::hypot(seen.pose.x - 0.33, seen.pose.y + 0.18), 0.010);
     }
   }
 }

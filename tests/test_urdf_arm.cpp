@@ -142,9 +142,9 @@ TEST(UrdfArm, PlanarClosedFormAgreesWithTheGeneralChain) {
       const PlanarPose closed = planar->toolPose(q);
       ASSERT_NEAR(closed.x, general.translation().x(), 1e-12);
       ASSERT_NEAR(closed.y, general.translation().y(), 1e-12);
-      ASSERT_NEAR(wrapAngle(closed.heading - std::atan2(general.linear()(1, 0),
-                                                        general.linear()(0, 0))),
-                  0.0, 1e-12);
+      ASSERT_NEAR(
+          wrapAngle(closed.heading - std::atan2(general.linear()(1, 0), general.linear()(0, 0))),
+          0.0, 1e-12);
     }
   }
 }

@@ -25,7 +25,7 @@ Colour winner(const Board& board);
 bool full(const Board& board);
 std::vector<int> emptySquares(const Board& board);
 
-// Where things are on the table (shared/spec/handeye-robot.md), metres.
+// Where things are on the table (the Hand/Eye data sheet: docs/architecture.md), metres.
 struct Layout {
   std::array<double, 9> x = {0.336, 0.280, 0.230, 0.280, 0.230, 0.175, 0.230, 0.175, 0.124};
   std::array<double, 9> y = {-0.230, -0.280, -0.336, -0.175, -0.230,

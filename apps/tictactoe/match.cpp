@@ -81,7 +81,7 @@ bool Match::feasible(Colour colour, int square) {
     manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
     request.type = manip::RequestType::check_movable;
     request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
-    request.time_limit = 30.0;
+    request.time_limit = options_.move_time_limit;
     const manip::GraspResult planned = grasper_.plan(trial, request);
     feasibility_time_ += planned.planning_time;
     if (planned.ok) return true;
@@ -186,7 +186,7 @@ GameReport Match::play(std::istream& in) {
           manip::Request r = manip::Request::moveTo("", {layout_.x[square], layout_.y[square]});
           r.type = manip::RequestType::check_movable;
           r.seed = options_.seed + pieces_made_;
-          r.time_limit = 30.0;
+          r.time_limit = options_.move_time_limit;
           return r;
         }();
         // Laid out, the app picks the order: the nearest piece that can be moved goes.

@@ -17,6 +17,7 @@ struct MatchOptions {
   Supply supply = Supply::spawn;
   std::string first = "blue";  // blue | green | ask
   unsigned seed = 1;
+  double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
 };
 
 struct MoveRecord {

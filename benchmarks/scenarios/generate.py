@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the benchmark scenario suite (scene files of shared/spec/formats.md) into this folder.
+"""Writes the benchmark scenario suite (scene files as docs/formats.md describes them) into this folder.
 Run it again after changing it; the files it writes are committed."""
 import math
 import random

@@ -251,14 +251,16 @@ class Session {
     return graspPhase(candidates, grasped);
   }
 
-  bool graspPhase(std::vector<GraspCandidate> candidates, JointVector& grasped) {
+  bool graspPhase(std::vector<GraspCandidate> candidates, JointVector& grasped,
+                  double share = 1.0) {
     std::vector<JointVector> goals;
     for (const auto& c : candidates) goals.push_back(c.pregrasp);
     const MotionValidator check = validator();
     // A hold whose straight approach turns out blocked is dropped and the grasp planned again.
     for (int attempt = 0; attempt < 4 && !goals.empty(); ++attempt) {
       Path path;
-      if (!planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, path)) return false;
+      if (!planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, path, share))
+        return false;
       for (const auto& c : candidates) {
         if ((c.pregrasp - path.back()).norm() > 1e-12) continue;
         Path approach = straightToolLine(arm_, robot_.ik(), check, c.grasp, toolPose2(c.pregrasp),
@@ -341,7 +343,7 @@ class Session {
     const size_t phases = result_.phases.size();
     JointVector grasped;
     result_.error = ErrorKind::none;
-    if (graspPhase(held, grasped) && deliver(grasped, reachable, share)) return true;
+    if (graspPhase(held, grasped, share) && deliver(grasped, reachable, share)) return true;
     while (result_.phases.size() > phases) {
       result_.planning_time += result_.phases.back().planning_time;
       result_.phases.pop_back();
@@ -542,8 +544,8 @@ bool keepsDirection(const JointVector& a, const JointVector& b, const JointVecto
 }
 
 // Appends the timed run through path[begin..end] (stopping at both ends) to `trajectory`.
-void timeRun(const Path& path, size_t begin, size_t end, double max_speed,
-             double max_acceleration, double sample, Trajectory& trajectory) {
+void timeRun(const Path& path, size_t begin, size_t end, double max_speed, double max_acceleration,
+             double sample, Trajectory& trajectory) {
   std::vector<double> at{0.0};  // max-norm arc length at each waypoint of the run
   for (size_t k = begin + 1; k <= end; ++k)
     at.push_back(at.back() + (path[k] - path[k - 1]).cwiseAbs().maxCoeff());

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The Tekkotsu Hand/Eye planar arm (shared/spec/handeye-robot.md), in metres and radians.
+<!-- The Tekkotsu Hand/Eye planar arm (its data sheet: docs/architecture.md), in metres and radians.
      All joints turn about z; the arm moves in the plane 24 mm above the base frame. Collision
      boxes span z = 0 .. 48 mm in the base frame, so pieces on the table meet them. -->
 <robot name="handeye">

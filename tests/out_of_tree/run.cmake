@@ -16,7 +16,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/out_of_tree/plugin -B ${WORK_DIR}/bu
     -DCMAKE_PREFIX_PATH=${prefix})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${CMAKE_COMMAND} -E env MANIP_PLUGIN_PATH=${WORK_DIR}/build ${prefix}/bin/manip plugins)
-if(NOT last_output MATCHES "planner +hello_planner +1 ")
+if(NOT last_output MATCHES "planner +hello_planner +[0-9]+ ")
   message(FATAL_ERROR "the out-of-tree plugin was not listed:\n${last_output}")
 endif()
 # The installed tool finds the installed first-party plugins without any path set.

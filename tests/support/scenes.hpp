@@ -11,7 +11,7 @@
 
 namespace manip::test {
 
-// Board square centres in the base frame (shared/spec/handeye-robot.md), metres.
+// Board square centres in the base frame (the Hand/Eye data sheet: docs/architecture.md), metres.
 inline constexpr std::array<double, 9> kSquareX = {0.336, 0.280, 0.230, 0.280, 0.230,
                                                    0.175, 0.230, 0.175, 0.124};
 inline constexpr std::array<double, 9> kSquareY = {-0.230, -0.280, -0.336, -0.175, -0.230,

@@ -34,6 +34,13 @@ class MANIP_API MotionConstraint : public Plugin {
   virtual bool steer(const JointVector& from, const JointVector& to, Motion motion,
                      Path& waypoints) const = 0;
 
+  // Like steer, but towards `target` without having to arrive at it exactly: the constraint
+  // chooses how it arrives (for the c-bracket: at the target's position, fingers along the
+  // last push, as a straight push does), so a planner can grow towards random samples without
+  // the detours an exact arrival needs. The last waypoint is where the motion ends.
+  virtual bool steerToward(const JointVector& from, const JointVector& target, Motion motion,
+                           Path& waypoints) const = 0;
+
   // An independent copy, for planning on another thread.
   virtual std::unique_ptr<MotionConstraint> clone() const = 0;
 };

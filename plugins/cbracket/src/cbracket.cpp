@@ -13,28 +13,32 @@
 // + 2.7 mm * max_turn_rate / 2 off its halfway heading, which the constructor checks is within
 // max_deviation: admissible motions joined end to end stay admissible.
 //
-// Steering (steer): the two moves a pushing hand has are pushing along the fingers and turning.
+// Steering (steer): the two moves a pushing hand has are pushing inside the cone and turning.
 // The shortest forward path of a car that turns no tighter than `turn_radius` (L. E. Dubins,
 // "On curves of minimal length with a constraint on average curvature", American Journal of
-// Mathematics 79, 1957; dubins.hpp) pushes exactly along the fingers everywhere,
-// never pulls, and reaches any heading at any point. It is mapped to joints by IK on the arm's
-// branch, one waypoint every `waypoint_spacing` of travel or `waypoint_turn` of turning.
+// Mathematics 79, 1957; dubins.hpp) never pulls and reaches any heading at any point. The
+// bracket follows it with its fingers a fixed `push offset` off the direction of motion: 0
+// first, then +-max_push_offset/2 and +-max_push_offset (25 deg). The offsets matter: along
+// much of the board a push straight along the fingers would take the wrist past its +-150 deg
+// while the same push 20-30 deg off is inside the limits. The path is mapped to joints by IK on
+// the arm's branch, one waypoint every `waypoint_spacing` of travel or `waypoint_turn` of
+// turning, each piece checked admissible (and halved until it is).
 //
 // Why tight arcs instead of the thesis's turn in place (CreateNewQ, 5 deg about the centre):
 // the data sheet's walk moves its anchor only every 1 mm, so a turn in place that starts up to
 // 1 mm after the anchor is judged against the heading before the turn, and a push along the
 // new heading then fails by half the turn. Where the anchor lies depends on the whole path and
-// on the checker's step, which a step-local rule cannot know. A 4 mm arc is judged correctly
+// on the checker's step, which a step-local rule cannot know. An 8 mm arc is judged correctly
 // wherever the anchor lies, and within a few millimetres it is the same manoeuvre.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <numbers>
 
+#include "dubins.hpp"
 #include "manip/arm_model.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_constraint.hpp"
-#include "dubins.hpp"
 
 namespace manip::cbracket {
 namespace {
@@ -57,9 +61,10 @@ class CBracket : public MotionConstraint {
     if (!arm_ || !ik_) throw Error("cbracket needs an arm_model and an ik_solver");
     PluginParams& params = context.params;
     max_deviation_ = params.number("max_deviation", 40.0 * kDegree);
-    push_deviation_ = params.number("push_deviation", 10.0 * kDegree);
-    turn_radius_ = params.number("turn_radius", 0.004);
-    max_turn_rate_ = params.number("max_turn_rate", 1.5 / turn_radius_);
+    push_deviation_ = params.number("push_deviation", 27.0 * kDegree);
+    max_push_offset_ = params.number("max_push_offset", 25.0 * kDegree);
+    turn_radius_ = params.number("turn_radius", 0.008);
+    max_turn_rate_ = params.number("max_turn_rate", 1.25 / turn_radius_);
     walk_step_ = params.number("walk_step", 0.1 * kDegree);
     waypoint_spacing_ = params.number("waypoint_spacing", 0.005);
     waypoint_turn_ = params.number("waypoint_turn", 1.0 * kDegree);
@@ -69,6 +74,10 @@ class CBracket : public MotionConstraint {
     if (push_deviation_ < 0.0 || push_deviation_ >= max_deviation_)
       params.fail("push_deviation", "'push_deviation' must be between 0 and max_deviation");
     if (!(turn_radius_ > 0.0)) params.fail("turn_radius", "'turn_radius' must be positive");
+    if (max_push_offset_ < 0.0 || max_push_offset_ > push_deviation_ - 2.0 * kDegree)
+      params.fail("max_push_offset",
+                  "'max_push_offset' must be between 0 and push_deviation - 2 deg (the rest is "
+                  "room for the joint interpolation between waypoints)");
     if (max_turn_rate_ * turn_radius_ < 1.0)
       params.fail("max_turn_rate", "'max_turn_rate' must allow the arcs of 'turn_radius'");
     if (push_deviation_ + kLongestJudgedChord * max_turn_rate_ / 2 > max_deviation_)
@@ -119,54 +128,108 @@ class CBracket : public MotionConstraint {
   // turned round (heading + pi), which is the forward path from `to` to `from` traced back.
   bool steer(const JointVector& from, const JointVector& to, Motion motion,
              Path& waypoints) const override {
-    const Bracket a = bracket(from), b = bracket(to);
-    const double flip = motion == Motion::backward ? std::numbers::pi : 0.0;
-    // The shortest path first; a longer word when the shorter ones leave the joint limits
-    // (the wrist's +-150 deg) or the branch.
-    const size_t first = waypoints.size();
-    auto word = [&](int rank) {
-      return DubinsPath({a.centre.x(), a.centre.y(), wrapAngle(a.heading() + flip)},
-                        {b.centre.x(), b.centre.y(), wrapAngle(b.heading() + flip)}, turn_radius_,
-                        rank);
-    };
-    for (int rank = 0; rank < 6; ++rank) {
-      const DubinsPath path = word(rank);
-      if (!path.valid()) break;
-      waypoints.resize(first);
-      if (followPath(path, flip, from, to, motion, waypoints)) return true;
-    }
-    // None gets there: leave the shortest word's start, which a planner can still grow along.
-    waypoints.resize(first);
-    followPath(word(0), flip, from, to, motion, waypoints);
-    return false;
+    const Bracket b = bracket(to);
+    return steerTo(from, b.centre, b.heading(), false, &to, motion, waypoints);
+  }
+
+  // Arrives at the target's position with the fingers the way a straight push from `from`
+  // would point them, so the motion is a turn (an arc) and then a straight push.
+  bool steerToward(const JointVector& from, const JointVector& target, Motion motion,
+                   Path& waypoints) const override {
+    const Eigen::Vector2d a = bracket(from).centre, b = bracket(target).centre;
+    if ((b - a).norm() < 1e-9) return false;
+    // Forwards or (turned round) backwards, the car drives from a towards b.
+    return steerTo(from, b, std::atan2(b.y() - a.y(), b.x() - a.x()), true, nullptr, motion,
+                   waypoints);
   }
 
  private:
-  // The waypoints of one Dubins path, from `from` to exactly `to`.
+  // The motion from `from` to `centre`, arriving with the fingers at `heading` (or, if
+  // `car_heading`, moving that way), and at the joint configuration `to` if given. The
+  // shortest Dubins word first; a longer one, or another push offset, when the shorter ones
+  // leave the joint limits (the wrist's +-150 deg) or the branch.
+  bool steerTo(const JointVector& from, const Eigen::Vector2d& centre, double heading,
+               bool car_heading, const JointVector* to, Motion motion, Path& waypoints) const {
+    const Bracket a = bracket(from);
+    const double flip = motion == Motion::backward ? std::numbers::pi : 0.0;
+    const size_t first = waypoints.size();
+    // The car's heading is the direction of motion: the fingers plus the offset (turned round
+    // for backward motions).
+    auto word = [&](double offset, int rank) {
+      return DubinsPath(
+          {a.centre.x(), a.centre.y(), wrapAngle(a.heading() + flip + offset)},
+          {centre.x(), centre.y(), car_heading ? heading : wrapAngle(heading + flip + offset)},
+          turn_radius_, rank);
+    };
+    const double offsets[] = {0.0, max_push_offset_ / 2, -max_push_offset_ / 2, max_push_offset_,
+                              -max_push_offset_};
+    for (const double offset : offsets) {
+      for (int rank = 0; rank < 6; ++rank) {
+        const DubinsPath path = word(offset, rank);
+        if (!path.valid()) break;
+        waypoints.resize(first);
+        if (followPath(path, flip + offset, from, to, motion, waypoints)) return true;
+      }
+      if (max_push_offset_ == 0.0) break;
+    }
+    // None gets there: leave the shortest word's start, which a planner can still grow along.
+    waypoints.resize(first);
+    followPath(word(0.0, 0), flip, from, to, motion, waypoints);
+    return false;
+  }
+
+  // The waypoints of one Dubins path from `from`, ending exactly at `to` if given. A coarse
+  // pass (IK alone, every few centimetres) first: most paths that fail leave the joint limits
+  // or the branch, and that is found at a fraction of the cost of the full walk.
   bool followPath(const DubinsPath& path, double flip, const JointVector& from,
-                  const JointVector& to, Motion motion, Path& waypoints) const {
+                  const JointVector* to, Motion motion, Path& waypoints) const {
+    if (!reachable(path, flip, from)) return false;
     JointVector previous = from;
     const size_t first = waypoints.size();
     double done = 0.0;
     for (int segment = 0; segment < 3; ++segment) {
       const double length = path.segmentLength(segment);
       if (length <= 1e-12) continue;
-      const bool straight = path.turn(segment) == DubinsPath::Turn::straight;
-      const int pieces = std::max(
-          1, static_cast<int>(std::ceil(straight ? length / waypoint_spacing_
-                                                 : length / turn_radius_ / waypoint_turn_)));
+      const int pieces = pieceCount(path, segment, 1.0);
       for (int k = 1; k <= pieces; ++k)
         if (!follow(path, flip, done + length * (k - 1) / pieces, done + length * k / pieces,
                     motion, previous, waypoints, 0))
           return false;
       done += length;
     }
+    if (!to) return waypoints.size() > first;
     // The last IK point is `to`'s pose; it must be `to` itself, not another branch's solution.
-    if ((previous - to).cwiseAbs().maxCoeff() > 1e-6) return false;
+    if ((previous - *to).cwiseAbs().maxCoeff() > 1e-6) return false;
     if (waypoints.size() > first)
-      waypoints.back() = to;
+      waypoints.back() = *to;
     else
-      waypoints.push_back(to);
+      waypoints.push_back(*to);
+    return true;
+  }
+
+  // Pieces for one segment of `path`, `coarseness` times longer than the waypoints'.
+  int pieceCount(const DubinsPath& path, int segment, double coarseness) const {
+    const double length = path.segmentLength(segment);
+    const bool straight = path.turn(segment) == DubinsPath::Turn::straight;
+    return std::max(1, static_cast<int>(std::ceil(
+                           straight ? length / (waypoint_spacing_ * coarseness)
+                                    : length / turn_radius_ / (waypoint_turn_ * coarseness))));
+  }
+
+  // IK along the path every 8 waypoints' worth, each solution near the one before.
+  bool reachable(const DubinsPath& path, double flip, JointVector q) const {
+    double done = 0.0;
+    for (int segment = 0; segment < 3; ++segment) {
+      const double length = path.segmentLength(segment);
+      if (length <= 1e-12) continue;
+      const int pieces = pieceCount(path, segment, 8.0);
+      for (int k = 1; k <= pieces; ++k) {
+        const PlanarPose point = path.at(done + length * k / pieces);
+        if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, q, 4.0))
+          return false;
+      }
+      done += length;
+    }
     return true;
   }
 
@@ -201,12 +264,13 @@ class CBracket : public MotionConstraint {
             Eigen::Vector2d(t.linear()(0, 0), t.linear()(1, 0)).normalized()};
   }
 
-  // The IK solution for `pose` nearest to `q` (replaced by it), if within max_joint_jump.
-  bool nearestSolution(const PlanarPose& pose, JointVector& q) const {
+  // The IK solution for `pose` nearest to `q` (replaced by it), if within `scale` times
+  // max_joint_jump.
+  bool nearestSolution(const PlanarPose& pose, JointVector& q, double scale = 1.0) const {
     IkSolutions solutions;
     ik_->solve(pose, solutions);
     int best = -1;
-    double best_jump = max_joint_jump_;
+    double best_jump = max_joint_jump_ * scale;
     for (int s = 0; s < solutions.count; ++s) {
       const double jump = (solutions.q[s] - q).cwiseAbs().maxCoeff();
       if (jump <= best_jump) {
@@ -221,7 +285,8 @@ class CBracket : public MotionConstraint {
 
   const ArmModel* arm_;
   const IkSolver* ik_;
-  double max_deviation_, push_deviation_, turn_radius_, max_turn_rate_, walk_step_;
+  double max_deviation_, push_deviation_, max_push_offset_, turn_radius_, max_turn_rate_;
+  double walk_step_;
   double waypoint_spacing_, waypoint_turn_, max_joint_jump_, cos_push_deviation_;
 };
 

@@ -16,8 +16,8 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
-#include <span>
 #include <random>
+#include <span>
 
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
@@ -38,6 +38,9 @@ class RrtConnect : public Planner {
     initial_capacity_ = context.params.integer("initial_capacity", 4096);
     direct_attempts_ = context.params.integer("direct_attempts", 3);
     restart_after_ = context.params.integer("restart_after", 5000);
+    goal_bias_ = context.params.number("goal_bias", 0.2);
+    if (goal_bias_ < 0.0 || goal_bias_ > 1.0)
+      context.params.fail("goal_bias", "'goal_bias' must be between 0 and 1");
     if (restart_after_ < 1)
       context.params.fail("restart_after", "'restart_after' must be at least 1");
     if (direct_attempts_ < 0)
@@ -73,7 +76,8 @@ class RrtConnect : public Planner {
       const auto smoothing_started = Clock::now();
       if (parameters.smooth) smooth();
       result.path.assign(path_.begin(), path_.begin() + 1);
-      for (const Path& edge : edges_) result.path.insert(result.path.end(), edge.begin(), edge.end());
+      for (const Path& edge : edges_)
+        result.path.insert(result.path.end(), edge.begin(), edge.end());
       statistics_.smoothing_time =
           std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
@@ -128,7 +132,7 @@ class RrtConnect : public Planner {
           return PlanStatus::time_limit;
         }
       }
-      sample(random_);
+      sample(*a, roots, random_);
       int added = -1;
       if (extend(*a, a->nearest(random_), random_, added) != Growth::trapped) {
         a->get(added, reached_);
@@ -158,7 +162,17 @@ class RrtConnect : public Planner {
     return &tree == &start_tree_ ? Motion::forward : Motion::backward;
   }
 
-  void sample(JointVector& q) {
+  // A uniform sample; with a constraint, with probability goal_bias the other tree's root
+  // instead (a random goal for the start tree, the start for the goal tree): steered motions
+  // rarely meet at an arbitrary node, but a push towards the goal often arrives in a hold.
+  void sample(const Tree& growing, int goal_roots, JointVector& q) {
+    if (constraint_ && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < goal_bias_) {
+      if (&growing == &start_tree_)
+        goal_tree_.get(std::uniform_int_distribution<int>(0, goal_roots - 1)(rng_), q);
+      else
+        start_tree_.get(0, q);
+      return;
+    }
     q.resize(arm_->dof());
     for (int j = 0; j < arm_->dof(); ++j)
       q[j] = std::uniform_real_distribution<double>(arm_->joints()[j].lower,
@@ -168,7 +182,7 @@ class RrtConnect : public Planner {
   // One step of at most step_size from node `from` towards `target`, checked the way it will
   // be executed.
   Growth extend(Tree& tree, int from, const JointVector& target, int& added) {
-    if (constraint_) return grow(tree, from, target, 1, added);
+    if (constraint_) return grow(tree, from, target, 1, false, added);
     tree.get(from, from_);
     const Growth growth = step(from_, target, motionOf(tree), to_);
     if (growth == Growth::trapped) return growth;
@@ -187,13 +201,17 @@ class RrtConnect : public Planner {
   }
 
   // Up to `max_steps` nodes along the motion the constraint steers from node `from` towards
-  // `target`, one every step_size of joint-space travel; `last` is the last node added. The
-  // motion is steered once and checked piece by piece as it grows; each node keeps the
-  // waypoints from its parent, so the path returned is the motion that was checked.
-  Growth grow(Tree& tree, int from, const JointVector& target, int max_steps, int& last) {
+  // `target` (arriving `exactly` there, or however the constraint arrives), one every
+  // step_size of joint-space travel; `last` is the last node added. The motion is steered once
+  // and checked piece by piece as it grows; each node keeps the waypoints from its parent, so
+  // the path returned is the motion that was checked.
+  Growth grow(Tree& tree, int from, const JointVector& target, int max_steps, bool exactly,
+              int& last) {
     const Motion motion = motionOf(tree);
     steered_.clear();
-    const bool whole = constraint_->steer(tree.get(from, from_), target, motion, steered_);
+    tree.get(from, from_);
+    const bool whole = exactly ? constraint_->steer(from_, target, motion, steered_)
+                               : constraint_->steerToward(from_, target, motion, steered_);
     int node = from;
     int steps = 0;
     size_t edge_start = 0;  // first waypoint after `node`
@@ -223,7 +241,7 @@ class RrtConnect : public Planner {
   // Extends towards `target` until it is reached or growth stops.
   Growth connect(Tree& tree, const JointVector& target, int& last) {
     const int start = tree.nearest(target);
-    if (constraint_) return grow(tree, start, target, std::numeric_limits<int>::max(), last);
+    if (constraint_) return grow(tree, start, target, std::numeric_limits<int>::max(), true, last);
     int node = start;
     for (;;) {
       int added = -1;
@@ -337,6 +355,7 @@ class RrtConnect : public Planner {
   int initial_capacity_;
   int direct_attempts_;  // goals tried by a direct connect before sampling
   int restart_after_;    // iterations without a path before the trees start again
+  double goal_bias_;     // constrained search: how often to grow towards the other root
   std::vector<char> keep_;
   // Per query.
   const MotionValidator* validator_ = nullptr;
