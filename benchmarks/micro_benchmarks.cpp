@@ -58,6 +58,14 @@ void BM_ToolFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ToolFrame);
 
+// The same tool pose through the arm model's closed-form planar chain.
+void BM_PlanarToolPose(benchmark::State& state) {
+  const PlanarChain& planar = *handEye().planarChain();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(planar.toolPose(configurations()[i++ & 1023]));
+}
+BENCHMARK(BM_PlanarToolPose);
+
 void BM_IkSolve(benchmark::State& state) {
   std::vector<PlanarPose> targets;
   for (const auto& q : configurations()) {

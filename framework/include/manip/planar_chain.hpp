@@ -1,8 +1,9 @@
 // Closed-form kinematics of a planar arm: every joint turns about an axis parallel to the base
 // z axis, so the tool pose in the table plane is a sum of rotated offsets, a handful of sines
-// and cosines instead of a chain of 3D transforms (measured 8x faster than the general chain
-// for the Hand/Eye arm; see README, Performance). An arm model offers it when its description
-// is planar (ArmModel::planarChain()); planners' hot loops use it where they can.
+// and cosines instead of a chain of 3D transforms (Hand/Eye tool pose: 61 ns against 153 ns
+// through the general chain, `manip_benchmarks --benchmark_filter=ToolFrame|PlanarToolPose`). An
+// arm model offers it when its description is planar (ArmModel::planarChain()); planners' hot loops
+// use it where they can.
 #pragma once
 
 #include <cmath>
