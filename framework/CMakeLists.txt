@@ -8,6 +8,7 @@ add_library(manip SHARED
   src/plugin_params.cpp
   src/robot.cpp
   src/scene.cpp
+  src/trajectory_timing.cpp
   src/types.cpp)
 add_library(manip::manip ALIAS manip)
 target_include_directories(manip PUBLIC

@@ -117,9 +117,9 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
 TEST(Cli, RunReportsWhereObjectsEndedAndRecordsAReplay) {
   test::TempDir dir;
   const std::string replay = (dir.path() / "replay.json").string();
-  const auto result = test::runCommand(manipTool() + " run " + sampleScene() + " --config " +
-                                       config("handeye_bullet_ompl.yaml") + " --json --record " +
-                                       replay + " 2>/dev/null");
+  const auto result =
+      test::runCommand(manipTool() + " run " + sampleScene() + " --config " +
+                       config("handeye_sim.yaml") + " --json --record " + replay + " 2>/dev/null");
   ASSERT_EQ(result.status, 0) << result.output;
   const auto json = nlohmann::json::parse(result.output);
   ASSERT_EQ(json["objects"].size(), 3u);

@@ -10,23 +10,17 @@
 
 namespace {
 
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(ReadmeSnippet, TheReadmeShowsThisExactCode) {
-  const std::string readme = read(manip::test::sourceDir() / "README.md");
+  const std::string readme = manip::test::readFile(manip::test::sourceDir() / "README.md");
   const std::string begin = "<!-- snippet: move_piece -->\n```cpp\n",
                     end = "```\n<!-- end snippet -->";
   const auto from = readme.find(begin), to = readme.find(end);
   ASSERT_NE(from, std::string::npos);
   ASSERT_NE(to, std::string::npos);
   const std::string shown = readme.substr(from + begin.size(), to - from - begin.size());
-  EXPECT_EQ(shown, "#include <manip/grasper.hpp>\n\n" +
-                       read(manip::test::sourceDir() / "tests/snippets/move_piece.inc"));
+  EXPECT_EQ(shown,
+            "#include <manip/grasper.hpp>\n\n" +
+                manip::test::readFile(manip::test::sourceDir() / "tests/snippets/move_piece.inc"));
 }
 
 TEST(ReadmeSnippet, MovesThePiece) {

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,12 @@ namespace manip::test {
 
 inline std::filesystem::path sourceDir() { return MANIP_SOURCE_DIR; }
 inline std::filesystem::path binaryDir() { return MANIP_BINARY_DIR; }
+
+// The whole text of a file ("" when it cannot be read).
+inline std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 // A fresh folder, removed with everything in it when the object goes.
 class TempDir {

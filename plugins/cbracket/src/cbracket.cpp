@@ -128,18 +128,21 @@ class CBracket : public MotionConstraint {
   // turned round (heading + pi), which is the forward path from `to` to `from` traced back.
   bool steer(const JointVector& from, const JointVector& to, Motion motion,
              Path& waypoints) const override {
-    const Bracket b = bracket(to);
-    return steerTo(from, b.centre, b.heading(), false, &to, motion, waypoints);
+    // Copies: `from` or `to` may be an element of `waypoints`, which appending moves.
+    const JointVector start = from, goal = to;
+    const Bracket b = bracket(goal);
+    return steerTo(start, b.centre, b.heading(), false, &goal, motion, waypoints);
   }
 
   // Arrives at the target's position with the fingers the way a straight push from `from`
   // would point them, so the motion is a turn (an arc) and then a straight push.
   bool steerToward(const JointVector& from, const JointVector& target, Motion motion,
                    Path& waypoints) const override {
-    const Eigen::Vector2d a = bracket(from).centre, b = bracket(target).centre;
+    const JointVector start = from;  // may be an element of `waypoints`
+    const Eigen::Vector2d a = bracket(start).centre, b = bracket(target).centre;
     if ((b - a).norm() < 1e-9) return false;
     // Forwards or (turned round) backwards, the car drives from a towards b.
-    return steerTo(from, b, std::atan2(b.y() - a.y(), b.x() - a.x()), true, nullptr, motion,
+    return steerTo(start, b, std::atan2(b.y() - a.y(), b.x() - a.x()), true, nullptr, motion,
                    waypoints);
   }
 
