@@ -2,6 +2,9 @@ add_library(manip SHARED
   src/check/push_rule.cpp
   src/config.cpp
   src/grasper.cpp
+  src/grasper_holds.cpp
+  src/grasper_move.cpp
+  src/grasper_session.cpp
   src/motion_validator.cpp
   src/object_table.cpp
   src/plugin_loader.cpp

@@ -17,8 +17,8 @@ class MotionConstraint;
 struct PlanningParameters {
   double step_size = 0.1;          // rad, longest edge added to a tree (max-norm)
   double check_resolution = 0.01;  // rad, spacing of collision checks along an edge
-  int max_iterations = 1000000;  // a cap; the time limit is the usual budget
-  double time_limit = 5.0;  // s
+  int max_iterations = 1000000;    // a cap; the time limit is the usual budget
+  double time_limit = 5.0;         // s
   unsigned seed = 1;
   bool smooth = true;
 };
@@ -47,7 +47,7 @@ struct PlanningStatistics {
   int start_tree_size = 0;
   int goal_tree_size = 0;
   long collision_checks = 0;
-  int restarts = 0;  // times the search started again from its roots
+  int restarts = 0;             // times the search started again from its roots
   double planning_time = 0.0;   // s
   double smoothing_time = 0.0;  // s
 };

@@ -166,18 +166,21 @@ class CBracket : public MotionConstraint {
     };
     const double offsets[] = {0.0, max_push_offset_ / 2, -max_push_offset_ / 2, max_push_offset_,
                               -max_push_offset_};
+    Path shortest_start;  // what the shortest word got through, should none get there
     for (const double offset : offsets) {
       for (int rank = 0; rank < 6; ++rank) {
         const DubinsPath path = word(offset, rank);
         if (!path.valid()) break;
         waypoints.resize(first);
         if (followPath(path, flip + offset, from, to, motion, waypoints)) return true;
+        if (offset == 0.0 && rank == 0)
+          shortest_start.assign(waypoints.begin() + static_cast<long>(first), waypoints.end());
       }
       if (max_push_offset_ == 0.0) break;
     }
     // None gets there: leave the shortest word's start, which a planner can still grow along.
     waypoints.resize(first);
-    followPath(word(0.0, 0), flip, from, to, motion, waypoints);
+    waypoints.insert(waypoints.end(), shortest_start.begin(), shortest_start.end());
     return false;
   }
 
