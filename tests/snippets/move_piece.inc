@@ -2,5 +2,5 @@ auto robot = manip::Robot::load("config/handeye_sim.yaml");
 manip::Grasper grasper(*robot);
 auto scene = manip::Scene::load("config/scenes/move_to_centre.yaml");
 auto request = manip::Request::moveTo("blue1", {0.230, -0.230});
-request.time_limit = 30.0;  // s: the planners search until they find a path or this is spent
+request.time_limit = 120.0;  // s: the planners search until they find a path or this is spent
 auto result = grasper.run(scene, request);
