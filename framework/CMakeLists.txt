@@ -1,18 +1,18 @@
 add_library(manip SHARED
   src/check/push_rule.cpp
-  src/config.cpp
-  src/grasper.cpp
-  src/grasper_holds.cpp
-  src/grasper_move.cpp
-  src/grasper_session.cpp
-  src/motion_validator.cpp
-  src/object_table.cpp
-  src/plugin_loader.cpp
-  src/plugin_params.cpp
-  src/robot.cpp
-  src/scene.cpp
-  src/trajectory_timing.cpp
-  src/types.cpp)
+  src/collision/object_table.cpp
+  src/config/config.cpp
+  src/config/robot.cpp
+  src/core/types.cpp
+  src/grasper/grasper.cpp
+  src/grasper/grasper_holds.cpp
+  src/grasper/grasper_move.cpp
+  src/grasper/grasper_session.cpp
+  src/grasper/trajectory_timing.cpp
+  src/motion/motion_validator.cpp
+  src/plugins/plugin_loader.cpp
+  src/plugins/plugin_params.cpp
+  src/scene/scene.cpp)
 add_library(manip::manip ALIAS manip)
 target_include_directories(manip PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
