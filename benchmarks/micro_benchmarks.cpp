@@ -68,11 +68,7 @@ BENCHMARK(BM_PlanarToolPose);
 
 void BM_IkSolve(benchmark::State& state) {
   std::vector<PlanarPose> targets;
-  for (const auto& q : configurations()) {
-    const Eigen::Isometry3d t = handEye().toolFrame(q);
-    targets.push_back(
-        {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))});
-  }
+  for (const auto& q : configurations()) targets.push_back(handEye().toolPose(q));
   IkSolutions solutions;
   size_t i = 0;
   for (auto _ : state) {

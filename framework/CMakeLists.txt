@@ -3,11 +3,14 @@ add_library(manip SHARED
   src/collision/object_table.cpp
   src/config/config.cpp
   src/config/robot.cpp
+  src/config/yaml_reader.cpp
   src/core/types.cpp
+  src/grasper/execution.cpp
   src/grasper/grasper.cpp
-  src/grasper/grasper_holds.cpp
-  src/grasper/grasper_move.cpp
-  src/grasper/grasper_session.cpp
+  src/grasper/holds.cpp
+  src/grasper/phases.cpp
+  src/grasper/request_checks.cpp
+  src/grasper/sequences.cpp
   src/grasper/trajectory_timing.cpp
   src/motion/motion_validator.cpp
   src/plugins/plugin_loader.cpp
@@ -18,6 +21,8 @@ target_include_directories(manip PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(manip PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+# Private headers are named from src/, by the stage they belong to ("config/yaml_reader.hpp").
+target_include_directories(manip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(manip PRIVATE
   MANIP_BUILD_PLUGIN_DIR="${MANIP_BUILD_PLUGIN_DIR}"
   MANIP_BUILD_LIB_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -142,5 +142,36 @@ TEST_F(ConfigTest, PluginPathsWrongType) {
               "'plugin_paths' must be a list");
 }
 
+// loadYamlFile checks every file before anything walks it: a recursive alias in a plugin's
+// parameters would otherwise reach the plugin as a node that contains itself.
+TEST_F(ConfigTest, RecursiveAliasInPluginParameters) {
+  expectError(replaced("length: 2.5", "length: 2.5, shape: &s [1, [2, *s]]"), 6,
+              "6:65: alias '*s' is inside the node it refers to (anchor '&s' at line 6, column "
+              "54): recursive aliases are not allowed");
+}
+TEST_F(ConfigTest, RecursiveAliasOfASection) {
+  std::string text = replaced("robot:\n", "robot: &robot\n");
+  text.replace(text.find("  tool_link: tool\n"), 17, "  tool_link: tool\n  again: *robot\n");
+  expectError(text, 5, "5:10: alias '*robot' is inside the node it refers to");
+}
+TEST_F(ConfigTest, DeepNestingInPluginParameters) {
+  expectError(replaced("length: 2.5",
+                       "length: 2.5, extra: " + std::string(100, '[') + std::string(100, ']')),
+              6, "mappings and lists are nested more than 64 levels deep");
+}
+TEST_F(ConfigTest, AliasesThatAreNotRecursiveStillLoad) {
+  std::string text = replaced("base_link: base", "base_link: &link base");
+  text.replace(text.find("tool_link: tool"), 15, "tool_link: *link");
+  text.replace(text.find("plugins:"), 8, "plugin_paths: [&here ., *here]\nplugins:");
+  const auto robot = Robot::load(dir.write("robot.yaml", text));
+  EXPECT_EQ(robot->config().robot.tool_link, "base");
+  ASSERT_EQ(robot->config().plugin_paths.size(), 2u);
+  EXPECT_EQ(robot->config().plugin_paths[1], robot->config().plugin_paths[0]);
+}
+TEST_F(ConfigTest, FileOverTheSizeLimitIsNotRead) {
+  expectError(std::string(kGood) + "#" + std::string(16u << 20, ' ') + "\n", 0,
+              "file is too large (more than 16 MiB, the limit for a YAML input)");
+}
+
 }  // namespace
 }  // namespace manip

@@ -42,11 +42,7 @@ class GrasperTest : public ::testing::TestWithParam<std::string> {
   void SetUp() override {
     robot = Robot::load((test::sourceDir() / "config" / GetParam()).string());
   }
-  void resetSim(const Scene& scene) {
-    std::vector<ObjectSpec> objects;
-    for (const auto& o : scene.objects) objects.push_back(o.spec);
-    robot->actuator()->resetScene(scene.arm ? *scene.arm : JointVector::Zero(3), objects);
-  }
+  void resetSim(const Scene& scene) { resetSimulation(*robot, scene); }
   std::unique_ptr<Robot> robot;
 };
 
@@ -175,6 +171,7 @@ TEST(SecondArm, PlansAndPushesThroughItsConfigAlone) {
   const GraspResult planned = grasper.plan(scene, request);
   ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
   recheck(*robot, scene, request, planned);
+  resetSimulation(*robot, scene);
   const GraspResult ran = grasper.run(scene, request);
   ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
   for (const auto& seen : ran.objects) {
@@ -194,7 +191,9 @@ TEST(GrasperSimulation, RunsAreDeterministic) {
   Request request = Request::moveTo("p", {test::kSquareX[4], test::kSquareY[4]});
   request.time_limit = 120.0;
   Grasper grasper(*robot);
+  resetSimulation(*robot, scene);
   const GraspResult first = grasper.run(scene, request);
+  resetSimulation(*robot, scene);
   const GraspResult second = grasper.run(scene, request);
   ASSERT_TRUE(first.ok && second.ok);
   ASSERT_EQ(first.objects.size(), second.objects.size());

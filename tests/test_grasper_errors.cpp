@@ -171,7 +171,7 @@ TEST_F(GrasperErrors, LostObjectWhenThePieceRollsAway) {
   Scene scene;
   scene.objects.push_back(
       {{"ball", Shape::sphere(0.012), {test::kSpawnX, test::kSpawnY, 0}, 0}, true});
-  robot->actuator()->resetScene(JointVector::Zero(3), {scene.objects[0].spec});
+  resetSimulation(*robot, scene);
   const GraspResult result = grasper.run(scene, Request::moveTo("ball", {0.23, -0.23}));
   EXPECT_EQ(toString(result.error), std::string("lost_object")) << result.message;
 }
@@ -206,7 +206,8 @@ TEST_F(GrasperErrors, PullingTheBracketBackLosesThePiecePushingDelivers) {
     pull.push_back(solutions.q[best]);
   }
   Actuator& sim = *robot->actuator();
-  sim.resetScene(JointVector::Zero(3), {scene.objects[0].spec});
+  ASSERT_NE(sim.simulation(), nullptr);
+  sim.simulation()->reset(JointVector::Zero(3), {scene.objects[0].spec});
   Trajectory approach, pulling;
   for (size_t k = 0; k < grasp.size(); ++k) {
     approach.points.push_back(grasp[k]);
@@ -218,12 +219,12 @@ TEST_F(GrasperErrors, PullingTheBracketBackLosesThePiecePushingDelivers) {
   }
   ASSERT_TRUE(sim.execute(approach).ok);
   ASSERT_TRUE(sim.execute(pulling).ok);
-  const PlanarPose left = sim.observeObjects()[0].pose;
+  const PlanarPose left = sim.observer()->observeObjects()[0].pose;
   const Eigen::Vector3d tool = robot->arm().toolFrame(pull.back()).translation();
   EXPECT_GT(std::hypot(left.x - tool.x(), left.y - tool.y()), 0.03)
       << "the piece should not follow a pulling bracket";
 
-  sim.resetScene(JointVector::Zero(3), {scene.objects[0].spec});
+  resetSimulation(*robot, scene);
   const GraspResult pushed = grasper.run(scene, request);
   ASSERT_TRUE(pushed.ok) << pushed.message;
   EXPECT_LT(std::hypot(pushed.objects[0].pose.x - 0.23, pushed.objects[0].pose.y + 0.23), 0.010);

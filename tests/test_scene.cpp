@@ -145,6 +145,75 @@ TEST_F(SceneTest, BadTimeLimit) {
 TEST_F(SceneTest, ArmNotAList) {
   expectError(replaced("arm: [0.0, 0.1, -0.1]", "arm: 0.0"), 1, "arm must be a list of numbers");
 }
+// yaml-cpp turns a recursive alias into a node that contains itself; walking it used to
+// overflow the stack (SIGSEGV in `manip plan`). It must be an error at the alias instead.
+TEST_F(SceneTest, RecursiveAliasInAList) {
+  expectError("objects: &a [*a]\n", 1, "1:14: alias '*a' is inside the node it refers to");
+}
+TEST_F(SceneTest, RecursiveAliasNamesItsAnchor) {
+  expectError(replaced("request:\n", "request: &req\n  sweep_angle: [0.0, *req]\n"), 11,
+              "alias '*req' is inside the node it refers to (anchor '&req' at line 10, column 10)");
+}
+TEST_F(SceneTest, RecursiveAliasInAMapping) {
+  expectError("request: &r { type: move_to, object: *r }\n", 1,
+              "alias '*r' is inside the node it refers to");
+}
+std::string nestedLists(int levels) {
+  return std::string(static_cast<size_t>(levels), '[') +
+         std::string(static_cast<size_t>(levels), ']');
+}
+TEST_F(SceneTest, DeepNestingIsRefused) {
+  expectError("arm: " + nestedLists(100) + "\n", 1,
+              "mappings and lists are nested more than 64 levels deep");
+}
+TEST_F(SceneTest, DeepNestingIsRefusedWhereItPassesTheLimit) {
+  // The top-level mapping is level 1 and the list on line k is level k.
+  std::string text = "arm:\n";
+  for (int level = 2; level <= 100; ++level) text += std::string(2 * (level - 2), ' ') + "-\n";
+  expectError(text, 65, "nested more than 64 levels deep");
+}
+TEST_F(SceneTest, DeepNestingThroughAnAliasIsRefused) {
+  // Neither part alone is too deep; a walk over the request meets both.
+  expectError("arm: &deep " + nestedLists(40) + "\nrequest: { type: rest, rest_state: " +
+                  std::string(30, '[') + "*deep" + std::string(30, ']') + " }\n",
+              2, "nested more than 64 levels deep with what alias '*deep' brings in");
+}
+TEST_F(SceneTest, AliasBombIsRefused) {
+  std::string text = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char name = 'b'; name <= 'j'; ++name) {
+    const std::string previous = "*" + std::string(1, static_cast<char>(name - 1));
+    text += std::string(1, name) + ": &" + std::string(1, name) + " [" + previous;
+    for (int k = 1; k < 10; ++k) text += ", " + previous;
+    text += "]\n";
+  }
+  // 10^9 nodes for a walk; the sixth line crosses the limit.
+  expectError(text, 6, "aliases expand the document by more than 1000000 nodes");
+}
+TEST_F(SceneTest, AliasesThatAreNotRecursiveStillLoad) {
+  const Scene scene = Scene::load(dir.write("scene.yaml", R"(arm: &zero [0.0, 0.0, 0.0]
+objects:
+  - { name: a, shape: cylinder, radius: &r 0.0185, height: &h 0.03, position: [0.2, 0.2] }
+  - { name: b, shape: cylinder, radius: *r, height: *h, position: [-0.2, 0.2] }
+  - { name: c, shape: cylinder, radius: *r, height: *h, position: &p [0.0, 0.25] }
+request: { type: move_to, object: a, target: *p, rest_state: *zero }
+)"));
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_DOUBLE_EQ(scene.objects[2].spec.shape.radius, 0.0185);
+  EXPECT_DOUBLE_EQ(scene.objects[1].spec.shape.height, 0.03);
+  ASSERT_TRUE(scene.request.has_value());
+  EXPECT_DOUBLE_EQ(scene.request->target->y(), 0.25);
+  EXPECT_EQ(scene.request->rest_state->size(), 3);
+}
+TEST_F(SceneTest, NestingUpToTheLimitLoads) {
+  // The top-level mapping and the arm's list are two of the 64 levels.
+  // The reader accepts it; only the scene has no use for a list inside the arm's list.
+  expectError("arm: [" + nestedLists(62) + "]\n", 1, "1:7: arm must be a number");
+}
+TEST_F(SceneTest, FileOverTheSizeLimitIsNotRead) {
+  // A valid file (one long comment) that is only wrong in being too large.
+  expectError("#" + std::string(16u << 20, ' ') + "\narm: [0.0]\n", 0,
+              "file is too large (more than 16 MiB, the limit for a YAML input)");
+}
 TEST_F(SceneTest, MissingFile) {
   try {
     Scene::load((dir.path() / "none.yaml").string());

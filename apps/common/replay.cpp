@@ -13,7 +13,8 @@ nlohmann::json joints(const JointVector& q) {
 }
 
 nlohmann::json planarFrame(const Eigen::Isometry3d& t) {
-  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+  const PlanarPose pose = planarPose(t);
+  return {pose.x, pose.y, pose.heading};
 }
 
 nlohmann::json objectsJson(const std::vector<ObjectState>& objects) {

@@ -109,11 +109,14 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
     if (!actuator)
       throw manip::Error(vm["config"].as<std::string>() +
                          ": names no actuator; 'manip run' needs one");
-    if (vm.count("record"))
-      actuator->setFrameCallback(
+    manip::Simulation* simulation = actuator->simulation();
+    if (vm.count("record") && simulation)
+      simulation->setFrameCallback(
           [&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) {
             replay.addFrame(t, q, seen);
           });
+    // The scene file is the truth: a simulator starts from it (a real robot from where it is).
+    manip::resetSimulation(*robot, scene);
     result = grasper.run(scene, *scene.request);
   } else {
     result = grasper.plan(scene, *scene.request);

@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
     replay.setBoard({layout.x[4], layout.y[4]},
                     std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
                     std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
-    if (recording)
-      robot->actuator()->setFrameCallback(
+    if (manip::Simulation* simulation = robot->actuator()->simulation(); recording && simulation)
+      simulation->setFrameCallback(
           [&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) {
             replay.addFrame(t, q, seen);
           });

@@ -202,6 +202,8 @@ GameReport Match::play(std::istream& in) {
             }
           }
           request.type = manip::RequestType::move_to;
+          // The table as the game knows it (with a newly put-down piece) is the simulator's.
+          manip::resetSimulation(robot_, scene_);
           result = grasper_.run(scene_, request);
           move.planning_time += result.planning_time;
           piece = name;
@@ -218,7 +220,7 @@ GameReport Match::play(std::istream& in) {
           state = State::done;
           break;
         }
-        if (robot_.actuator()->observesObjects()) {
+        if (robot_.actuator()->observer()) {
           for (auto& object : scene_.objects)
             for (const auto& seen : result.objects)
               if (seen.name == object.spec.name) object.spec.pose = seen.pose;
@@ -243,6 +245,7 @@ GameReport Match::play(std::istream& in) {
         announce("Sweeping the board.");
         manip::Request sweep = manip::Request::sweep(M_PI / 2, -M_PI);
         sweep.time_limit = 30.0;
+        manip::resetSimulation(robot_, scene_);
         const manip::GraspResult result = grasper_.run(scene_, sweep);
         if (replay_) replay_->addResult(result);
         report.completed = result.ok && !report.stuck;
@@ -251,7 +254,7 @@ GameReport Match::play(std::istream& in) {
               std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
         const Board after = parseBoard(layout_, result.objects);
         report.board_cleared =
-            result.ok && (!robot_.actuator()->observesObjects() || emptySquares(after).size() == 9);
+            result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);
         state = State::done;
         break;
       }

@@ -1,5 +1,5 @@
-// Role `actuator`: executes timed joint trajectories and reports the joint state; a
-// simulator also reports where the objects on the table are.
+// Role `actuator`: executes timed joint trajectories and reports the joint state. An actuator
+// that can see the table is also an ObjectObserver; a simulator is also a Simulation.
 #pragma once
 
 #include <functional>
@@ -31,6 +31,27 @@ struct ObjectState {
 using FrameCallback =
     std::function<void(double time, const JointVector& q, const std::vector<ObjectState>& objects)>;
 
+// Where the objects on the table are, as an actuator's sensors see them (a simulator, a
+// camera). The Grasper uses it to check that a piece arrived.
+class MANIP_API ObjectObserver {
+ public:
+  virtual std::vector<ObjectState> observeObjects() = 0;
+
+ protected:
+  ~ObjectObserver() = default;
+};
+
+// What a simulator offers besides moving: it can be set to a scene, and it reports frames.
+class MANIP_API Simulation {
+ public:
+  // The arm at `q` and exactly these objects on the table.
+  virtual void reset(const JointVector& q, const std::vector<ObjectSpec>& objects) = 0;
+  virtual void setFrameCallback(FrameCallback callback) = 0;
+
+ protected:
+  ~Simulation() = default;
+};
+
 class MANIP_API Actuator : public Plugin {
  public:
   static constexpr const char* kRole = "actuator";
@@ -38,11 +59,9 @@ class MANIP_API Actuator : public Plugin {
   virtual ExecutionResult execute(const Trajectory& trajectory) = 0;
   virtual JointVector jointState() = 0;
 
-  // Only actuators that can observe the table (a simulator, a camera) override these.
-  virtual bool observesObjects() const { return false; }
-  virtual void resetScene(const JointVector& /*q*/, const std::vector<ObjectSpec>& /*objects*/) {}
-  virtual std::vector<ObjectState> observeObjects() { return {}; }
-  virtual void setFrameCallback(FrameCallback /*callback*/) {}
+  // Null unless the actuator can see the table; null unless it is a simulator.
+  virtual ObjectObserver* observer() { return nullptr; }
+  virtual Simulation* simulation() { return nullptr; }
 };
 
 }  // namespace manip

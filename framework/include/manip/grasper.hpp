@@ -10,9 +10,10 @@
 //     re-plan if it slipped (the thesis left this as future work)
 //
 //   auto robot = manip::Robot::load("config/handeye_sim.yaml");
+//   const auto scene = manip::Scene::load("scene.yaml");
+//   manip::resetSimulation(*robot, scene);  // a simulator starts from the scene
 //   manip::Grasper grasper(*robot);
-//   auto result = grasper.run(manip::Scene::load("scene.yaml"), manip::Request::moveTo("blue1",
-//   {0.23, -0.23}));
+//   auto result = grasper.run(scene, manip::Request::moveTo("blue1", {0.23, -0.23}));
 #pragma once
 
 #include <string>
@@ -74,25 +75,29 @@ struct GraspResult {
 class MANIP_API Grasper {
  public:
   explicit Grasper(Robot& robot, GrasperOptions options = {});
-  ~Grasper();  // takes out of the collision world what it put in
-  Grasper(const Grasper&) = delete;
-  Grasper& operator=(const Grasper&) = delete;
 
-  // Plans the request in `scene`, executing nothing.
+  // Plans the request in `scene`, executing nothing. Planning happens in a copy of the robot's
+  // collision world holding the scene; the robot's own world is left as it is.
   GraspResult plan(const Scene& scene, const Request& request);
   // Plans, executes on the robot's actuator and, where the actuator observes objects, checks
-  // the result and re-plans from what it sees. A simulator is first set to `scene`.
+  // the result and re-plans from what it sees. `scene` is what is on the table now: a
+  // simulator must have been set to it (resetSimulation) by the caller.
   GraspResult run(const Scene& scene, const Request& request);
 
   const GrasperOptions& options() const { return options_; }
 
  private:
-  void loadWorld(const Scene& scene);
   bool execute(const GraspResult& plan, std::string& fault);
+  // Step 6: whether the piece arrived; fills the error when it did not and cannot be re-planned.
+  // Returns true when the result is final (arrived, or lost).
+  bool verified(const Scene& scene, const Request& request, int attempt, GraspResult& result);
 
   Robot& robot_;
   GrasperOptions options_;
-  std::vector<std::string> loaded_;  // objects this Grasper put into the collision world
 };
+
+// Sets a simulating actuator to the scene: the arm where the scene has it, exactly the scene's
+// objects on the table. Any other actuator is left alone (a real table is what it is).
+MANIP_API void resetSimulation(Robot& robot, const Scene& scene);
 
 }  // namespace manip

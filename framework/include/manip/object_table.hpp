@@ -43,8 +43,6 @@ class MANIP_API ObjectTable {
   std::unordered_map<std::string, int> by_name_;
 };
 
-Eigen::Isometry2d toIsometry(const PlanarPose& pose);
-PlanarPose toPose(const Eigen::Isometry2d& transform);
 // The projection of a frame onto the table plane (its position and its heading about z).
 Eigen::Isometry2d planarPart(const Eigen::Isometry3d& frame);
 

@@ -40,8 +40,6 @@ class MANIP_API PluginParams {
 
  private:
   YAML::Node lookup(const std::string& key);
-  template <typename T>
-  T convert(const std::string& key, const YAML::Node& value, const char* type_name) const;
 
   YAML::Node node_;
   std::string file_;

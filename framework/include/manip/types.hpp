@@ -27,6 +27,12 @@ struct PlanarPose {
 // Wraps an angle into (-pi, pi].
 double wrapAngle(double angle);
 
+// The projection of a frame onto the table plane: its position and its heading about +z.
+PlanarPose planarPose(const Eigen::Isometry3d& frame);
+// A planar pose as a 2-D rigid transform, and back.
+Eigen::Isometry2d toIsometry(const PlanarPose& pose);
+PlanarPose toPose(const Eigen::Isometry2d& transform);
+
 // Geometry of one collision body. Boxes are given by full extents; cylinders stand along the
 // local z axis. Meshes are kept as the vertices of their convex hull.
 struct Shape {

@@ -113,11 +113,7 @@ PushReport checkPushRule(const Path& path, const ToolPose& tool, const PushRule&
 }
 
 ToolPose toolPoseOf(const ArmModel& arm) {
-  return [&arm](const JointVector& q) {
-    const Eigen::Isometry3d frame = arm.toolFrame(q);
-    return PlanarPose{frame.translation().x(), frame.translation().y(),
-                      std::atan2(frame.linear()(1, 0), frame.linear()(0, 0))};
-  };
+  return [&arm](const JointVector& q) { return arm.toolPose(q); };
 }
 
 }  // namespace manip::check

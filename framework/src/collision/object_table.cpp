@@ -91,23 +91,8 @@ PlanarPose ObjectTable::pose(int index, const ArmModel& arm, const JointVector& 
   return toPose(planarPart(arm.toolFrame(q)) * entry.in_tool);
 }
 
-Eigen::Isometry2d toIsometry(const PlanarPose& pose) {
-  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
-  t.translation() = Eigen::Vector2d(pose.x, pose.y);
-  t.linear() = Eigen::Rotation2Dd(pose.heading).toRotationMatrix();
-  return t;
-}
-
-PlanarPose toPose(const Eigen::Isometry2d& t) {
-  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
-}
-
 Eigen::Isometry2d planarPart(const Eigen::Isometry3d& frame) {
-  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
-  t.translation() = frame.translation().head<2>();
-  const double heading = std::atan2(frame.linear()(1, 0), frame.linear()(0, 0));
-  t.linear() = Eigen::Rotation2Dd(heading).toRotationMatrix();
-  return t;
+  return toIsometry(planarPose(frame));
 }
 
 }  // namespace manip

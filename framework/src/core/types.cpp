@@ -21,6 +21,22 @@ double wrapAngle(double angle) {
   return wrapped;
 }
 
+PlanarPose planarPose(const Eigen::Isometry3d& frame) {
+  return {frame.translation().x(), frame.translation().y(),
+          std::atan2(frame.linear()(1, 0), frame.linear()(0, 0))};
+}
+
+Eigen::Isometry2d toIsometry(const PlanarPose& pose) {
+  Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
+  t.translation() = Eigen::Vector2d(pose.x, pose.y);
+  t.linear() = Eigen::Rotation2Dd(pose.heading).toRotationMatrix();
+  return t;
+}
+
+PlanarPose toPose(const Eigen::Isometry2d& t) {
+  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+}
+
 Shape Shape::box(const Eigen::Vector3d& size) {
   Shape s;
   s.kind = Kind::box;

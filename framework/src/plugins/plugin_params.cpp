@@ -1,21 +1,18 @@
 #include "manip/plugin_params.hpp"
 
-#include <cmath>
-#include <filesystem>
+#include <utility>
+
+#include "config/yaml_reader.hpp"
 
 namespace manip {
+namespace {
 
-std::string where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return file + ": ";
-  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
+// How messages name a parameter: "arm_model 'urdf_arm': 'length'".
+std::string about(const std::string& owner, const std::string& key) {
+  return owner + ": '" + key + "'";
 }
 
-void failAt(const std::string& file, const YAML::Node& node, const std::string& what) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) throw ConfigError(file, 0, 0, what);
-  throw ConfigError(file, mark.line + 1, mark.column + 1, what);
-}
+}  // namespace
 
 PluginParams::PluginParams(YAML::Node node, std::string file, std::string owner,
                            std::set<std::string> ignored_keys)
@@ -36,27 +33,12 @@ void PluginParams::fail(const std::string& key, const std::string& what) const {
   if (node_.IsMap())
     for (const auto& entry : node_)
       if (entry.first.Scalar() == key) mark = entry.first.Mark();
-  if (mark.line < 0) throw ConfigError(file_, 0, 0, owner_ + ": " + what);
-  throw ConfigError(file_, mark.line + 1, mark.column + 1, owner_ + ": " + what);
-}
-
-template <typename T>
-T PluginParams::convert(const std::string& key, const YAML::Node& value,
-                        const char* type_name) const {
-  try {
-    if (!value.IsScalar()) throw YAML::Exception(value.Mark(), "");
-    return value.as<T>();
-  } catch (const YAML::Exception&) {
-    failAt(file_, value, owner_ + ": '" + key + "' must be " + type_name);
-  }
+  YamlReader(file_).fail(mark, owner_ + ": " + what);
 }
 
 double PluginParams::number(const std::string& key, double fallback) {
   const YAML::Node value = lookup(key);
-  if (!value) return fallback;
-  const double parsed = convert<double>(key, value, "a number");
-  if (!std::isfinite(parsed)) failAt(file_, value, owner_ + ": '" + key + "' must be finite");
-  return parsed;
+  return value ? YamlReader(file_).number(value, about(owner_, key)) : fallback;
 }
 
 double PluginParams::requiredNumber(const std::string& key) {
@@ -66,51 +48,35 @@ double PluginParams::requiredNumber(const std::string& key) {
 
 int PluginParams::integer(const std::string& key, int fallback) {
   const YAML::Node value = lookup(key);
-  return value ? convert<int>(key, value, "an integer") : fallback;
+  return value ? YamlReader(file_).integer(value, about(owner_, key)) : fallback;
 }
 
 bool PluginParams::flag(const std::string& key, bool fallback) {
   const YAML::Node value = lookup(key);
-  return value ? convert<bool>(key, value, "true or false") : fallback;
+  return value ? YamlReader(file_).flag(value, about(owner_, key)) : fallback;
 }
 
 std::string PluginParams::text(const std::string& key, const std::string& fallback) {
   const YAML::Node value = lookup(key);
-  return value ? convert<std::string>(key, value, "a string") : fallback;
+  return value ? YamlReader(file_).string(value, about(owner_, key)) : fallback;
 }
 
 std::vector<double> PluginParams::numbers(const std::string& key,
                                           const std::vector<double>& fallback) {
   const YAML::Node value = lookup(key);
-  if (!value) return fallback;
-  if (!value.IsSequence())
-    failAt(file_, value, owner_ + ": '" + key + "' must be a list of numbers");
-  std::vector<double> result;
-  for (const auto& item : value) result.push_back(convert<double>(key, item, "a number"));
-  return result;
+  return value ? YamlReader(file_).numbers(value, about(owner_, key)) : fallback;
 }
 
 YAML::Node PluginParams::node(const std::string& key) { return lookup(key); }
 
 void PluginParams::rejectUnknown() const {
-  if (!node_.IsMap()) return;
-  for (const auto& entry : node_) {
-    const std::string key = entry.first.Scalar();
-    if (!used_.contains(key)) {
-      std::string known;
-      for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-      failAt(file_, entry.first,
-             owner_ + ": unknown parameter '" + key + "' (known: " + known + ")");
-    }
-  }
+  if (const auto key = YamlReader::unknownKey(node_, used_))
+    YamlReader(file_).fail(*key, owner_ + ": unknown parameter '" + key->Scalar() +
+                                     "' (known: " + YamlReader::listOf(used_) + ")");
 }
 
 std::string PluginParams::resolvePath(const std::string& path) const {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::absolute(std::filesystem::path(file_).parent_path()) / p)
-      .lexically_normal()
-      .string();
+  return YamlReader(file_).resolvePath(path);
 }
 
 }  // namespace manip

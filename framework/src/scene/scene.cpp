@@ -2,70 +2,12 @@
 
 #include <cmath>
 #include <map>
-#include <set>
 
-#include "manip/config.hpp"
+#include "config/yaml_reader.hpp"
 #include "manip/planar_geometry.hpp"
-#include "manip/plugin_params.hpp"
 
 namespace manip {
 namespace {
-
-struct Reader {
-  std::string file;
-
-  void keys(const YAML::Node& map, const std::set<std::string>& known,
-            const std::string& what) const {
-    if (!map.IsMap()) failAt(file, map, what + " must be a mapping");
-    for (const auto& entry : map) {
-      if (known.contains(entry.first.Scalar())) continue;
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      failAt(file, entry.first,
-             "unknown key '" + entry.first.Scalar() + "' in " + what +
-                 " (expected one of: " + list + ")");
-    }
-  }
-  double number(const YAML::Node& node, const std::string& what) const {
-    double value = 0.0;
-    try {
-      if (!node.IsScalar()) throw YAML::Exception(node.Mark(), "");
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      failAt(file, node, what + " must be a number");
-    }
-    if (!std::isfinite(value))
-      failAt(file, node, what + " must be finite (got " + node.Scalar() + ")");
-    return value;
-  }
-  double positive(const YAML::Node& node, const std::string& what) const {
-    const double value = number(node, what);
-    if (value <= 0.0) failAt(file, node, what + " must be positive (got " + node.Scalar() + ")");
-    return value;
-  }
-  std::vector<double> numbers(const YAML::Node& node, const std::string& what,
-                              int count = -1) const {
-    if (!node.IsSequence()) failAt(file, node, what + " must be a list of numbers");
-    if (count >= 0 && static_cast<int>(node.size()) != count)
-      failAt(file, node,
-             what + " must have " + std::to_string(count) + " numbers (got " +
-                 std::to_string(node.size()) + ")");
-    std::vector<double> values;
-    for (const auto& item : node) values.push_back(number(item, what));
-    return values;
-  }
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar() || node.Scalar().empty())
-      failAt(file, node, what + " must be a non-empty string");
-    return node.Scalar();
-  }
-  const YAML::Node required(const YAML::Node& map, const std::string& key,
-                            const std::string& what) const {
-    const YAML::Node value = map[key];
-    if (!value) failAt(file, map, what + ": missing required key '" + key + "'");
-    return value;
-  }
-};
 
 JointVector toJoints(const std::vector<double>& values) {
   JointVector q(static_cast<int>(values.size()));
@@ -80,9 +22,10 @@ planar::Shape2 footprint(const ObjectSpec& o) {
   return planar::Shape2::circle(o.shape.radius, pose);
 }
 
-SceneObject readObject(const Reader& r, const YAML::Node& node) {
-  r.keys(node, {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"},
-         "an object");
+SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
+  r.rejectUnknownKeys(node,
+                      {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"},
+                      "an object");
   SceneObject object;
   ObjectSpec& spec = object.spec;
   spec.name = r.text(r.required(node, "name", "object"), "name");
@@ -90,7 +33,7 @@ SceneObject readObject(const Reader& r, const YAML::Node& node) {
   const YAML::Node shape = r.required(node, "shape", what);
   const std::string kind = r.text(shape, "shape");
   auto reject = [&](const char* key) {
-    if (node[key]) failAt(r.file, node[key], what + ": '" + key + "' does not apply to a " + kind);
+    if (node[key]) r.fail(node[key], what + ": '" + key + "' does not apply to a " + kind);
   };
   if (kind == "cylinder") {
     spec.shape = Shape::cylinder(r.positive(r.required(node, "radius", what), what + " radius"),
@@ -104,31 +47,25 @@ SceneObject readObject(const Reader& r, const YAML::Node& node) {
     const YAML::Node size = r.required(node, "size", what);
     const auto extents = r.numbers(size, what + " size", 3);
     for (double e : extents)
-      if (e <= 0.0) failAt(r.file, size, what + ": every box size must be positive");
+      if (e <= 0.0) r.fail(size, what + ": every box size must be positive");
     spec.shape = Shape::box({extents[0], extents[1], extents[2]});
     reject("radius");
     reject("height");
   } else {
-    failAt(r.file, shape,
-           what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
+    r.fail(shape, what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
   }
   const auto position = r.numbers(r.required(node, "position", what), what + " position", 2);
   spec.pose = {position[0], position[1], node["yaw"] ? r.number(node["yaw"], what + " yaw") : 0.0};
-  if (const YAML::Node movable = node["movable"]) {
-    try {
-      object.movable = movable.as<bool>();
-    } catch (const YAML::Exception&) {
-      failAt(r.file, movable, what + ": 'movable' must be true or false");
-    }
-  }
+  if (const YAML::Node movable = node["movable"])
+    object.movable = r.flag(movable, what + ": 'movable'");
   return object;
 }
 
-Request readRequest(const Reader& r, const YAML::Node& node) {
-  r.keys(node,
-         {"type", "object", "target", "target_heading", "rest", "rest_state", "sweep_start",
-          "sweep_angle", "seed", "time_limit"},
-         "the request");
+Request readRequest(const YamlReader& r, const YAML::Node& node) {
+  r.rejectUnknownKeys(node,
+                      {"type", "object", "target", "target_heading", "rest", "rest_state",
+                       "sweep_start", "sweep_angle", "seed", "time_limit"},
+                      "the request");
   static const std::map<std::string, RequestType> types = {
       {"move_to", RequestType::move_to},
       {"grasp", RequestType::grasp},
@@ -140,9 +77,8 @@ Request readRequest(const Reader& r, const YAML::Node& node) {
   const YAML::Node type = r.required(node, "type", "request");
   const auto found = types.find(r.text(type, "request type"));
   if (found == types.end())
-    failAt(r.file, type,
-           "unknown request type '" + type.Scalar() +
-               "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
+    r.fail(type, "unknown request type '" + type.Scalar() +
+                     "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
   request.type = found->second;
   if (node["object"]) request.object = r.text(node["object"], "request object");
   if (node["target"]) {
@@ -154,7 +90,7 @@ Request readRequest(const Reader& r, const YAML::Node& node) {
   if (const YAML::Node rest = node["rest"]) {
     const std::string value = r.text(rest, "request rest");
     if (value != "stay" && value != "settle")
-      failAt(r.file, rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
+      r.fail(rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
     request.rest = value == "stay" ? RestType::stay : RestType::settle;
   }
   if (node["rest_state"])
@@ -166,7 +102,7 @@ Request readRequest(const Reader& r, const YAML::Node& node) {
   if (const YAML::Node seed = node["seed"]) {
     const double value = r.number(seed, "request seed");
     if (value < 0 || value != std::floor(value) || value > 4294967295.0)
-      failAt(r.file, seed, "request seed must be a whole number >= 0");
+      r.fail(seed, "request seed must be a whole number >= 0");
     request.seed = static_cast<unsigned>(value);
   }
   if (node["time_limit"]) request.time_limit = r.positive(node["time_limit"], "request time_limit");
@@ -210,38 +146,36 @@ Request Request::sweep(double start, double angle) {
 }
 
 Scene Scene::load(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
-  const Reader r{path};
+  const YamlReader r(path);
+  const YAML::Node root = r.load();
   if (!root || root.IsNull()) throw ConfigError(path, 1, 1, "the scene file is empty");
-  r.keys(root, {"arm", "objects", "request", "table"}, "the scene file");
+  r.rejectUnknownKeys(root, {"arm", "objects", "request", "table"}, "the scene file");
   Scene scene;
   if (root["arm"]) scene.arm = toJoints(r.numbers(root["arm"], "arm"));
   if (const YAML::Node table = root["table"]) {
-    r.keys(table, {"size"}, "'table'");
+    r.rejectUnknownKeys(table, {"size"}, "'table'");
     const auto size = r.numbers(r.required(table, "size", "table"), "table size", 2);
-    if (size[0] <= 0 || size[1] <= 0) failAt(path, table["size"], "table size must be positive");
+    if (size[0] <= 0 || size[1] <= 0) r.fail(table["size"], "table size must be positive");
     scene.table_size = {size[0], size[1]};
   }
   if (const YAML::Node objects = root["objects"]) {
-    if (!objects.IsSequence() && !objects.IsNull())
-      failAt(path, objects, "'objects' must be a list");
+    if (!objects.IsSequence() && !objects.IsNull()) r.fail(objects, "'objects' must be a list");
     std::vector<YAML::Node> nodes;
     for (const auto& node : objects) {
       SceneObject object = readObject(r, node);
       for (size_t k = 0; k < scene.objects.size(); ++k) {
         const ObjectSpec& other = scene.objects[k].spec;
         if (other.name == object.spec.name)
-          failAt(path, node["name"], "duplicate object name '" + object.spec.name + "'");
+          r.fail(node["name"], "duplicate object name '" + object.spec.name + "'");
         if (planar::overlap(footprint(other), footprint(object.spec)))
-          failAt(path, node,
-                 "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" +
-                     where(path, nodes[k]) + "is the other)");
+          r.fail(node, "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" +
+                           r.where(nodes[k]) + "is the other)");
       }
       if (!scene.onTable({object.spec.pose.x, object.spec.pose.y}))
-        failAt(path, node["position"],
-               "object '" + object.spec.name + "' is off the table (a " +
-                   std::to_string(scene.table_size.x()) + " x " +
-                   std::to_string(scene.table_size.y()) + " m square around the base)");
+        r.fail(node["position"], "object '" + object.spec.name + "' is off the table (a " +
+                                     std::to_string(scene.table_size.x()) + " x " +
+                                     std::to_string(scene.table_size.y()) +
+                                     " m square around the base)");
       nodes.push_back(node);
       scene.objects.push_back(std::move(object));
     }

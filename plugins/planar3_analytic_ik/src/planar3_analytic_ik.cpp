@@ -53,7 +53,7 @@ class Planar3AnalyticIk : public IkSolver {
     if (length_[0] < 1e-6 || length_[1] < 1e-6)
       throw Error("planar3_analytic_ik: the first two links must have length (got " +
                   std::to_string(length_[0]) + " m and " + std::to_string(length_[1]) + " m)");
-    heading_offset_ = std::atan2(tool.linear()(1, 0), tool.linear()(0, 0));
+    heading_offset_ = planarPose(tool).heading;
   }
 
   void solve(const PlanarPose& target, IkSolutions& out) const override {

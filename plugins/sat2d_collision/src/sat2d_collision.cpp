@@ -17,8 +17,8 @@ namespace {
 bool isUpright(const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-9; }
 
 Frame2 toFrame2(const Eigen::Isometry3d& t) {
-  const double angle = std::atan2(t.linear()(1, 0), t.linear()(0, 0));
-  return Frame2::fromAngle(angle, t.translation().head<2>());
+  const PlanarPose pose = planarPose(t);
+  return Frame2::fromAngle(pose.heading, {pose.x, pose.y});
 }
 
 struct LinkGeometry {

@@ -14,7 +14,7 @@ namespace {
 
 using bullet_common::toBullet;
 
-class Simulator : public Actuator {
+class Simulator : public Actuator, public ObjectObserver, public Simulation {
  public:
   explicit Simulator(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("sim needs an arm_model");
@@ -32,12 +32,12 @@ class Simulator : public Actuator {
       context.params.fail("settle_time", "'settle_time' must not be negative");
     if (record_rate_ <= 0.0) context.params.fail("record_rate", "'record_rate' must be positive");
     q_ = JointVector::Zero(arm_->dof());
-    resetScene(q_, {});
+    reset(q_, {});
   }
 
   ~Simulator() override { clear(); }
 
-  void resetScene(const JointVector& q, const std::vector<ObjectSpec>& objects) override {
+  void reset(const JointVector& q, const std::vector<ObjectSpec>& objects) override {
     clear();
     configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
@@ -108,7 +108,8 @@ class Simulator : public Actuator {
   }
 
   JointVector jointState() override { return q_; }
-  bool observesObjects() const override { return true; }
+  ObjectObserver* observer() override { return this; }
+  Simulation* simulation() override { return this; }
 
   std::vector<ObjectState> observeObjects() override {
     std::vector<ObjectState> states;

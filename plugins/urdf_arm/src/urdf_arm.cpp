@@ -153,8 +153,8 @@ class UrdfArm : public ArmModel {
   void buildPlanarChain() {
     auto aboutZ = [](const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-12; };
     auto inPlane = [](const Eigen::Isometry3d& t) {
-      return PlanarChain::Joint{t.translation().x(), t.translation().y(),
-                                std::atan2(t.linear()(1, 0), t.linear()(0, 0)), 1.0};
+      const PlanarPose pose = planarPose(t);
+      return PlanarChain::Joint{pose.x, pose.y, pose.heading, 1.0};
     };
     PlanarChain chain;
     for (size_t j = 0; j < origins_.size(); ++j) {

@@ -1,4 +1,4 @@
-// Private helpers of the Grasper: IK around a point and straight lines of the tool.
+// Straight lines of the tool, for the approach to a hold and the retreat from a delivery.
 #pragma once
 
 #include "manip/arm_model.hpp"
@@ -7,11 +7,6 @@
 
 namespace manip::grasper_detail {
 
-inline PlanarPose toolPose(const ArmModel& arm, const JointVector& q) {
-  const Eigen::Isometry3d t = arm.toolFrame(q);
-  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
-}
-
 // The joint path that moves the tool in a straight line from `from` (joint configuration)
 // to the position `to` keeping its heading, one IK point every `spacing` metres, each the
 // solution nearest the one before (so it stays on one branch). Empty if IK fails or jumps, or
@@ -19,7 +14,7 @@ inline PlanarPose toolPose(const ArmModel& arm, const JointVector& q) {
 inline Path straightToolLine(const ArmModel& arm, const IkSolver& ik,
                              const MotionValidator& validator, const JointVector& from,
                              const Eigen::Vector2d& to, double spacing) {
-  const PlanarPose start = toolPose(arm, from);
+  const PlanarPose start = arm.toolPose(from);
   const Eigen::Vector2d a(start.x, start.y);
   const int steps = std::max(1, static_cast<int>(std::ceil((to - a).norm() / spacing)));
   Path line{from};

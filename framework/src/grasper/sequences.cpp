@@ -1,0 +1,186 @@
+// The phases each request type is made of, in order: grasp; move (grasp, deliver, disengage,
+// tried branch by branch); rest; sweep.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "session.hpp"
+
+namespace manip::grasper_detail {
+
+Session::Session(Robot& robot, const GrasperOptions& options, const Scene& scene,
+                 const Request& request)
+    : robot_(robot),
+      arm_(robot.arm()),
+      ik_(robot.ik()),
+      options_(options),
+      scene_(scene),
+      request_(request),
+      world_(robot.world().clone()),
+      deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(request.time_limit))) {
+  result_.request = request.type;
+  start_ = scene.arm ? *scene.arm : JointVector::Zero(arm_.dof());
+}
+
+GraspResult Session::run() {
+  // The world is planned in with every object inflated a little, so a plan does not graze.
+  for (const auto& object : scene_.objects) {
+    ObjectSpec padded = object.spec;
+    padded.padding += options_.padding;
+    world_->addObject(padded);
+  }
+  if (validate() && startFree()) {
+    switch (request_.type) {
+      case RequestType::move_to:
+      case RequestType::check_movable:
+        moveTo();
+        break;
+      case RequestType::grasp:
+      case RequestType::check_graspable:
+        graspOnly();
+        break;
+      case RequestType::rest:
+        rest();
+        break;
+      case RequestType::sweep:
+        sweep();
+        break;
+    }
+  }
+  result_.ok = result_.error == ErrorKind::none;
+  return result_;
+}
+
+void Session::graspOnly() {
+  std::vector<GraspCandidate> candidates;
+  if (!graspCandidates(candidates, std::nullopt)) return;
+  if (auto phase = graspPhase(candidates, 0)) result_.phases.push_back(std::move(*phase));
+}
+
+void Session::moveTo() {
+  const Eigen::Vector2d from(object_->spec.pose.x, object_->spec.pose.y), to = *request_.target;
+  const double travel = std::atan2(to.y() - from.y(), to.x() - from.x());
+  std::vector<GraspCandidate> candidates;
+  if (!graspCandidates(candidates, travel)) return;
+  std::vector<Hold> goals;
+  if (!deliverGoals(travel, goals)) return;
+  std::vector<int> branches;
+  for (const auto& c : candidates)
+    if (std::find(branches.begin(), branches.end(), c.hold.branch) == branches.end())
+      branches.push_back(c.hold.branch);
+  // A first round gives each branch a tenth of the time, so a branch where the piece cannot
+  // be pushed through does not hold up one where it can; a second round shares what is left.
+  for (const double first_share : {0.1, 0.0}) {
+    for (size_t b = 0; b < branches.size(); ++b) {
+      const double share =
+          first_share > 0.0 ? first_share : 1.0 / static_cast<double>(branches.size() - b);
+      if (auto phases = tryBranch(branches[b], candidates, goals, share)) {
+        result_.phases = std::move(*phases);
+        return;
+      }
+      if (result_.error == ErrorKind::timeout || result_.failed_step == "disengage") return;
+    }
+    ++round_;
+  }
+  if (result_.error == ErrorKind::none)
+    fail(ErrorKind::no_deliver_state, "deliver configurations",
+         "no way to hold '" + object_->spec.name +
+             "' at the target on the IK branch of any collision-free grasp");
+}
+
+std::optional<std::vector<Phase>> Session::tryBranch(int branch,
+                                                     const std::vector<GraspCandidate>& candidates,
+                                                     const std::vector<Hold>& goals, double share) {
+  std::vector<GraspCandidate> held;
+  for (const auto& c : candidates)
+    if (c.hold.branch == branch) held.push_back(c);
+  std::vector<JointVector> reachable;
+  for (const auto& goal : goals)
+    if (goal.branch == branch) reachable.push_back(goal.q);
+  if (reachable.empty()) return std::nullopt;
+  result_.error = ErrorKind::none;
+  std::vector<Phase> phases;
+  if (auto grasp = graspPhase(held, 0, share)) {
+    const JointVector grasped = grasp->path.back();  // the approach ends in the hold
+    phases.push_back(std::move(*grasp));
+    if (deliver(grasped, reachable, share, phases)) return phases;
+  }
+  // The piece is put back where it was, for the next branch.
+  world_->setObjectMode(object_->spec.name, ObjectMode::obstacle, JointVector::Zero(arm_.dof()));
+  world_->moveObject(object_->spec.name, object_->spec.pose);
+  return std::nullopt;
+}
+
+bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals, double share,
+                      std::vector<Phase>& phases) {
+  const std::string& name = object_->spec.name;
+  world_->setObjectMode(name, ObjectMode::attached, grasped);
+  // A goal whose straight retreat turns out blocked is dropped and the delivery planned again.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    std::optional<Phase> carry = planPhase("deliver", grasped, goals, robot_.constraint(),
+                                           ErrorKind::no_deliver_path, phases.size(), share);
+    if (!carry) return false;
+    const JointVector delivered = carry->path.back();
+    world_->setObjectMode(name, ObjectMode::obstacle, delivered);
+    if (request_.rest == RestType::stay) {
+      phases.push_back(std::move(*carry));
+      return true;
+    }
+    if (const Path retreat = retreatFrom(delivered); !retreat.empty()) {
+      phases.push_back(std::move(*carry));
+      std::optional<Phase> away = disengagePhase(retreat, phases.size());
+      if (away) phases.push_back(std::move(*away));
+      return away.has_value();
+    }
+    std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
+    world_->moveObject(name, object_->spec.pose);
+    world_->setObjectMode(name, ObjectMode::attached, grasped);
+    if (goals.empty()) break;
+  }
+  return fail(ErrorKind::no_rest_path, "disengage",
+              "the fingers cannot back off the piece along their axis at any reachable delivery");
+}
+
+JointVector Session::restState() const {
+  return request_.rest_state ? *request_.rest_state : JointVector::Zero(arm_.dof());
+}
+
+void Session::rest() {
+  if ((start_ - restState()).norm() < 1e-12) return;  // already there: nothing to do
+  if (auto phase = planPhase("rest", start_, {restState()}, nullptr, ErrorKind::no_rest_path, 0))
+    result_.phases.push_back(std::move(*phase));
+}
+
+void Session::sweep() {
+  JointVector begin = JointVector::Zero(arm_.dof());
+  begin[0] = request_.sweep_start;
+  if (arm_.dof() >= 3)
+    begin[arm_.dof() - 1] = std::copysign(std::numbers::pi / 4, request_.sweep_angle);
+  JointVector end = begin;
+  end[0] += request_.sweep_angle;
+  if (const auto contact = world_->explain(begin)) {
+    fail(ErrorKind::no_grasp_state, "sweep start",
+         "the sweep's start pose is in collision: " + contact->describe());
+    return;
+  }
+  // A failed sweep keeps the phases planned before it, to show how far it got.
+  auto approach = planPhase("approach", start_, {begin}, nullptr, ErrorKind::no_grasp_path, 0);
+  if (!approach) return;
+  result_.phases.push_back(std::move(*approach));
+  for (const auto& object : scene_.objects)
+    if (object.movable) world_->setObjectMode(object.spec.name, ObjectMode::ignored, begin);
+  if (validator().checkMotion(begin, end) != MotionCheck::valid) {
+    const auto contact = world_->explain(end);
+    fail(ErrorKind::no_deliver_path, "sweep",
+         "the swing of the shoulder is blocked" +
+             (contact ? ": " + contact->describe()
+                      : std::string(" by a fixed obstacle or the arm itself")));
+    return;
+  }
+  result_.phases.push_back({"sweep", {begin, end}, 0.0, {}});
+  if (auto back = planPhase("disengage", end, {restState()}, nullptr, ErrorKind::no_rest_path, 2))
+    result_.phases.push_back(std::move(*back));
+}
+
+}  // namespace manip::grasper_detail

@@ -1,0 +1,125 @@
+// The Grasper's planning of one request (grasper.hpp): a per-request context that owns the
+// world it plans in (a copy of the robot's, holding the scene) and fills one result. One unit
+// per step: request checks (request_checks.cpp), holds around a point (holds.cpp), one phase
+// from the planner (phases.cpp), the sequence of phases per request type (sequences.cpp).
+// Execution and verification are the Grasper's own (execution.cpp).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manip/grasper.hpp"
+#include "manip/motion_validator.hpp"
+
+namespace manip::grasper_detail {
+
+using Clock = std::chrono::steady_clock;
+
+// One way to hold something at a point: a configuration of the arm with the tool there.
+struct Hold {
+  JointVector q;
+  double heading = 0.0;  // of the fingers
+  int branch = 0;        // the IK branch: a carried piece cannot change it
+};
+
+// The holds found at a point, with what ruled out the others.
+struct HoldSample {
+  std::vector<Hold> holds;
+  int reachable = 0;           // IK solutions before any filter
+  std::optional<Contact> why;  // a contact that ruled one out, for messages
+};
+
+// A hold of the object to be moved and the configuration backed off from it along the
+// fingers (the straight approach between them is checked once the planner reaches one).
+struct GraspCandidate {
+  Hold hold;
+  JointVector pregrasp;
+};
+
+class Session {
+ public:
+  Session(Robot& robot, const GrasperOptions& options, const Scene& scene, const Request& request);
+  GraspResult run();
+
+ private:
+  // --- request checks (request_checks.cpp)
+  bool fail(ErrorKind kind, const std::string& step, const std::string& message);
+  bool validate();
+  bool validateObject(const std::string& step);
+  bool validateTarget(const std::string& step);
+  bool validateSweep(const std::string& step);
+  bool startFree();
+
+  // --- holds (holds.cpp)
+  // IK at `point` for each heading; a solution is kept when `contactOf` finds no contact.
+  HoldSample sampleHolds(
+      const Eigen::Vector2d& point, const std::vector<double>& headings,
+      const std::function<std::optional<Contact>(const JointVector&)>& contactOf);
+  std::vector<double> allHeadings() const;
+  // Step 1: holds of the object with a clear straight approach along the fingers. With
+  // `travel`, holds whose fingers point the way the piece will go come first: the delivery
+  // then starts as a straight push instead of turning the bracket about the piece.
+  bool graspCandidates(std::vector<GraspCandidate>& candidates, std::optional<double> travel);
+  // Step 3: holds at the target, fingers pointing the way the piece travels first. The piece is
+  // checked there as it will be: moved to the target, inside the bracket.
+  bool deliverGoals(double travel, std::vector<Hold>& goals);
+  // The configuration with the tool (at `tool`, the pose of `q`) backed off along the
+  // fingers, on the same IK branch as `q`; nullopt when there is none.
+  std::optional<JointVector> backedOffOnBranch(const JointVector& q, const PlanarPose& tool) const;
+  Eigen::Vector2d backedOff(const PlanarPose& tool) const;
+
+  // --- phases (phases.cpp)
+  // The planner's path for one phase, or nullopt (with the error set to `kind`). `index` is the
+  // phase's place in the plan, for its seed; `share` the part of the remaining time it may use.
+  std::optional<Phase> planPhase(const std::string& name, const JointVector& start,
+                                 const std::vector<JointVector>& goals,
+                                 const MotionConstraint* constraint, ErrorKind kind, size_t index,
+                                 double share = 1.0);
+  // Steps 1 and 2: the planner's path to a pre-grasp followed by the straight approach.
+  std::optional<Phase> graspPhase(const std::vector<GraspCandidate>& candidates, size_t index,
+                                  double share = 1.0);
+  // Step 5: back off along the fingers (leaving the piece), then to the rest state.
+  std::optional<Phase> disengagePhase(const Path& retreat, size_t index);
+  Path retreatFrom(const JointVector& q) const;
+  MotionValidator validator(const MotionConstraint* constraint = nullptr) const;
+  double remaining() const;
+
+  // --- sequences (sequences.cpp)
+  void graspOnly();
+  // Steps 1 to 5. A carried piece keeps the arm on the IK branch it was grasped on, and a
+  // delivery that is impossible on one branch may be a straight push on the other: holds are
+  // tried branch by branch, the request's remaining time shared between them.
+  void moveTo();
+  // Grasp, delivery and disengage with the arm on one IK branch; the phases on success.
+  std::optional<std::vector<Phase>> tryBranch(int branch,
+                                              const std::vector<GraspCandidate>& candidates,
+                                              const std::vector<Hold>& goals, double share);
+  // Steps 4 and 5 from `grasped`; the piece is attached while the delivery is planned.
+  bool deliver(const JointVector& grasped, std::vector<JointVector> goals, double share,
+               std::vector<Phase>& phases);
+  JointVector restState() const;
+  void rest();
+  // The seed's sweep: to the start pose (elbow straight, wrist turned 45 deg towards the
+  // sweep), swing the shoulder, then back to rest. Movable objects are what the sweep pushes
+  // away, so only fixed ones count during the swing and afterwards.
+  void sweep();
+
+  Robot& robot_;
+  const ArmModel& arm_;
+  const IkSolver& ik_;
+  const GrasperOptions& options_;
+  const Scene& scene_;
+  const Request& request_;
+  std::unique_ptr<CollisionWorld> world_;  // the scene, padded; this request's scratch
+  const SceneObject* object_ = nullptr;
+  Clock::time_point deadline_;
+  JointVector start_;
+  GraspResult result_;
+  unsigned round_ = 0;  // attempts at the whole move so far: each plans with other seeds
+};
+
+}  // namespace manip::grasper_detail
