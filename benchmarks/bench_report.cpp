@@ -9,15 +9,6 @@
 
 namespace manip::bench {
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const double rank = p * static_cast<double>(values.size() - 1);
-  const size_t low = static_cast<size_t>(std::floor(rank)),
-               high = static_cast<size_t>(std::ceil(rank));
-  return values[low] + (values[high] - values[low]) * (rank - static_cast<double>(low));
-}
-
 std::map<std::string, std::map<std::string, Summary>> summarise(const std::vector<Run>& runs) {
   std::map<std::string, std::map<std::string, std::vector<double>>> times;
   std::map<std::string, std::map<std::string, Summary>> out;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
+
 namespace manip::bench {
 
 struct Run {
@@ -28,7 +30,7 @@ struct Summary {
   double median = 0.0, p95 = 0.0;  // s, over solved runs
 };
 
-double percentile(std::vector<double> values, double p);
+using cli::percentile;
 std::map<std::string, std::map<std::string, Summary>> summarise(
     const std::vector<Run>& runs);  // planner -> scenario
 std::string table(const std::vector<Run>& runs, bool markdown);

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "bench_report.hpp"
+#include "cli.hpp"
 #include "manip/grasper.hpp"
 #include "path_check.hpp"
 #include "test_support.hpp"
@@ -126,11 +127,7 @@ int main(int argc, char** argv) {
       "out", po::value<std::string>(), "folder for results.md, plot.svg and ompl.log");
   try {
     po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, options), vm);
-    if (vm.count("help")) {
-      std::cout << options << "\n";
-      return 0;
-    }
+    if (!cli::parseCommandLine(argc, argv, options, vm)) return 0;
     int shard = 1, shards = 1;
     if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 ||
         shard < 1 || shard > shards)

@@ -1,4 +1,6 @@
 find_package(nlohmann_json REQUIRED)
-add_library(manip_apps_common STATIC replay.cpp)
+find_package(Boost REQUIRED COMPONENTS program_options)
+add_library(manip_apps_common STATIC cli.cpp replay.cpp)
 target_include_directories(manip_apps_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(manip_apps_common PUBLIC manip nlohmann_json::nlohmann_json)
+target_link_libraries(manip_apps_common PUBLIC manip nlohmann_json::nlohmann_json
+  Boost::program_options)

@@ -5,19 +5,14 @@
 #include <iostream>
 #include <map>
 
+#include "cli.hpp"
 #include "match.hpp"
 
 namespace po = boost::program_options;
 using namespace tictactoe;
+using manip::cli::percentile;
 
 namespace {
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[std::min(values.size() - 1,
-                         static_cast<size_t>(p * static_cast<double>(values.size() - 1) + 0.5))];
-}
 
 Player makePlayer(const std::string& kind, std::mt19937& rng) {
   if (kind == "random") return randomPlayer(rng);
@@ -47,11 +42,7 @@ int main(int argc, char** argv) {
       "json", "print a JSON summary on stdout");
   try {
     po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, options), vm);
-    if (vm.count("help")) {
-      std::cout << options << "\n";
-      return 0;
-    }
+    if (!manip::cli::parseCommandLine(argc, argv, options, vm)) return 0;
     const std::string first = vm["first"].as<std::string>(),
                       supply = vm["supply"].as<std::string>();
     if (first != "blue" && first != "green" && first != "ask")

@@ -4,8 +4,9 @@
 // separated), then the build tree's plugin folder (only for the build tree's libmanip), then
 // <prefix>/lib/manip/plugins next to the installed libmanip. The first match wins.
 //
-// Libraries are loaded once per process and never unloaded: an object a plugin created can
-// then outlive everything else (a static, a leaked handle) without its code disappearing.
+// Folders are listed once per process (a library copied into one later is seen by the next
+// process). Libraries are loaded once per process and never unloaded: an object a plugin created
+// can then outlive everything else (a static, a leaked handle) without its code disappearing.
 #pragma once
 
 #include <memory>

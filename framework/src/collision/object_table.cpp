@@ -91,6 +91,41 @@ PlanarPose ObjectTable::pose(int index, const ArmModel& arm, const JointVector& 
   return toPose(planarPart(arm.toolFrame(q)) * entry.in_tool);
 }
 
+TableWorld::TableWorld(const ArmModel* arm, const std::string& plugin) : arm_(arm) {
+  if (!arm_) throw Error(plugin + " needs an arm_model");
+}
+
+void TableWorld::addObject(const ObjectSpec& object) {
+  validateObject(object);
+  if (table_.contains(object.name)) throw Error("duplicate object name '" + object.name + "'");
+  appendGeometry(object);
+  placeObject(table_.add(object));
+}
+
+void TableWorld::moveObject(const std::string& name, const PlanarPose& pose) {
+  const int i = table_.index(name);
+  table_.move(i, pose);
+  placeObject(i);
+}
+
+void TableWorld::removeObject(const std::string& name) { eraseGeometry(table_.remove(name)); }
+
+void TableWorld::setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) {
+  const int i = table_.index(name);
+  table_.setMode(i, mode, *arm_, q);
+  placeObject(i);
+}
+
+PlanarPose TableWorld::objectPose(const std::string& name, const JointVector& q) const {
+  return table_.pose(table_.index(name), *arm_, q);
+}
+
+std::optional<Contact> TableWorld::explain(const JointVector& q) const {
+  Contact contact;
+  if (!check(q, &contact)) return std::nullopt;
+  return contact;
+}
+
 Eigen::Isometry2d planarPart(const Eigen::Isometry3d& frame) {
   return toIsometry(planarPose(frame));
 }

@@ -22,9 +22,12 @@ constexpr const char* kDescriptorSymbol = MANIP_STRINGIFY(MANIP_PLUGIN_DESCRIPTO
 // Every library this process opened, by canonical path. Deliberately never destroyed: an
 // object created by a plugin may be destroyed during static destruction, after this map would
 // otherwise be gone, and its destructor's code must still be mapped.
+// Folders are listed once per process too: a Robot creates six plugins, a benchmark many Robots.
 struct LibraryCache {
   std::mutex mutex;
   std::map<std::string, boost::dll::shared_library*> libraries;
+  std::mutex folders_mutex;
+  std::map<std::string, PluginScan> folders;
 };
 LibraryCache& cache() {
   static auto* instance = new LibraryCache;
@@ -100,25 +103,42 @@ PluginRecord PluginLoader::inspect(const std::string& library) {
   return PluginRecord{d.role ? d.role : "", d.name ? d.name : "", d.api_version, path};
 }
 
+namespace {
+
+// The libraries of one folder, in name order, read the first time the process asks.
+const PluginScan& scanFolder(const std::string& folder) {
+  LibraryCache& c = cache();
+  std::lock_guard lock(c.folders_mutex);
+  std::error_code ec;
+  const std::string key = fs::weakly_canonical(folder, ec).string();
+  if (const auto found = c.folders.find(key); found != c.folders.end()) return found->second;
+  PluginScan& listed = c.folders[key];
+  std::vector<fs::path> files;
+  if (fs::is_directory(key, ec))
+    for (const auto& entry : fs::directory_iterator(key, ec))
+      if (looksLikeLibrary(entry.path())) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    try {
+      listed.plugins.push_back(PluginLoader::inspect(file.string()));
+    } catch (const PluginError&) {
+      listed.not_plugins.push_back(fs::weakly_canonical(file).string());
+    }
+  }
+  return listed;
+}
+
+}  // namespace
+
 PluginScan PluginLoader::scan() const {
   PluginScan result;
   std::set<std::string> visited;
   for (const auto& folder : search_paths_) {
-    std::error_code ec;
-    if (!fs::is_directory(folder, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(folder, ec))
-      if (looksLikeLibrary(entry.path())) files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& file : files) {
-      const std::string path = fs::weakly_canonical(file).string();
-      if (!visited.insert(path).second) continue;
-      try {
-        result.plugins.push_back(inspect(path));
-      } catch (const PluginError&) {
-        result.not_plugins.push_back(path);
-      }
-    }
+    const PluginScan& listed = scanFolder(folder);
+    for (const auto& record : listed.plugins)
+      if (visited.insert(record.library).second) result.plugins.push_back(record);
+    for (const auto& path : listed.not_plugins)
+      if (visited.insert(path).second) result.not_plugins.push_back(path);
   }
   return result;
 }

@@ -51,11 +51,10 @@ struct Body {
   }
 };
 
-class BulletCollision : public CollisionWorld {
+class BulletCollision : public TableWorld {
  public:
-  explicit BulletCollision(PluginContext& context) : arm_(context.arm) {
-    if (!arm_) throw Error("bullet_collision needs an arm_model");
-    const auto& links = arm_->links();
+  explicit BulletCollision(PluginContext& context) : TableWorld(context.arm, "bullet_collision") {
+    const auto& links = arm().links();
     for (size_t link = 0; link < links.size(); ++link) {
       for (const CollisionBody& body : links[link].bodies) {
         arm_bodies_.push_back({makeShape(body.shape, 0.0)});
@@ -68,59 +67,30 @@ class BulletCollision : public CollisionWorld {
       if (body_link_[b] == 0) arm_bodies_[b].place(toBullet(body_origin_[b]));
   }
 
-  void addObject(const ObjectSpec& object) override {
-    validateObject(object);
-    auto shape = makeShape(object.shape, object.padding);
-    table_.add(object);
-    objects_.push_back({std::move(shape)});
-    touches_base_.push_back(false);
-    placeResting(static_cast<int>(objects_.size()) - 1);
-  }
-
-  void moveObject(const std::string& name, const PlanarPose& pose) override {
-    const int i = table_.index(name);
-    table_.move(i, pose);
-    placeResting(i);
-  }
-
-  void removeObject(const std::string& name) override {
-    const int i = table_.remove(name);
-    objects_.erase(objects_.begin() + i);
-    touches_base_.erase(touches_base_.begin() + i);
-  }
-
-  void setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) override {
-    const int i = table_.index(name);
-    table_.setMode(i, mode, *arm_, q);
-    placeResting(i);
-  }
-
-  PlanarPose objectPose(const std::string& name, const JointVector& q) const override {
-    return table_.pose(table_.index(name), *arm_, q);
-  }
-
-  bool inCollision(const JointVector& q) const override { return check(q, nullptr); }
-
-  std::optional<Contact> explain(const JointVector& q) const override {
-    Contact contact;
-    if (!check(q, &contact)) return std::nullopt;
-    return contact;
-  }
-
   std::unique_ptr<CollisionWorld> clone() const override {
     return std::make_unique<BulletCollision>(*this);
   }
 
  private:
-  int toolLink() const { return static_cast<int>(arm_->links().size()) - 1; }
+  int toolLink() const { return static_cast<int>(arm().links().size()) - 1; }
 
   static btTransform restingPose(const ObjectSpec& spec, const PlanarPose& pose) {
     return bullet_common::restingPose(spec.shape, pose);
   }
 
+  void appendGeometry(const ObjectSpec& object) override {
+    objects_.push_back({makeShape(object.shape, object.padding)});
+    touches_base_.push_back(false);
+  }
+
+  void eraseGeometry(int i) override {
+    objects_.erase(objects_.begin() + i);
+    touches_base_.erase(touches_base_.begin() + i);
+  }
+
   // Places a resting object and decides once whether it touches the (fixed) base.
-  void placeResting(int i) {
-    const ObjectEntry& entry = table_[i];
+  void placeObject(int i) override {
+    const ObjectEntry& entry = table()[i];
     objects_[i].place(restingPose(entry.spec, entry.spec.pose));
     touches_base_[i] = false;
     for (size_t b = 0; b < arm_bodies_.size(); ++b)
@@ -148,37 +118,37 @@ class BulletCollision : public CollisionWorld {
     return true;
   }
   auto linkOf(size_t body) const {
-    return [this, body] { return arm_->links()[body_link_[body]].name; };
+    return [this, body] { return arm().links()[body_link_[body]].name; };
   }
   auto objectOf(size_t i) const {
-    return [this, i] { return "object:" + table_[static_cast<int>(i)].spec.name; };
+    return [this, i] { return "object:" + table()[static_cast<int>(i)].spec.name; };
   }
 
-  bool check(const JointVector& q, Contact* contact) const {
-    arm_->linkFrames(q, frames_);
+  bool check(const JointVector& q, Contact* contact) const override {
+    arm().linkFrames(q, frames_);
     for (size_t b = 0; b < arm_bodies_.size(); ++b)
       if (body_link_[b] != 0)
         arm_bodies_[b].place(toBullet(frames_[body_link_[b]] * body_origin_[b]));
 
-    for (const auto& [link_a, link_b] : arm_->selfCollisionPairs())
+    for (const auto& [link_a, link_b] : arm().selfCollisionPairs())
       for (size_t a = 0; a < arm_bodies_.size(); ++a)
         if (body_link_[a] == link_a)
           for (size_t b = 0; b < arm_bodies_.size(); ++b)
             if (body_link_[b] == link_b && touching(arm_bodies_[a], arm_bodies_[b]))
               return report(contact, linkOf(a), linkOf(b));
 
-    const auto& entries = table_.entries();
+    const auto& entries = table().entries();
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].mode != ObjectMode::obstacle) continue;
       if (touches_base_[i])
         return report(
-            contact, [this] { return arm_->links()[0].name; }, objectOf(i));
+            contact, [this] { return arm().links()[0].name; }, objectOf(i));
       for (size_t b = 0; b < arm_bodies_.size(); ++b)
         if (body_link_[b] != 0 && touching(arm_bodies_[b], objects_[i]))
           return report(contact, linkOf(b), objectOf(i));
     }
     // A carried object moves with the tool; it may touch the hand that carries it, nothing else.
-    const Eigen::Isometry2d tool = planarPart(frames_.back() * arm_->toolOffset());
+    const Eigen::Isometry2d tool = planarPart(frames_.back() * arm().toolOffset());
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].mode != ObjectMode::attached) continue;
       Body carried = objects_[i];
@@ -193,12 +163,10 @@ class BulletCollision : public CollisionWorld {
     return false;
   }
 
-  const ArmModel* arm_;
-  ObjectTable table_;
   std::vector<int> body_link_;                  // for each arm body, its link
   std::vector<Eigen::Isometry3d> body_origin_;  // for each arm body, its pose in the link
-  std::vector<Body> objects_;                   // parallel to table_.entries()
-  std::vector<bool> touches_base_;              // parallel to table_.entries()
+  std::vector<Body> objects_;                   // parallel to table().entries()
+  std::vector<bool> touches_base_;              // parallel to table().entries()
   // Scratch for one query.
   mutable std::vector<Body> arm_bodies_;
   mutable std::vector<Eigen::Isometry3d> frames_;

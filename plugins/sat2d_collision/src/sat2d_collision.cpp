@@ -28,78 +28,31 @@ struct LinkGeometry {
   double bound = 0.0;
 };
 
-class Sat2dCollision : public CollisionWorld {
+class Sat2dCollision : public TableWorld {
  public:
-  explicit Sat2dCollision(PluginContext& context) : arm_(context.arm) {
-    if (!arm_) throw Error("sat2d_collision needs an arm_model");
-    const int dof = arm_->dof();
+  explicit Sat2dCollision(PluginContext& context) : TableWorld(context.arm, "sat2d_collision") {
+    const int dof = arm().dof();
     std::vector<Eigen::Isometry3d> frames;
-    arm_->linkFrames(JointVector::Zero(dof), frames);
+    arm().linkFrames(JointVector::Zero(dof), frames);
     for (int j = 0; j < dof; ++j) {
-      const Eigen::Vector3d axis = frames[j + 1].linear() * arm_->joints()[j].axis;
+      const Eigen::Vector3d axis = frames[j + 1].linear() * arm().joints()[j].axis;
       if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
-        throw Error("sat2d_collision: joint '" + arm_->joints()[j].name +
+        throw Error("sat2d_collision: joint '" + arm().joints()[j].name +
                     "' does not turn about z; the plane test needs parallel vertical joints (use "
                     "bullet_collision)");
       if (!isUpright(frames[j].linear()) || !isUpright(frames[j + 1].linear()))
-        throw Error("sat2d_collision: the frames around joint '" + arm_->joints()[j].name +
+        throw Error("sat2d_collision: the frames around joint '" + arm().joints()[j].name +
                     "' are not upright");
       axis_sign_.push_back(axis.z() > 0 ? 1.0 : -1.0);
       joint_origin_.push_back(toFrame2(frames[j].inverse() * frames[j + 1]));
     }
-    for (const LinkInfo& link : arm_->links()) links_.push_back(toLinkGeometry(link));
+    for (const LinkInfo& link : arm().links()) links_.push_back(toLinkGeometry(link));
     link_frames_.resize(links_.size());
     bound_centres_.resize(links_.size());
     placed_.resize(links_.size());
     world_bodies_.resize(links_.size());
     for (size_t i = 0; i < links_.size(); ++i) world_bodies_[i].resize(links_[i].bodies.size());
-    tool_offset_ = toFrame2(arm_->toolOffset());
-  }
-
-  void addObject(const ObjectSpec& object) override {
-    const Shape2 shape = toShape(object);  // refuses meshes before the table takes the name
-    table_.add(object);
-    local_shapes_.push_back(shape);
-    world_shapes_.push_back(shape);
-    touches_base_.push_back(false);
-    obstacle_x_.push_back(0.0);
-    obstacle_y_.push_back(0.0);
-    obstacle_bound_.push_back(0.0);
-    placeResting(static_cast<int>(world_shapes_.size()) - 1);
-  }
-
-  void moveObject(const std::string& name, const PlanarPose& pose) override {
-    const int i = table_.index(name);
-    table_.move(i, pose);
-    placeResting(i);
-  }
-
-  void removeObject(const std::string& name) override {
-    const int i = table_.remove(name);
-    local_shapes_.erase(local_shapes_.begin() + i);
-    world_shapes_.erase(world_shapes_.begin() + i);
-    touches_base_.erase(touches_base_.begin() + i);
-    obstacle_x_.erase(obstacle_x_.begin() + i);
-    obstacle_y_.erase(obstacle_y_.begin() + i);
-    obstacle_bound_.erase(obstacle_bound_.begin() + i);
-  }
-
-  void setObjectMode(const std::string& name, ObjectMode mode, const JointVector& q) override {
-    const int i = table_.index(name);
-    table_.setMode(i, mode, *arm_, q);
-    placeResting(i);
-  }
-
-  PlanarPose objectPose(const std::string& name, const JointVector& q) const override {
-    return table_.pose(table_.index(name), *arm_, q);
-  }
-
-  bool inCollision(const JointVector& q) const override { return check(q, nullptr); }
-
-  std::optional<Contact> explain(const JointVector& q) const override {
-    Contact contact;
-    if (!check(q, &contact)) return std::nullopt;
-    return contact;
+    tool_offset_ = toFrame2(arm().toolOffset());
   }
 
   std::unique_ptr<CollisionWorld> clone() const override {
@@ -122,6 +75,25 @@ class Sat2dCollision : public CollisionWorld {
       return Shape2::circle(shape.radius + padding, toFrame2(origin));
     return Shape2::rectangle(shape.box_size.x() / 2 + padding, shape.box_size.y() / 2 + padding,
                              toFrame2(origin));
+  }
+
+  void appendGeometry(const ObjectSpec& object) override {
+    const Shape2 shape = toShape(object);
+    local_shapes_.push_back(shape);
+    world_shapes_.push_back(shape);
+    touches_base_.push_back(false);
+    obstacle_x_.push_back(0.0);
+    obstacle_y_.push_back(0.0);
+    obstacle_bound_.push_back(0.0);
+  }
+
+  void eraseGeometry(int i) override {
+    local_shapes_.erase(local_shapes_.begin() + i);
+    world_shapes_.erase(world_shapes_.begin() + i);
+    touches_base_.erase(touches_base_.begin() + i);
+    obstacle_x_.erase(obstacle_x_.begin() + i);
+    obstacle_y_.erase(obstacle_y_.begin() + i);
+    obstacle_bound_.erase(obstacle_bound_.begin() + i);
   }
 
   Shape2 toShape(const ObjectSpec& object) const {
@@ -184,15 +156,15 @@ class Sat2dCollision : public CollisionWorld {
     return [this, link] { return links_[link].name; };
   }
   auto objectOf(size_t i) const {
-    return [this, i] { return "object:" + table_[static_cast<int>(i)].spec.name; };
+    return [this, i] { return "object:" + table()[static_cast<int>(i)].spec.name; };
   }
 
   // The base (link 0) never moves, so whether a resting object touches it is decided once.
   // Objects that are not obstacles get a NaN position in the flat arrays: no circle meets it.
-  void placeResting(int i) {
-    const PlanarPose& pose = table_[i].spec.pose;
+  void placeObject(int i) override {
+    const PlanarPose& pose = table()[i].spec.pose;
     world_shapes_[i] = local_shapes_[i].placed(Frame2::fromAngle(pose.heading, {pose.x, pose.y}));
-    const bool obstacle = table_[i].mode == ObjectMode::obstacle;
+    const bool obstacle = table()[i].mode == ObjectMode::obstacle;
     obstacle_x_[i] =
         obstacle ? world_shapes_[i].pose.t.x() : std::numeric_limits<double>::quiet_NaN();
     obstacle_y_[i] = world_shapes_[i].pose.t.y();
@@ -203,16 +175,16 @@ class Sat2dCollision : public CollisionWorld {
     touches_base_[i] = linkTouches(0, world_shapes_[i]);
   }
 
-  bool check(const JointVector& q, Contact* contact) const {
+  bool check(const JointVector& q, Contact* contact) const override {
     placeArm(q);
     const size_t tool_link = links_.size() - 1;
-    for (const auto& [a, b] : arm_->selfCollisionPairs()) {
+    for (const auto& [a, b] : arm().selfCollisionPairs()) {
       const double reach = links_[a].bound + links_[b].bound;
       if ((bound_centres_[a] - bound_centres_[b]).squaredNorm() > reach * reach) continue;
       for (const Shape2& body : bodiesOf(b))
         if (linkTouches(a, body)) return report(contact, linkOf(a), linkOf(b));
     }
-    const auto& entries = table_.entries();
+    const auto& entries = table().entries();
     for (size_t i = 0; i < entries.size(); ++i)
       if (entries[i].mode == ObjectMode::obstacle && touches_base_[i])
         return report(contact, linkOf(0), objectOf(i));
@@ -248,12 +220,10 @@ class Sat2dCollision : public CollisionWorld {
     return false;
   }
 
-  const ArmModel* arm_;
   std::vector<LinkGeometry> links_;
   std::vector<Frame2> joint_origin_;  // joint j's frame in link j's frame
   std::vector<double> axis_sign_;
   Frame2 tool_offset_;
-  ObjectTable table_;
   std::vector<Shape2> local_shapes_;  // objects in their own frame, padding included
   std::vector<Shape2> world_shapes_;  // objects where they rest
   // Scratch for one query, sized once: queries allocate nothing.

@@ -1,0 +1,65 @@
+// What belongs to the role interfaces themselves: their destructors (one home for each vtable
+// and its type info, so objects and exceptions cross plugin boundaries safely), their enums by
+// name, and IK's search for a nearby heading that every IK solver inherits.
+#include "manip/ik_solver.hpp"
+#include "manip/planner.hpp"
+#include "manip/plugin_loader.hpp"
+
+namespace manip {
+
+Plugin::~Plugin() = default;
+PluginError::~PluginError() = default;
+
+const char* toString(IkFailure failure) {
+  switch (failure) {
+    case IkFailure::none:
+      return "none";
+    case IkFailure::too_far:
+      return "target out of reach (too far)";
+    case IkFailure::too_close:
+      return "target out of reach (too close to the base)";
+    case IkFailure::joint_limits:
+      return "every solution violates the joint limits";
+    case IkFailure::invalid_target:
+      return "target is not a finite pose";
+  }
+  return "?";
+}
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::solved:
+      return "solved";
+    case PlanStatus::start_invalid:
+      return "start_invalid";
+    case PlanStatus::goals_invalid:
+      return "goals_invalid";
+    case PlanStatus::iteration_limit:
+      return "iteration_limit";
+    case PlanStatus::time_limit:
+      return "time_limit";
+    case PlanStatus::cancelled:
+      return "cancelled";
+  }
+  return "?";
+}
+
+double IkSolver::solveRelaxedHeading(const PlanarPose& tool, double step, double max_offset,
+                                     IkSolutions& out) const {
+  solve(tool, out);
+  if (!out.empty() || step <= 0.0) return tool.heading;
+  const IkFailure exact_failure = out.failure;
+  for (double offset = step; offset <= max_offset + 1e-12; offset += step) {
+    for (double sign : {1.0, -1.0}) {
+      PlanarPose candidate = tool;
+      candidate.heading = wrapAngle(tool.heading + sign * offset);
+      solve(candidate, out);
+      if (!out.empty()) return candidate.heading;
+    }
+  }
+  out.count = 0;
+  out.failure = exact_failure;
+  return tool.heading;
+}
+
+}  // namespace manip
