@@ -23,7 +23,7 @@ class MANIP_API Robot {
   const RobotConfig& config() const { return config_; }
   const ArmModel& arm() const { return *arm_; }
   const IkSolver& ik() const { return *ik_; }
-  CollisionWorld& world() { return *world_; }
+  const CollisionWorld& world() const { return *world_; }
   Planner& planner() { return *planner_; }
   const MotionConstraint* constraint() const { return constraint_.get(); }  // may be null
   Actuator* actuator() { return actuator_.get(); }                          // may be null

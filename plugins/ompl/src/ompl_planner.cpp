@@ -35,6 +35,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <atomic>
+#include <optional>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -99,7 +100,7 @@ void toJointVector(const ob::State* state, int dof, JointVector& q) {
 class SharedMotionValidator : public ob::MotionValidator {
  public:
   SharedMotionValidator(const ob::SpaceInformationPtr& si,
-                        const manip::MotionValidator* const* current, int dof)
+                        const std::optional<manip::MotionValidator>* current, int dof)
       : ob::MotionValidator(si), current_(current), dof_(dof) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
@@ -145,7 +146,7 @@ class SharedMotionValidator : public ob::MotionValidator {
   void toJoints(const ob::State* state, JointVector& q) const { toJointVector(state, dof_, q); }
 
  private:
-  const manip::MotionValidator* const* current_;
+  const std::optional<manip::MotionValidator>* current_;  // the planner's, set per query
   int dof_;
   mutable JointVector a_, b_;
 };
@@ -218,9 +219,8 @@ class OmplPlanner : public Planner {
     PlanningResult result;
     if (!problem.world) throw Error("ompl: the planning problem has no collision world");
     const PlanningParameters& parameters = problem.parameters;
-    const MotionValidator validator(*arm_, *problem.world, problem.constraint,
-                                    parameters.check_resolution);
-    current_ = &validator;
+    current_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    const MotionValidator& validator = *current_;
     seed_ = parameters.seed;
     setup_->clear();
     // RRT-family planners take the native planner's step as their range; EST, KPIECE and
@@ -307,7 +307,7 @@ class OmplPlanner : public Planner {
     ob::PlannerData data(setup_->getSpaceInformation());
     setup_->getPlannerData(data);
     result.statistics.start_tree_size = static_cast<int>(data.numVertices());
-    current_ = nullptr;
+    current_.reset();  // it refers to the problem's world
     return result;
   }
 
@@ -323,7 +323,7 @@ class OmplPlanner : public Planner {
   std::unique_ptr<og::SimpleSetup> setup_;
   ob::PlannerPtr planner_;
   std::shared_ptr<SharedMotionValidator> motion_validator_;
-  const manip::MotionValidator* current_ = nullptr;
+  std::optional<manip::MotionValidator> current_;  // for the query under way
   unsigned seed_ = 1;
   JointVector state_;
 };

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <random>
 #include <span>
 
@@ -57,9 +58,7 @@ class RrtConnect : public Planner {
     if (!(parameters.step_size > 0.0)) throw Error("rrt_connect: step_size must be positive");
     if (problem.start.size() != arm_->dof())
       throw Error("rrt_connect: the start has the wrong number of joints");
-    const MotionValidator validator(*arm_, *problem.world, problem.constraint,
-                                    parameters.check_resolution);
-    validator_ = &validator;
+    validator_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
     constraint_ = problem.constraint;
     step_ = parameters.step_size;
     statistics_ = PlanningStatistics{};
@@ -81,9 +80,9 @@ class RrtConnect : public Planner {
       statistics_.smoothing_time =
           std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
-    statistics_.collision_checks = validator.collisionChecks();
+    statistics_.collision_checks = validator_->collisionChecks();
     result.statistics = statistics_;
-    validator_ = nullptr;
+    validator_.reset();  // it refers to the problem's world
     return result;
   }
 
@@ -358,7 +357,7 @@ class RrtConnect : public Planner {
   double goal_bias_;     // constrained search: how often to grow towards the other root
   std::vector<char> keep_;
   // Per query.
-  const MotionValidator* validator_ = nullptr;
+  std::optional<MotionValidator> validator_;  // for the query under way
   const MotionConstraint* constraint_ = nullptr;
   double step_ = 0.1;
   PlanningStatistics statistics_;
