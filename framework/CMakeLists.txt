@@ -10,6 +10,7 @@ add_library(manip SHARED
   src/grasper/grasper.cpp
   src/grasper/holds.cpp
   src/grasper/phases.cpp
+  src/grasper/relocation.cpp
   src/grasper/request_checks.cpp
   src/grasper/sequences.cpp
   src/grasper/trajectory_timing.cpp

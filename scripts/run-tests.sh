@@ -16,9 +16,10 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMANIP_WERROR=ON \
     -DMANIP_SANITIZE=ON -DMANIP_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  # All but the nine-move game on the Bullet + OMPL setup, which takes minutes there; its
-  # planner, collision and simulator code runs sanitized in the other tests.
+  # All but the nine-move game on the Bullet + OMPL setup and the push-aside-and-back run,
+  # which take minutes there; their planner, collision, relocation and simulator code runs
+  # sanitized in the other tests.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
-    -E "PlacesAPieceOnEverySquareAroundTheOthers/bullet_ompl"
+    -E "PlacesAPieceOnEverySquareAroundTheOthers/bullet_ompl|RestorePutsTheBlockerBack"
 fi

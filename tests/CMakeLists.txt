@@ -43,12 +43,15 @@ manip_add_test(test_collision_crosscheck SOURCES test_collision_crosscheck.cpp)
 manip_add_test(test_cbracket SOURCES test_cbracket.cpp)
 manip_add_test(test_push_rule SOURCES test_push_rule.cpp)
 manip_add_test(test_planners SOURCES test_planners.cpp)
+# The role conformance kit (framework/include/manip/testing/) on the first-party plugins.
+manip_add_test(test_conformance SOURCES test_conformance.cpp)
 # Replacing the global operator new does not mix with the sanitizers' allocator: this test
 # runs in the plain build only.
 if(NOT MANIP_SANITIZE)
   manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
 endif()
 manip_add_test(test_grasper SOURCES test_grasper.cpp)
+manip_add_test(test_relocation SOURCES test_relocation.cpp)
 manip_add_test(test_grasper_errors SOURCES test_grasper_errors.cpp)
 manip_add_test(test_scene SOURCES test_scene.cpp)
 manip_add_test(test_docs SOURCES test_docs.cpp)

@@ -5,6 +5,7 @@
 
 #include "manip/grasper.hpp"
 #include "path_check.hpp"
+#include "result_check.hpp"
 #include "scenes.hpp"
 #include "test_support.hpp"
 
@@ -17,24 +18,9 @@ SceneObject piece(const std::string& name, double x, double y) {
   return {test::gamePiece(name, x, y), true};
 }
 
-// Re-checks a result's phases in an unpadded copy of the scene at 10x the planner's
-// resolution; the deliver phase with the piece attached and the c-bracket rule.
 void recheck(const Robot& robot, const Scene& scene, const Request& request,
              const GraspResult& result) {
-  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
-  for (const auto& o : scene.objects) world->addObject(o.spec);
-  for (const Phase& phase : result.phases) {
-    if (phase.name == "sweep") continue;  // the swing pushes pieces on purpose
-    std::optional<test::BracketRule> rule;
-    if (phase.name == "deliver") {
-      world->setObjectMode(request.object, ObjectMode::attached, phase.path.front());
-      rule = test::BracketRule{};
-    }
-    const auto problem = test::recheckPath(robot.arm(), *world, phase.path, 0.0005, rule);
-    EXPECT_FALSE(problem.has_value()) << request.object << " " << phase.name << ": " << *problem;
-    if (phase.name == "deliver")
-      world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
-  }
+  test::recheckResult(robot, scene, request, result);
 }
 
 class GrasperTest : public ::testing::TestWithParam<std::string> {

@@ -42,6 +42,7 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
     for (const auto& q : phase.path) path.push_back(joints(q));
     const PlanningStatistics& stats = phase.statistics;
     phases.push_back({{"name", phase.name},
+                      {"object", phase.object},
                       {"path", path},
                       {"planning_time_s", phase.planning_time},
                       {"statistics",
@@ -52,6 +53,13 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
                         {"collision_checks", stats.collision_checks}}}});
   }
   out["phases"] = phases;
+  nlohmann::json relocations = nlohmann::json::array();
+  for (const Relocation& r : result.relocations)
+    relocations.push_back({{"object", r.object},
+                           {"from", {r.from.x, r.from.y}},
+                           {"to", {r.to.x, r.to.y}},
+                           {"restored", r.restored}});
+  out["relocations"] = relocations;
   out["planning_time_s"] = result.planning_time;
   out["replans"] = result.replans;
   if (executed) out["objects"] = objectsJson(result.objects);
@@ -132,13 +140,20 @@ void Replay::addResult(const GraspResult& result) {
       const Eigen::Vector3d p = arm_.toolFrame(q).translation();
       points.push_back({p.x(), p.y()});
     }
-    tool_paths.push_back({{"name", phase.name}, {"points", points}});
+    tool_paths.push_back({{"name", phase.name}, {"object", phase.object}, {"points", points}});
   }
+  nlohmann::json relocations = nlohmann::json::array();
+  for (const Relocation& r : result.relocations)
+    relocations.push_back({{"object", r.object},
+                           {"from", {r.from.x, r.from.y}},
+                           {"to", {r.to.x, r.to.y}},
+                           {"restored", r.restored}});
   json_["events"].push_back(
       {{"t", lastTime()},
        {"message",
         result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
        {"ok", result.ok},
+       {"relocations", relocations},
        {"paths", tool_paths}});
 }
 

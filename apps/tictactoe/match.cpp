@@ -80,6 +80,8 @@ bool Match::feasible(Colour colour, int square) {
   for (const auto& name : names) {
     manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
     request.type = manip::RequestType::check_movable;
+    // A square walled in by placed pieces is reached by pushing one aside and back.
+    request.relocate = manip::Relocate::restore;
     request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
     request.time_limit = options_.move_time_limit;
     const manip::GraspResult planned = grasper_.plan(trial, request);
@@ -185,6 +187,7 @@ GameReport Match::play(std::istream& in) {
         const manip::Request check_only = [&] {
           manip::Request r = manip::Request::moveTo("", {layout_.x[square], layout_.y[square]});
           r.type = manip::RequestType::check_movable;
+          r.relocate = manip::Relocate::restore;
           r.seed = options_.seed + pieces_made_;
           r.time_limit = options_.move_time_limit;
           return r;

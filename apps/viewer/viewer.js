@@ -88,7 +88,16 @@ function render() {
     $("message").textContent = event.message;
     $("message").dataset.ok = event.ok;
     for (const path of event.paths || [])
-      element("polyline", { class: `path ${path.name}`, points: path.points.map((p) => p.join(",")).join(" ") }, paths);
+      element("polyline", { class: `path ${path.name}`, "data-object": path.object || "",
+                            points: path.points.map((p) => p.join(",")).join(" ") }, paths);
+    // The pieces a move pushed out of its way: an arrow from where each was to where it went.
+    for (const r of event.relocations || []) {
+      element("line", { class: "relocation", "data-object": r.object, x1: r.from[0], y1: r.from[1],
+                        x2: r.to[0], y2: r.to[1] }, paths);
+      if (r.restored)
+        element("line", { class: "relocation back", "data-object": r.object, x1: r.to[0], y1: r.to[1],
+                          x2: r.from[0], y2: r.from[1] }, paths);
+    }
   }
 }
 

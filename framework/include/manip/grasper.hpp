@@ -41,6 +41,18 @@ enum class ErrorKind {
 };
 const char* toString(ErrorKind kind);
 
+// How a move looks for objects to push out of its way (Request::relocate).
+struct RelocationOptions {
+  double direct_share = 0.3;       // of the request's time, for the move without relocation
+  int max_blockers = 4;            // movable objects tried as the one in the way
+  int max_spots = 6;               // places tried for each, nearest first
+  double attempt_share = 0.35;     // of the time left, for each sub-move planned
+  double max_attempt_time = 20.0;  // s, at most, for each sub-move planned
+  double clearance = 0.03;         // m, a spot keeps this much room around the other objects
+  std::vector<double> spot_distances{0.07, 0.10, 0.13, 0.17};  // m, rings around the blocker
+  int spot_directions = 12;                                    // points on each ring
+};
+
 struct GrasperOptions {
   double heading_step = 5.0 * 3.141592653589793 / 180.0;  // rad, between sampled headings
   double approach_distance = 0.045;    // m, straight approach and retreat along the fingers
@@ -51,13 +63,22 @@ struct GrasperOptions {
   double max_joint_speed = 0.6;         // rad/s when executing
   double max_joint_acceleration = 2.0;  // rad/s^2 when executing
   PlanningParameters planning{0.1, 0.005, 1000000, 5.0, 1, true};
+  RelocationOptions relocation;
 };
 
 struct Phase {
-  std::string name;  // grasp, deliver, disengage, rest, approach, sweep
+  std::string name;    // grasp, deliver, disengage, rest, approach, sweep
+  std::string object;  // the object this phase grasps, carries or leaves ("" for none)
   Path path;
   double planning_time = 0.0;     // s, planning and smoothing
   PlanningStatistics statistics;  // from the planner (empty for phases computed directly)
+};
+
+// An object a move pushed out of its way: from where to where, and whether it was put back.
+struct Relocation {
+  std::string object;
+  PlanarPose from, to;
+  bool restored = false;
 };
 
 struct GraspResult {
@@ -65,8 +86,9 @@ struct GraspResult {
   RequestType request = RequestType::move_to;
   ErrorKind error = ErrorKind::none;
   std::string message;
-  std::string failed_step;  // which of the steps above, for errors
-  std::vector<Phase> phases;
+  std::string failed_step;    // which of the steps above, for errors
+  std::vector<Phase> phases;  // with relocations: aside, the move, back (restore), in order
+  std::vector<Relocation> relocations;
   double planning_time = 0.0;  // s, all phases (and re-plans)
   int replans = 0;
   std::vector<ObjectState> objects;  // after run(), where the actuator saw them
@@ -88,6 +110,11 @@ class MANIP_API Grasper {
 
  private:
   bool execute(const GraspResult& plan, std::string& fault);
+  // Executes `planned` and verifies it, re-planning from what is seen when the piece slipped;
+  // `current` becomes what is on the table afterwards.
+  GraspResult follow(Scene& current, const Request& request, GraspResult planned);
+  // A plan with relocations, one object's move at a time, each followed as above.
+  GraspResult followSteps(Scene& current, const Request& request, GraspResult planned);
   // Step 6: whether the piece arrived; fills the error when it did not and cannot be re-planned.
   // Returns true when the result is final (arrived, or lost).
   bool verified(const Scene& scene, const Request& request, int attempt, GraspResult& result);
@@ -95,6 +122,11 @@ class MANIP_API Grasper {
   Robot& robot_;
   GrasperOptions options_;
 };
+
+// "moved blue1 to (x, y), pushing green3 from (..) to (..) and back on the way", or
+// "<request> <done>" for other requests.
+MANIP_API std::string doneMessage(const Request& request, const GraspResult& result,
+                                  const char* done);
 
 // Sets a simulating actuator to the scene: the arm where the scene has it, exactly the scene's
 // objects on the table. Any other actuator is left alone (a real table is what it is).

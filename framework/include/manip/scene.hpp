@@ -17,12 +17,18 @@ const char* toString(RequestType type);
 
 enum class RestType { stay, settle };
 
+// Whether a move may first push other movable objects out of its way: never; aside (they may
+// end elsewhere on the table); restore (each is pushed back to where it was afterwards).
+enum class Relocate { never, aside, restore };
+const char* toString(Relocate relocate);
+
 struct Request {
   RequestType type = RequestType::move_to;
   std::string object;                     // move_to, grasp, check_graspable, check_movable
   std::optional<Eigen::Vector2d> target;  // move_to, check_movable
   std::optional<double> target_heading;   // optional for move_to: the bracket's final heading
   RestType rest = RestType::settle;
+  Relocate relocate = Relocate::never;      // move_to, check_movable
   std::optional<JointVector> rest_state;    // default: all joints 0
   double sweep_start = 1.5707963267948966;  // sweep: shoulder angle to start from (elbow 0)
   double sweep_angle = -3.141592653589793;  // sweep: signed swing of the shoulder

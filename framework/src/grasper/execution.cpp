@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <limits>
 
+#include <map>
+
 #include "manip/grasper.hpp"
+#include "relocation.hpp"
 #include "trajectory_timing.hpp"
 
 namespace manip {
@@ -31,8 +34,7 @@ bool Grasper::execute(const GraspResult& plan, std::string& fault) {
 }
 
 GraspResult Grasper::run(const Scene& scene, const Request& request) {
-  Actuator* actuator = robot_.actuator();
-  if (!actuator) {
+  if (!robot_.actuator()) {
     GraspResult result;
     result.request = request.type;
     result.error = ErrorKind::invalid_request;
@@ -40,23 +42,32 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
     result.message = "the robot config names no actuator to run on";
     return result;
   }
+  GraspResult planned = plan(scene, request);
   const bool plan_only =
       request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
+  if (!planned.ok || plan_only) return planned;
   Scene current = scene;
-  double planning_time = 0.0;
+  if (planned.relocations.empty()) return follow(current, request, std::move(planned));
+  return followSteps(current, request, std::move(planned));
+}
+
+GraspResult Grasper::follow(Scene& current, const Request& request, GraspResult result) {
+  double planning_time = result.planning_time;
   for (int attempt = 0;; ++attempt) {
-    GraspResult result = plan(current, request);
-    planning_time += result.planning_time;
-    result.planning_time = planning_time;
-    result.replans = attempt;
-    if (!result.ok && attempt > 0) {
-      // The piece slipped and what is left cannot be planned from: it is lost.
-      result.message = request.object + " slipped during execution and the re-plan failed (" +
-                       std::string(toString(result.error)) + ": " + result.message + ")";
-      result.error = ErrorKind::lost_object;
-      result.failed_step = "verify";
+    if (attempt > 0) {
+      result = plan(current, request);
+      planning_time += result.planning_time;
+      result.planning_time = planning_time;
+      result.replans = attempt;
+      if (!result.ok) {
+        // The piece slipped and what is left cannot be planned from: it is lost.
+        result.message = request.object + " slipped during execution and the re-plan failed (" +
+                         std::string(toString(result.error)) + ": " + result.message + ")";
+        result.error = ErrorKind::lost_object;
+        result.failed_step = "verify";
+        return result;
+      }
     }
-    if (!result.ok || plan_only) return result;
     std::string fault;
     if (!execute(result, fault)) {
       result.ok = false;
@@ -65,21 +76,65 @@ GraspResult Grasper::run(const Scene& scene, const Request& request) {
       result.message = fault;
       return result;
     }
-    if (verified(scene, request, attempt, result)) return result;
-    current.arm = actuator->jointState();
-    for (auto& object : current.objects)
+    const bool final = verified(current, request, attempt, result);
+    // What is on the table now, for a re-plan or the next move: as seen, or else as planned.
+    current.arm = robot_.actuator()->jointState();
+    for (auto& object : current.objects) {
+      if (!robot_.actuator()->observer() && object.spec.name == request.object)
+        object.spec.pose = grasper_detail::movedPose(robot_.arm(), object.spec.pose, result.phases);
       for (const auto& seen : result.objects)
         if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+    }
+    if (final) return result;
   }
+}
+
+GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspResult planned) {
+  // The plan's phases in runs of one object each: the pushes aside, the move, the pushes back.
+  std::vector<std::pair<std::string, std::vector<Phase>>> steps;
+  for (Phase& phase : planned.phases) {
+    if (steps.empty() || steps.back().first != phase.object) steps.push_back({phase.object, {}});
+    steps.back().second.push_back(std::move(phase));
+  }
+  GraspResult total = planned;
+  total.phases.clear();
+  std::map<std::string, int> visits;
+  for (auto& [object, phases] : steps) {
+    Request step = request;
+    step.type = RequestType::move_to;
+    step.object = object;
+    step.relocate = Relocate::never;
+    if (object != request.object) {
+      const auto relocation = std::find_if(planned.relocations.begin(), planned.relocations.end(),
+                                           [&](const Relocation& r) { return r.object == object; });
+      const PlanarPose& to = visits[object]++ == 0 ? relocation->to : relocation->from;
+      step.target = Eigen::Vector2d(to.x, to.y);
+      step.target_heading.reset();
+      step.rest = RestType::settle;
+    }
+    GraspResult part;
+    part.ok = true;
+    part.request = RequestType::move_to;
+    part.phases = std::move(phases);
+    part = follow(current, step, std::move(part));
+    total.phases.insert(total.phases.end(), part.phases.begin(), part.phases.end());
+    total.replans += part.replans;
+    total.planning_time += part.planning_time;
+    total.objects = part.objects;
+    if (!part.ok) {
+      total.ok = false;
+      total.error = part.error;
+      total.failed_step = part.failed_step;
+      total.message = object + ": " + part.message;
+      return total;
+    }
+  }
+  return total;
 }
 
 bool Grasper::verified(const Scene& scene, const Request& request, int attempt,
                        GraspResult& result) {
-  if (result.request == RequestType::move_to)
-    result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
-                     ", " + std::to_string(request.target->y()) + ")";
-  else
-    result.message = std::string(toString(request.type)) + " done";
+  result.message = doneMessage(request, result, "done");
   ObjectObserver* observer = robot_.actuator()->observer();
   if (!observer) return true;
   result.objects = observer->observeObjects();

@@ -1,6 +1,7 @@
 #include "manip/grasper.hpp"
 
 // The Grasper's facade: error kinds by name, and planning a request in its own session.
+#include "relocation.hpp"
 #include "session.hpp"
 
 namespace manip {
@@ -40,13 +41,25 @@ const char* toString(ErrorKind kind) {
 Grasper::Grasper(Robot& robot, GrasperOptions options) : robot_(robot), options_(options) {}
 
 GraspResult Grasper::plan(const Scene& scene, const Request& request) {
-  GraspResult result = grasper_detail::Session(robot_, options_, scene, request).run();
-  if (result.ok && result.request == RequestType::move_to)
-    result.message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
-                     ", " + std::to_string(request.target->y()) + ")";
-  else if (result.ok)
-    result.message = std::string(toString(request.type)) + " planned";
+  const bool moves =
+      request.type == RequestType::move_to || request.type == RequestType::check_movable;
+  GraspResult result =
+      moves && request.relocate != Relocate::never
+          ? grasper_detail::RelocationPlanner(robot_, options_, scene, request).plan()
+          : grasper_detail::Session(robot_, options_, scene, request).run();
+  if (result.ok) result.message = doneMessage(request, result, "planned");
   return result;
+}
+
+std::string doneMessage(const Request& request, const GraspResult& result, const char* done) {
+  if (request.type != RequestType::move_to) return std::string(toString(request.type)) + " " + done;
+  std::string message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
+                        ", " + std::to_string(request.target->y()) + ")";
+  for (const Relocation& r : result.relocations)
+    message += ", pushing " + r.object + " from (" + std::to_string(r.from.x) + ", " +
+               std::to_string(r.from.y) + ") to (" + std::to_string(r.to.x) + ", " +
+               std::to_string(r.to.y) + ")" + (r.restored ? " and back" : "") + " on the way";
+  return message;
 }
 
 }  // namespace manip

@@ -17,13 +17,23 @@ HoldSample Session::sampleHolds(
     ik_.solve({point.x(), point.y(), heading}, solutions);
     sample.reachable += solutions.count;
     for (int s = 0; s < solutions.count; ++s) {
-      if (auto contact = contactOf(solutions.q[s]))
+      if (auto contact = contactOf(solutions.q[s])) {
+        noteContact(*contact);
         sample.why = std::move(contact);
-      else
+      } else
         sample.holds.push_back({solutions.q[s], heading, solutions.branch[s]});
     }
   }
   return sample;
+}
+
+void Session::noteContact(const Contact& contact) {
+  for (const std::string* body : {&contact.first, &contact.second}) {
+    if (!body->starts_with("object:")) continue;
+    const std::string name = body->substr(7);
+    if (std::find(blockers_.begin(), blockers_.end(), name) == blockers_.end())
+      blockers_.push_back(name);
+  }
 }
 
 std::vector<double> Session::allHeadings() const {

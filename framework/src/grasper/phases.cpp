@@ -36,7 +36,8 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   const PlanningResult planned = robot_.planner().plan(problem);
   const double spent = planned.statistics.planning_time + planned.statistics.smoothing_time;
   result_.planning_time += spent;  // every planner call counts, used or not
-  if (planned.solved()) return Phase{name, planned.path, spent, planned.statistics};
+  if (planned.solved())
+    return Phase{name, object_ ? object_->spec.name : "", planned.path, spent, planned.statistics};
   if (planned.status == PlanStatus::time_limit && remaining() <= 0.0) {
     fail(ErrorKind::timeout, name, limit + " s ran out while planning the " + name + " path");
     return std::nullopt;
@@ -44,6 +45,7 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   std::string why = planned.message;
   if (planned.status == PlanStatus::start_invalid)
     if (const auto contact = world_->explain(start)) why += " (" + contact->describe() + ")";
+  if (const auto contact = world_->explain(start)) noteContact(*contact);
   fail(kind, name, "no " + name + " path: " + why);
   return std::nullopt;
 }

@@ -178,7 +178,7 @@ void Session::sweep() {
                       : std::string(" by a fixed obstacle or the arm itself")));
     return;
   }
-  result_.phases.push_back({"sweep", {begin, end}, 0.0, {}});
+  result_.phases.push_back({"sweep", "", {begin, end}, 0.0, {}});
   if (auto back = planPhase("disengage", end, {restState()}, nullptr, ErrorKind::no_rest_path, 2))
     result_.phases.push_back(std::move(*back));
 }

@@ -44,6 +44,9 @@ class Session {
  public:
   Session(Robot& robot, const GrasperOptions& options, const Scene& scene, const Request& request);
   GraspResult run();
+  // The objects seen in the way, in the order first met: in contacts that ruled out a hold or
+  // made a phase's start invalid.
+  const std::vector<std::string>& blockers() const { return blockers_; }
 
  private:
   // --- request checks (request_checks.cpp)
@@ -60,6 +63,7 @@ class Session {
       const Eigen::Vector2d& point, const std::vector<double>& headings,
       const std::function<std::optional<Contact>(const JointVector&)>& contactOf);
   std::vector<double> allHeadings() const;
+  void noteContact(const Contact& contact);
   // Step 1: holds of the object with a clear straight approach along the fingers. With
   // `travel`, holds whose fingers point the way the piece will go come first: the delivery
   // then starts as a straight push instead of turning the bracket about the piece.
@@ -120,6 +124,7 @@ class Session {
   JointVector start_;
   GraspResult result_;
   unsigned round_ = 0;  // attempts at the whole move so far: each plans with other seeds
+  std::vector<std::string> blockers_;
 };
 
 }  // namespace manip::grasper_detail

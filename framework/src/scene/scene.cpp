@@ -64,7 +64,7 @@ SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
 Request readRequest(const YamlReader& r, const YAML::Node& node) {
   r.rejectUnknownKeys(node,
                       {"type", "object", "target", "target_heading", "rest", "rest_state",
-                       "sweep_start", "sweep_angle", "seed", "time_limit"},
+                       "relocate", "sweep_start", "sweep_angle", "seed", "time_limit"},
                       "the request");
   static const std::map<std::string, RequestType> types = {
       {"move_to", RequestType::move_to},
@@ -92,6 +92,15 @@ Request readRequest(const YamlReader& r, const YAML::Node& node) {
     if (value != "stay" && value != "settle")
       r.fail(rest, "request rest must be 'stay' or 'settle' (got '" + value + "')");
     request.rest = value == "stay" ? RestType::stay : RestType::settle;
+  }
+  if (const YAML::Node relocate = node["relocate"]) {
+    static const std::map<std::string, Relocate> modes = {
+        {"never", Relocate::never}, {"aside", Relocate::aside}, {"restore", Relocate::restore}};
+    const auto mode = modes.find(r.text(relocate, "request relocate"));
+    if (mode == modes.end())
+      r.fail(relocate, "request relocate must be 'never', 'aside' or 'restore' (got '" +
+                           relocate.Scalar() + "')");
+    request.relocate = mode->second;
   }
   if (node["rest_state"])
     request.rest_state = toJoints(r.numbers(node["rest_state"], "request rest_state"));
@@ -125,6 +134,18 @@ const char* toString(RequestType type) {
       return "check_graspable";
     case RequestType::check_movable:
       return "check_movable";
+  }
+  return "?";
+}
+
+const char* toString(Relocate relocate) {
+  switch (relocate) {
+    case Relocate::never:
+      return "never";
+    case Relocate::aside:
+      return "aside";
+    case Relocate::restore:
+      return "restore";
   }
   return "?";
 }

@@ -11,7 +11,8 @@
 //    pose, leaving no trace; an unknown name throws everywhere.
 //  - clone() is independent: changing the copy leaves the original alone, and back.
 // Objects are upright cylinders and boxes resting on the table (z = 0 at their bottom), placed
-// from the arm model's forward kinematics. Usage (see manip/testing/setup.hpp):
+// from the arm model's forward kinematics. Without Setup::make, the world under test is a
+// clone() of the robot's, which the suite must not change. Usage (see manip/testing/setup.hpp):
 //
 //   #include <manip/testing/collision_world_suite.hpp>
 //   using manip::testing::CollisionWorldConformance;
@@ -351,15 +352,18 @@ class CollisionWorldConformance : public ::testing::TestWithParam<Setup> {
  protected:
   void SetUp() override {
     robot_ = Robot::load(GetParam().config);
+    copy_ = robot_->world().clone();  // the robot's own world is not to be changed
+    ASSERT_NE(copy_, nullptr) << "clone() of the robot's collision world returned null";
     ASSERT_TRUE(
-        findPluginUnderTest<CollisionWorld>(GetParam(), *robot_, owned_, &robot_->world(), world_));
+        findPluginUnderTest<CollisionWorld>(GetParam(), *robot_, owned_, copy_.get(), world_));
   }
   CollisionWorld& world() { return *world_; }
   const ArmModel& arm() const { return robot_->arm(); }
 
  private:
   std::unique_ptr<Robot> robot_;
-  std::unique_ptr<Plugin> owned_;  // made by Setup::make; goes before the robot
+  std::unique_ptr<CollisionWorld> copy_;  // goes before the robot
+  std::unique_ptr<Plugin> owned_;         // made by Setup::make; goes before the robot
   CollisionWorld* world_ = nullptr;
 };
 

@@ -1,5 +1,6 @@
 // Conformance suite for the role `planner` (manip/planner.hpp): what ANY planner must do,
-// checked through the interface alone, in the robot's collision world, without a constraint.
+// checked through the interface alone, in a clone of the robot's collision world, without a
+// motion constraint.
 // Every returned path is re-checked here: it starts at the start, ends at one of the goals
 // exactly as given, stays within the joint limits, and every straight segment is collision-free
 // when interpolated at 0.005 rad (max-norm).
@@ -323,7 +324,8 @@ inline ::testing::AssertionResult checkDetour(Planner& planner, const ArmModel& 
 
 // docs/writing-a-plugin.md: a planner honours `seed`, "the same seed gives the same path".
 inline ::testing::AssertionResult checkSameSeedSamePath(Planner& planner, const ArmModel& arm,
-                                                        CollisionWorld& world, unsigned seed = 8) {
+                                                        CollisionWorld& world, bool smooth = true,
+                                                        unsigned seed = 8) {
   return guarded([&]() -> ::testing::AssertionResult {
     std::mt19937 rng(seed);
     JointVector start, goal;
@@ -331,6 +333,7 @@ inline ::testing::AssertionResult checkSameSeedSamePath(Planner& planner, const 
       return ::testing::AssertionFailure() << "found no problem with its straight line blocked";
     PlanningProblem problem = makeProblem(world, start, {goal});
     problem.parameters.seed = 7;
+    problem.parameters.smooth = smooth;
     auto differences = [&]() -> std::string {  // "" when two answers are the same
       const PlanningResult a = planner.plan(problem), b = planner.plan(problem);
       bool same = a.status == b.status && a.path.size() == b.path.size();
@@ -380,16 +383,19 @@ class PlannerConformance : public ::testing::TestWithParam<Setup> {
  protected:
   void SetUp() override {
     robot_ = Robot::load(GetParam().config);
+    world_ = robot_->world().clone();
+    ASSERT_NE(world_, nullptr) << "clone() of the robot's collision world returned null";
     ASSERT_TRUE(
         findPluginUnderTest<Planner>(GetParam(), *robot_, owned_, &robot_->planner(), planner_));
   }
   Planner& planner() { return *planner_; }
   const ArmModel& arm() const { return robot_->arm(); }
-  CollisionWorld& world() { return robot_->world(); }
+  CollisionWorld& world() { return *world_; }
 
  private:
   std::unique_ptr<Robot> robot_;
-  std::unique_ptr<Plugin> owned_;  // made by Setup::make; goes before the robot
+  std::unique_ptr<CollisionWorld> world_;  // a clone of the robot's, to change
+  std::unique_ptr<Plugin> owned_;          // made by Setup::make; goes before the robot
   Planner* planner_ = nullptr;
 };
 
@@ -412,7 +418,8 @@ TEST_P(PlannerConformance, PathAroundAnObstacleIsValid) {
   MANIP_EXPECT_CONFORMS(checkDetour(planner(), arm(), world()));
 }
 TEST_P(PlannerConformance, SameSeedGivesTheSamePath) {
-  MANIP_EXPECT_CONFORMS(checkSameSeedSamePath(planner(), arm(), world()));
+  MANIP_EXPECT_CONFORMS(
+      checkSameSeedSamePath(planner(), arm(), world(), GetParam().repeatable_smoothing));
 }
 TEST_P(PlannerConformance, CancelledBeforeStartReturnsPromptly) {
   MANIP_EXPECT_CONFORMS(checkCancelled(planner(), arm(), world()));

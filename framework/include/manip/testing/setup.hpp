@@ -63,6 +63,9 @@ struct Setup {
   // Optional: builds the implementation under test from the loaded robot; without it the
   // suite tests the plugin the config names in the suite's role.
   std::function<std::unique_ptr<Plugin>(Robot&)> make = nullptr;
+  // Planners only: false when smoothing draws from a generator the seed does not reach (OMPL's
+  // path simplifier); the same-seed check then runs with smoothing off.
+  bool repeatable_smoothing = true;
 };
 
 inline void PrintTo(const Setup& setup, std::ostream* out) {

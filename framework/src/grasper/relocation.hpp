@@ -1,0 +1,62 @@
+// Moving blockers aside, and back, for a move that cannot be made directly: the thesis's future
+// work ("move these obstacles aside, grasp or place the target object, then if need be move the
+// obstacles back in place"). The move is first tried directly; when that fails, the objects
+// seen in the way (then the others near the move's line) are tried one at a time, each pushed
+// to the nearest free spot that keeps clear of the move, and the move planned again in the
+// scene as it would then be. With `restore` the blocker is pushed back afterwards. Every
+// sub-move is an ordinary move of the Grasper: its carrying obeys the push rule and it is
+// checked against where every object is at that moment.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manip/grasper.hpp"
+#include "session.hpp"
+
+namespace manip::grasper_detail {
+
+class RelocationPlanner {
+ public:
+  RelocationPlanner(Robot& robot, const GrasperOptions& options, const Scene& scene,
+                    const Request& request);
+  GraspResult plan();
+
+ private:
+  // One plain move in `scene` (no relocation), within `share` of the time left and, when
+  // `capped`, at most max_attempt_time.
+  GraspResult move(const Scene& scene, const std::string& object, const Eigen::Vector2d& to,
+                   double share, bool capped, std::vector<std::string>* blockers = nullptr);
+  // Blockers to try: movable objects that free the most holds (at the piece and, with the piece
+  // carried, at the target) when out of the way, then those seen in the way, then those near
+  // the move's line.
+  std::vector<const SceneObject*> candidates(const std::vector<std::string>& seen) const;
+  // For each object, how many holds are free with it out of the way and not with it there.
+  std::vector<int> holdsFreed(const std::vector<const SceneObject*>& objects) const;
+  // Free, reachable places for `blocker`, nearest first, clear of the move's line and target.
+  std::vector<Eigen::Vector2d> spotsFor(const SceneObject& blocker) const;
+  // The whole sequence with `blocker` pushed to `spot`, or nullopt; `graspable` false when the
+  // blocker could not even be taken.
+  std::optional<GraspResult> tryRelocation(const SceneObject& blocker, const Eigen::Vector2d& spot,
+                                           bool& graspable);
+  double remaining() const;
+  // A copy of the robot's collision world holding the scene as the Grasper plans in it.
+  std::unique_ptr<CollisionWorld> sceneWorld() const;
+
+  Robot& robot_;
+  const GrasperOptions& options_;
+  const Scene& scene_;
+  const Request& request_;
+  Clock::time_point deadline_;
+  unsigned attempts_ = 0;  // sub-moves planned so far: each with its own seed
+  double planning_time_ = 0.0;
+  std::vector<std::string> tried_;  // for the message when nothing works
+};
+
+// Where `object` ends after the phases of its move: carried from its hold at the grasp phase's
+// end to the deliver phase's end.
+PlanarPose movedPose(const ArmModel& arm, const PlanarPose& before,
+                     const std::vector<Phase>& phases);
+
+}  // namespace manip::grasper_detail

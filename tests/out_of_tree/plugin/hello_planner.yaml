@@ -1,0 +1,11 @@
+# hello_planner with the installed first-party plugins in the other roles. The framework does
+# not install robot descriptions: the URDF is the source tree's.
+robot:
+  urdf: ../../../robots/handeye/handeye.urdf
+  base_link: base
+  tool_link: gripper
+plugins:
+  arm_model:       { plugin: urdf_arm }
+  ik_solver:       { plugin: planar3_analytic_ik }
+  collision_world: { plugin: sat2d_collision }
+  planner:         { plugin: hello_planner, greeting: hi }

@@ -1,0 +1,120 @@
+// Moves that are only possible by first pushing another piece out of the way (relocate: aside)
+// and back (restore), on config/scenes/blocked_centre.yaml: every square taken but the centre.
+// Every phase is re-checked independently (exact push rule, collisions among the objects where
+// they are at that moment); the simulator shows where the pieces really end.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "manip/grasper.hpp"
+#include "result_check.hpp"
+#include "test_support.hpp"
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace manip {
+namespace {
+
+class Relocating : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
+    scene = Scene::load((test::sourceDir() / "config/scenes/blocked_centre.yaml").string());
+    request = *scene.request;
+  }
+  static double distance(const PlanarPose& pose, const Eigen::Vector2d& to) {
+    return std::hypot(pose.x - to.x(), pose.y - to.y());
+  }
+  std::unique_ptr<Robot> robot;
+  Scene scene;
+  Request request;
+};
+
+TEST_F(Relocating, BlockedCentreFailsWithoutAndSucceedsAside) {
+  request.relocate = Relocate::never;
+  const GraspResult direct = Grasper(*robot).plan(scene, request);
+  ASSERT_FALSE(direct.ok);
+  EXPECT_EQ(direct.error, ErrorKind::no_deliver_state) << direct.message;
+
+  request.relocate = Relocate::aside;
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 1u);
+  const Relocation& pushed = planned.relocations[0];
+  EXPECT_NE(pushed.object, request.object);
+  EXPECT_FALSE(pushed.restored);
+  EXPECT_THAT(planned.message, HasSubstr("pushing " + pushed.object));
+  // Aside first (grasp, deliver, disengage of the blocker), then the move itself.
+  ASSERT_EQ(planned.phases.size(), 6u);
+  for (size_t k = 0; k < 6; ++k)
+    EXPECT_EQ(planned.phases[k].object, k < 3 ? pushed.object : request.object) << k;
+  // Where it went is free: clear of every other piece, on the table.
+  for (const auto& other : scene.objects) {
+    if (other.spec.name == pushed.object) continue;
+    EXPECT_GT(distance(other.spec.pose, {pushed.to.x, pushed.to.y}), 0.037) << other.spec.name;
+  }
+  EXPECT_GT(distance(pushed.to, *request.target), 0.037);
+  test::recheckResult(*robot, scene, request, planned);
+}
+
+// The blocker is pushed aside, the piece in, the blocker back; the simulator executes each
+// sub-move and every piece ends where it belongs.
+TEST_F(Relocating, RestorePutsTheBlockerBackInTheSimulator) {
+  request.relocate = Relocate::restore;
+  request.time_limit = 240.0;
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 1u);
+  EXPECT_TRUE(planned.relocations[0].restored);
+  ASSERT_EQ(planned.phases.size(), 9u);
+  EXPECT_EQ(planned.phases[8].object, planned.relocations[0].object);
+  test::recheckResult(*robot, scene, request, planned);
+
+  resetSimulation(*robot, scene);
+  const GraspResult ran = grasper.run(scene, request);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  ASSERT_EQ(ran.objects.size(), scene.objects.size());
+  for (const ObjectState& seen : ran.objects) {
+    const SceneObject* before = scene.find(seen.name);
+    ASSERT_NE(before, nullptr);
+    const Eigen::Vector2d belongs = seen.name == request.object
+                                        ? *request.target
+                                        : Eigen::Vector2d(before->spec.pose.x, before->spec.pose.y);
+    EXPECT_LT(distance(seen.pose, belongs), 0.010) << seen.name;
+  }
+}
+
+TEST_F(Relocating, NothingMovableKeepsTheDirectMovesError) {
+  for (auto& object : scene.objects)
+    if (object.spec.name != request.object) object.movable = false;
+  request.relocate = Relocate::aside;
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  ASSERT_FALSE(planned.ok);
+  EXPECT_EQ(planned.error, ErrorKind::no_deliver_state);
+  EXPECT_THAT(planned.message, HasSubstr("no movable object near the move to push aside"));
+  EXPECT_TRUE(planned.phases.empty());
+  EXPECT_TRUE(planned.relocations.empty());
+}
+
+TEST_F(Relocating, NoFreeSpotIsNamed) {
+  GrasperOptions options;
+  options.relocation.spot_distances = {};  // nowhere to put anything
+  request.relocate = Relocate::aside;
+  const GraspResult planned = Grasper(*robot, options).plan(scene, request);
+  ASSERT_FALSE(planned.ok);
+  EXPECT_EQ(planned.error, ErrorKind::no_deliver_state);
+  EXPECT_THAT(planned.message, HasSubstr("no free spot to push "));
+  EXPECT_THAT(planned.message, Not(HasSubstr("did not help")));
+}
+
+TEST_F(Relocating, ABadRequestIsNotRelocatedAround) {
+  request.relocate = Relocate::aside;
+  request.target = Eigen::Vector2d(5.0, 0.0);
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  EXPECT_EQ(planned.error, ErrorKind::invalid_request) << planned.message;
+  EXPECT_THAT(planned.message, Not(HasSubstr("push")));
+}
+
+}  // namespace
+}  // namespace manip
