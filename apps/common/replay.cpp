@@ -24,6 +24,16 @@ nlohmann::json objectsJson(const std::vector<ObjectState>& objects) {
   return list;
 }
 
+nlohmann::json relocationsJson(const std::vector<Relocation>& relocations) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Relocation& r : relocations)
+    list.push_back({{"object", r.object},
+                    {"from", {r.from.x, r.from.y}},
+                    {"to", {r.to.x, r.to.y}},
+                    {"restored", r.restored}});
+  return list;
+}
+
 }  // namespace
 
 nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool executed) {
@@ -53,13 +63,7 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
                         {"collision_checks", stats.collision_checks}}}});
   }
   out["phases"] = phases;
-  nlohmann::json relocations = nlohmann::json::array();
-  for (const Relocation& r : result.relocations)
-    relocations.push_back({{"object", r.object},
-                           {"from", {r.from.x, r.from.y}},
-                           {"to", {r.to.x, r.to.y}},
-                           {"restored", r.restored}});
-  out["relocations"] = relocations;
+  out["relocations"] = relocationsJson(result.relocations);
   out["planning_time_s"] = result.planning_time;
   out["replans"] = result.replans;
   if (executed) out["objects"] = objectsJson(result.objects);
@@ -142,18 +146,12 @@ void Replay::addResult(const GraspResult& result) {
     }
     tool_paths.push_back({{"name", phase.name}, {"object", phase.object}, {"points", points}});
   }
-  nlohmann::json relocations = nlohmann::json::array();
-  for (const Relocation& r : result.relocations)
-    relocations.push_back({{"object", r.object},
-                           {"from", {r.from.x, r.from.y}},
-                           {"to", {r.to.x, r.to.y}},
-                           {"restored", r.restored}});
   json_["events"].push_back(
       {{"t", lastTime()},
        {"message",
         result.ok ? result.message : std::string(toString(result.error)) + ": " + result.message},
        {"ok", result.ok},
-       {"relocations", relocations},
+       {"relocations", relocationsJson(result.relocations)},
        {"paths", tool_paths}});
 }
 

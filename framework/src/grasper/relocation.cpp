@@ -216,59 +216,58 @@ std::vector<int> RelocationPlanner::holdsFreed(
   return freed;
 }
 
-std::vector<Eigen::Vector2d> RelocationPlanner::spotsFor(const SceneObject& blocker) const {
-  const RelocationOptions& o = options_.relocation;
-  const SceneObject* moved = scene_.find(request_.object);
-  const Eigen::Vector2d home = positionOf(blocker), from = positionOf(*moved),
-                        to = *request_.target;
-  const double r = footprintRadius(blocker.spec), r_moved = footprintRadius(moved->spec);
-  IkSolutions solutions;
-  auto reachable = [&](const Eigen::Vector2d& p) {
-    for (int k = 0; k < 8; ++k) {
-      robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + k * std::numbers::pi / 4}, solutions);
-      if (!solutions.empty()) return true;
-    }
-    return false;
-  };
-  auto free = [&](const Eigen::Vector2d& p) {
-    // Clear of the move's line (the piece and the bracket around it pass there) and of every
-    // other object, the moved one at its start and at the target.
-    if (distanceToSegment(p, from, to) < r + r_moved + 2 * o.clearance) return false;
-    for (const auto& other : scene_.objects) {
-      if (&other == &blocker) continue;
-      if ((positionOf(other) - p).norm() < r + footprintRadius(other.spec) + o.clearance)
-        return false;
-    }
-    return true;
-  };
+std::vector<double> RelocationPlanner::pushDirections(const SceneObject& blocker) const {
   // The pushes that are easiest to make are straight ones along the fingers of a hold the
   // blocker already has: the directions of its collision-free holds, at most one per sector.
   std::unique_ptr<CollisionWorld> world = sceneWorld();
-  const int sectors = std::max(1, o.spot_directions);
-  std::vector<double> directions;
-  std::vector<bool> sector_taken(static_cast<size_t>(sectors), false);
+  const int sectors = std::max(1, options_.relocation.spot_directions);
   const int headings =
       std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step)));
+  std::vector<double> directions;
+  std::vector<bool> sector_taken(static_cast<size_t>(sectors), false);
+  IkSolutions solutions;
   for (int k = 0; k < headings; ++k) {
     const double heading = -std::numbers::pi + k * options_.heading_step;
     const auto sector = static_cast<size_t>(std::clamp(
         static_cast<int>((heading + std::numbers::pi) / (2 * std::numbers::pi) * sectors), 0,
         sectors - 1));
-    if (sector_taken[sector] ||
-        !freeHold(*world, home, heading, solutions, robot_.ik(), options_.approach_distance))
+    if (sector_taken[sector] || !freeHold(*world, positionOf(blocker), heading, solutions,
+                                          robot_.ik(), options_.approach_distance))
       continue;
     directions.push_back(heading);
     sector_taken[sector] = true;
   }
-  // The piece slides along the push: the line to the spot keeps clear of every other object
-  // by the half-width of the bracket.
-  auto clearLine = [&](const Eigen::Vector2d& p) {
-    for (const auto& other : scene_.objects)
-      if (&other != &blocker && distanceToSegment(positionOf(other), home, p) <
-                                    footprintRadius(other.spec) + kBracketHalfWidth)
-        return false;
-    return true;
-  };
+  return directions;
+}
+
+bool RelocationPlanner::spotFree(const SceneObject& blocker, const Eigen::Vector2d& p) const {
+  const SceneObject* moved = scene_.find(request_.object);
+  const Eigen::Vector2d home = positionOf(blocker);
+  const double r = footprintRadius(blocker.spec);
+  if (!scene_.onTable(p)) return false;
+  // Clear of the move's line (the piece and the bracket around it pass there) and of every
+  // other object where it stands; the pushed piece slides along the line from its place, which
+  // keeps clear of every other object by the half-width of the bracket.
+  if (distanceToSegment(p, positionOf(*moved), *request_.target) <
+      r + footprintRadius(moved->spec) + 2 * options_.relocation.clearance)
+    return false;
+  for (const auto& other : scene_.objects) {
+    if (&other == &blocker) continue;
+    const double r_other = footprintRadius(other.spec);
+    if ((positionOf(other) - p).norm() < r + r_other + options_.relocation.clearance ||
+        distanceToSegment(positionOf(other), home, p) < r_other + kBracketHalfWidth)
+      return false;
+  }
+  IkSolutions solutions;
+  for (int k = 0; k < 8; ++k) {
+    robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + k * std::numbers::pi / 4}, solutions);
+    if (!solutions.empty()) return true;
+  }
+  return false;  // out of reach
+}
+
+std::vector<Eigen::Vector2d> RelocationPlanner::spotsFor(const SceneObject& blocker) const {
+  const Eigen::Vector2d home = positionOf(blocker);
   // Room around a spot: the distance to the nearest other object. Open spots come first.
   auto room = [&](const Eigen::Vector2d& p) {
     double nearest = std::numeric_limits<double>::infinity();
@@ -276,20 +275,20 @@ std::vector<Eigen::Vector2d> RelocationPlanner::spotsFor(const SceneObject& bloc
       if (&other != &blocker) nearest = std::min(nearest, (positionOf(other) - p).norm());
     return nearest;
   };
+  const std::vector<double> directions = pushDirections(blocker);
   std::vector<Eigen::Vector2d> spots;
-  for (const double distance : o.spot_distances) {
+  for (const double distance : options_.relocation.spot_distances) {
     std::vector<std::pair<double, Eigen::Vector2d>> ring;
     for (const double heading : directions) {
       const Eigen::Vector2d p =
           home + distance * Eigen::Vector2d(std::cos(heading), std::sin(heading));
-      if (scene_.onTable(p) && free(p) && clearLine(p) && reachable(p))
-        ring.emplace_back(-room(p), p);
+      if (spotFree(blocker, p)) ring.emplace_back(-room(p), p);
     }
     std::stable_sort(ring.begin(), ring.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& entry : ring) {
       spots.push_back(entry.second);
-      if (static_cast<int>(spots.size()) >= o.max_spots) return spots;
+      if (static_cast<int>(spots.size()) >= options_.relocation.max_spots) return spots;
     }
   }
   return spots;

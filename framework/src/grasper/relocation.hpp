@@ -36,6 +36,9 @@ class RelocationPlanner {
   std::vector<int> holdsFreed(const std::vector<const SceneObject*>& objects) const;
   // Free, reachable places for `blocker`, nearest first, clear of the move's line and target.
   std::vector<Eigen::Vector2d> spotsFor(const SceneObject& blocker) const;
+  // Headings along which `blocker` can be pushed straight (a free hold and its back-off).
+  std::vector<double> pushDirections(const SceneObject& blocker) const;
+  bool spotFree(const SceneObject& blocker, const Eigen::Vector2d& p) const;
   // The whole sequence with `blocker` pushed to `spot`, or nullopt; `graspable` false when the
   // blocker could not even be taken.
   std::optional<GraspResult> tryRelocation(const SceneObject& blocker, const Eigen::Vector2d& spot,
