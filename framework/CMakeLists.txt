@@ -28,6 +28,11 @@ target_include_directories(manip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(manip PRIVATE
   MANIP_BUILD_PLUGIN_DIR="${MANIP_BUILD_PLUGIN_DIR}"
   MANIP_BUILD_LIB_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+if(MANIP_SANITIZE)
+  # A sanitized libmanip needs the sanitizer runtimes linked into every program that uses it,
+  # out-of-tree ones included (the exported target carries this).
+  target_link_options(manip INTERFACE -fsanitize=address,undefined)
+endif()
 set_target_properties(manip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 install(TARGETS manip EXPORT manipTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
