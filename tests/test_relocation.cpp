@@ -116,5 +116,13 @@ TEST_F(Relocating, ABadRequestIsNotRelocatedAround) {
   EXPECT_THAT(planned.message, Not(HasSubstr("push")));
 }
 
+TEST_F(Relocating, AMissingTargetIsAnInvalidRequest) {
+  request.relocate = Relocate::restore;
+  request.target.reset();
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  EXPECT_EQ(planned.error, ErrorKind::invalid_request) << planned.message;
+  EXPECT_THAT(planned.message, HasSubstr("needs 'target'"));
+}
+
 }  // namespace
 }  // namespace manip

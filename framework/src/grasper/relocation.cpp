@@ -103,6 +103,8 @@ GraspResult RelocationPlanner::move(const Scene& scene, const std::string& objec
 }
 
 GraspResult RelocationPlanner::plan() {
+  // Without a target there is nothing to clear the way to: the plain move says what is wrong.
+  if (!request_.target) return Session(robot_, options_, scene_, request_).run();
   const Eigen::Vector2d target = *request_.target;
   std::vector<std::string> seen;
   GraspResult direct =
