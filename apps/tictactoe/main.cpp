@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
           });
     std::ostream& say = json ? std::cerr : std::cout;
 
-    int completed = 0, placed = 0, cleared = 0, refused = 0;
+    int completed = 0, placed = 0, cleared = 0, refused = 0, relocated = 0;
     std::map<std::string, int> failures, winners;
     std::vector<double> planning, placement;
     for (int g = 0; g < games; ++g) {
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
       if (report.completed) ++winners[toString(report.winner)];
       for (const auto& move : report.moves) {
         planning.push_back(move.planning_time);
+        relocated += move.relocations;
         if (move.ok) {
           ++placed;
           placement.push_back(move.placement_error);
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
           {"failures", failures},
           {"results", winners},
           {"squares_refused", refused},
+          {"relocations", relocated},
           {"planning_time_s",
            {{"p50", percentile(planning, 0.5)},
             {"p95", percentile(planning, 0.95)},

@@ -239,6 +239,10 @@ GameReport Match::play(std::istream& in) {
               object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
         }
         scene_.arm = robot_.actuator()->jointState();
+        move.relocations = static_cast<int>(result.relocations.size());
+        for (const manip::Relocation& pushed : result.relocations)
+          announce("I pushed " + pushed.object + " out of the way" +
+                   (pushed.restored ? " and back." : "."));
         report.moves.push_back(move);
         turn = other(turn);
         state = State::read_board;

@@ -27,6 +27,7 @@ struct MoveRecord {
   std::string error;             // error kind when not ok
   double planning_time = 0.0;    // s
   double placement_error = 0.0;  // m, where the piece ended from the square's centre
+  int relocations = 0;           // pieces pushed out of the way (and back) for this move
 };
 
 struct GameReport {
