@@ -36,13 +36,14 @@ void Session::noteContact(const Contact& contact) {
   }
 }
 
-std::vector<double> Session::allHeadings() const {
-  const int count =
-      std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step)));
+std::vector<double> sampledHeadings(double step) {
+  const int count = std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / step)));
   std::vector<double> headings;
-  for (int k = 0; k < count; ++k) headings.push_back(-std::numbers::pi + k * options_.heading_step);
+  for (int k = 0; k < count; ++k) headings.push_back(-std::numbers::pi + k * step);
   return headings;
 }
+
+std::vector<double> Session::allHeadings() const { return sampledHeadings(options_.heading_step); }
 
 bool Session::graspCandidates(std::vector<GraspCandidate>& candidates,
                               std::optional<double> travel) {

@@ -43,9 +43,10 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
     return std::nullopt;
   }
   std::string why = planned.message;
-  if (planned.status == PlanStatus::start_invalid)
-    if (const auto contact = world_->explain(start)) why += " (" + contact->describe() + ")";
-  if (const auto contact = world_->explain(start)) noteContact(*contact);
+  if (const auto contact = world_->explain(start)) {
+    noteContact(*contact);
+    if (planned.status == PlanStatus::start_invalid) why += " (" + contact->describe() + ")";
+  }
   fail(kind, name, "no " + name + " path: " + why);
   return std::nullopt;
 }

@@ -173,28 +173,17 @@ std::vector<const SceneObject*> RelocationPlanner::candidates(
   return found;
 }
 
-std::unique_ptr<CollisionWorld> RelocationPlanner::sceneWorld() const {
-  std::unique_ptr<CollisionWorld> world = robot_.world().clone();
-  for (const auto& object : scene_.objects) {
-    ObjectSpec padded = object.spec;
-    padded.padding += options_.padding;
-    world->addObject(padded);
-  }
-  return world;
-}
-
 std::vector<int> RelocationPlanner::holdsFreed(
     const std::vector<const SceneObject*>& objects) const {
-  std::unique_ptr<CollisionWorld> world = sceneWorld();
+  std::unique_ptr<CollisionWorld> world = planningWorld(robot_.world(), scene_, options_.padding);
   const SceneObject* moved = scene_.find(request_.object);
-  const int headings =
-      std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step)));
+  const std::vector<double> headings = sampledHeadings(options_.heading_step);
   IkSolutions solutions;
   auto freeHolds = [&](const Eigen::Vector2d& p, bool carried) {
     int free = 0;
     if (carried) world->moveObject(moved->spec.name, {p.x(), p.y(), moved->spec.pose.heading});
-    for (int k = 0; k < headings; ++k) {
-      robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + k * options_.heading_step}, solutions);
+    for (const double heading : headings) {
+      robot_.ik().solve({p.x(), p.y(), heading}, solutions);
       for (int s = 0; s < solutions.count; ++s) {
         if (carried) world->setObjectMode(moved->spec.name, ObjectMode::attached, solutions.q[s]);
         free += !world->inCollision(solutions.q[s]);
@@ -221,15 +210,12 @@ std::vector<int> RelocationPlanner::holdsFreed(
 std::vector<double> RelocationPlanner::pushDirections(const SceneObject& blocker) const {
   // The pushes that are easiest to make are straight ones along the fingers of a hold the
   // blocker already has: the directions of its collision-free holds, at most one per sector.
-  std::unique_ptr<CollisionWorld> world = sceneWorld();
+  std::unique_ptr<CollisionWorld> world = planningWorld(robot_.world(), scene_, options_.padding);
   const int sectors = std::max(1, options_.relocation.spot_directions);
-  const int headings =
-      std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / options_.heading_step)));
   std::vector<double> directions;
   std::vector<bool> sector_taken(static_cast<size_t>(sectors), false);
   IkSolutions solutions;
-  for (int k = 0; k < headings; ++k) {
-    const double heading = -std::numbers::pi + k * options_.heading_step;
+  for (const double heading : sampledHeadings(options_.heading_step)) {
     const auto sector = static_cast<size_t>(std::clamp(
         static_cast<int>((heading + std::numbers::pi) / (2 * std::numbers::pi) * sectors), 0,
         sectors - 1));

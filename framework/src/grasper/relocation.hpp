@@ -44,8 +44,6 @@ class RelocationPlanner {
   std::optional<GraspResult> tryRelocation(const SceneObject& blocker, const Eigen::Vector2d& spot,
                                            bool& graspable);
   double remaining() const;
-  // A copy of the robot's collision world holding the scene as the Grasper plans in it.
-  std::unique_ptr<CollisionWorld> sceneWorld() const;
 
   Robot& robot_;
   const GrasperOptions& options_;

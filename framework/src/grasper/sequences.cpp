@@ -16,20 +16,26 @@ Session::Session(Robot& robot, const GrasperOptions& options, const Scene& scene
       options_(options),
       scene_(scene),
       request_(request),
-      world_(robot.world().clone()),
+      world_(planningWorld(robot.world(), scene, options.padding)),
       deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(request.time_limit))) {
   result_.request = request.type;
   start_ = scene.arm ? *scene.arm : JointVector::Zero(arm_.dof());
 }
 
-GraspResult Session::run() {
-  // The world is planned in with every object inflated a little, so a plan does not graze.
-  for (const auto& object : scene_.objects) {
+std::unique_ptr<CollisionWorld> planningWorld(const CollisionWorld& base, const Scene& scene,
+                                              double padding) {
+  // Every object inflated a little, so a plan does not graze.
+  std::unique_ptr<CollisionWorld> world = base.clone();
+  for (const auto& object : scene.objects) {
     ObjectSpec padded = object.spec;
-    padded.padding += options_.padding;
-    world_->addObject(padded);
+    padded.padding += padding;
+    world->addObject(padded);
   }
+  return world;
+}
+
+GraspResult Session::run() {
   if (validate() && startFree()) {
     switch (request_.type) {
       case RequestType::move_to:

@@ -40,6 +40,13 @@ struct GraspCandidate {
   JointVector pregrasp;
 };
 
+// Headings every `step` around the circle, from -pi: where holds are sampled.
+std::vector<double> sampledHeadings(double step);
+// A copy of `base` holding the scene's objects, each inflated by `padding`: the world a request
+// is planned in.
+std::unique_ptr<CollisionWorld> planningWorld(const CollisionWorld& base, const Scene& scene,
+                                              double padding);
+
 class Session {
  public:
   Session(Robot& robot, const GrasperOptions& options, const Scene& scene, const Request& request);

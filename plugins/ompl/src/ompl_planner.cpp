@@ -35,11 +35,11 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <atomic>
-#include <optional>
 #include <chrono>
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"

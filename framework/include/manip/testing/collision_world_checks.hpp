@@ -1,5 +1,5 @@
-// The checks of the collision_world conformance suite (collision_world_suite.hpp), one function each, taking
-// the implementation and returning an AssertionResult, for tests of their own.
+// The checks of the collision_world conformance suite (collision_world_suite.hpp), one function
+// each, taking the implementation and returning an AssertionResult, for tests of their own.
 #pragma once
 
 #include <limits>
