@@ -5,6 +5,7 @@ add_library(manip SHARED
   src/config/robot.cpp
   src/config/yaml_reader.cpp
   src/core/interfaces.cpp
+  src/core/planar_chain.cpp
   src/core/types.cpp
   src/grasper/execution.cpp
   src/grasper/grasper.cpp

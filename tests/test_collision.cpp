@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "manip/collision_world.hpp"
 #include "test_support.hpp"
 
@@ -188,6 +190,29 @@ Shape cubeMesh(double side) {
     mesh.hull_points.emplace_back((i & 1) ? side / 2 : -side / 2, (i & 2) ? side / 2 : -side / 2,
                                   (i & 4) ? side : 0.0);
   return mesh;
+}
+
+// The order of a segment check: every step once, the end first, then coarse to fine (each level
+// halves the spacing of the one before).
+TEST(CoarseToFine, VisitsEveryStepOnceEndFirstAndStopsWhenAsked) {
+  for (int steps = 1; steps <= 300; ++steps) {
+    std::vector<int> order;
+    EXPECT_FALSE(coarseToFine(steps, [&](int k) {
+      order.push_back(k);
+      return false;
+    }));
+    ASSERT_EQ(static_cast<int>(order.size()), steps);
+    EXPECT_EQ(order.front(), steps);
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 1; k <= steps; ++k) ASSERT_EQ(sorted[static_cast<size_t>(k - 1)], k);
+    // Each step's lowest set bit (its level) never grows after the first visit.
+    auto level = [](int k) { return k & -k; };
+    for (size_t i = 2; i < order.size(); ++i) ASSERT_LE(level(order[i]), level(order[i - 1]));
+  }
+  int visits = 0;
+  EXPECT_TRUE(coarseToFine(16, [&](int k) { return ++visits, k == 4; }));
+  EXPECT_EQ(visits, 3);  // 16, 8, 4
 }
 
 TEST(Sat2dCollision, RefusesMeshes) {

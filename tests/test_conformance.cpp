@@ -40,6 +40,7 @@ class ToyWorld : public manip::CollisionWorld {
     no_padding,          // padding is dropped
     quiet_unknown,       // unknown names are silently passed over
     touches_itself,      // always a (made-up) self-collision
+    half_segments,       // checkSegment checks the first half of a motion only
   };
   ToyWorld(std::shared_ptr<manip::CollisionWorld> inner, Flaw flaw)
       : inner_(std::move(inner)), flaw_(flaw) {}
@@ -87,6 +88,14 @@ class ToyWorld : public manip::CollisionWorld {
     if (flaw_ == Flaw::no_explain) return std::nullopt;
     if (flaw_ == Flaw::touches_itself) return manip::Contact{"base", "hand"};
     return inner_->explain(q);
+  }
+  SegmentCheck checkSegment(const manip::JointVector& from, const manip::JointVector& to,
+                            int steps) const override {
+    if (flaw_ != Flaw::half_segments || steps < 2) return inner_->checkSegment(from, to, steps);
+    const int half = steps / 2;
+    SegmentCheck check = inner_->checkSegment(from, from + (to - from) * half / steps, half);
+    if (!check.collides) check.checked = steps;  // and claims to have checked them all
+    return check;
   }
   std::unique_ptr<manip::CollisionWorld> clone() const override {
     if (flaw_ == Flaw::shared_clone) return std::make_unique<ToyWorld>(inner_, flaw_);
@@ -319,6 +328,13 @@ TEST_F(conformance_kit, RejectsAWorldWhoseAttachedObjectsHitTheirHolder) {
   const ::testing::AssertionResult result = checkAttachedMayTouchHoldingLink(world, arm);
   EXPECT_FALSE(result);
   EXPECT_THAT(result.message(), HasSubstr("attached inside the tool link holding it"));
+}
+
+TEST_F(conformance_kit, RejectsAWorldWhoseSegmentChecksStopHalfway) {
+  ToyWorld world(fresh(), ToyWorld::Flaw::half_segments);
+  const ::testing::AssertionResult result = checkSegmentAgrees(world, arm);
+  EXPECT_FALSE(result);
+  EXPECT_THAT(result.message(), HasSubstr("says free after"));
 }
 
 TEST_F(conformance_kit, RejectsAWorldThatPassesOverUnknownNames) {

@@ -12,6 +12,14 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 
+// How far a planar frame is from a 3D one projected onto the plane: position and rotation.
+double frameError(const planar::Frame2& planar, const Eigen::Isometry3d& general) {
+  return std::max({std::abs(planar.t.x() - general.translation().x()),
+                   std::abs(planar.t.y() - general.translation().y()),
+                   std::abs(planar.c - general.linear()(0, 0)),
+                   std::abs(planar.s - general.linear()(1, 0))});
+}
+
 TEST(UrdfArm, HandEyeJointsAndLimitsMatchTheDataSheet) {
   const auto arm = test::loadArm();
   ASSERT_EQ(arm->dof(), 3);
@@ -145,8 +153,80 @@ TEST(UrdfArm, PlanarClosedFormAgreesWithTheGeneralChain) {
       ASSERT_NEAR(
           wrapAngle(closed.heading - std::atan2(general.linear()(1, 0), general.linear()(0, 0))),
           0.0, 1e-12);
+      // Every link frame, and the tool frame after them.
+      std::vector<Eigen::Isometry3d> links;
+      arm->linkFrames(q, links);
+      links.push_back(general);
+      PlanarChain::Frames frames;
+      planar->frames(q, frames);
+      ASSERT_EQ(planar->frameCount(), static_cast<int>(links.size()));
+      for (size_t i = 0; i < links.size(); ++i)
+        ASSERT_LT(frameError(frames[i], links[i]), 1e-12) << "frame " << i;
     }
   }
+}
+
+// The walk along a straight joint motion gives the frames the general chain gives at each of its
+// configurations, also past the steps where it re-anchors and on long walks.
+TEST(UrdfArm, PlanarWalkAgreesWithTheGeneralChainAtEveryStep) {
+  const auto arm = test::loadArm();
+  const PlanarChain& planar = *arm->planarChain();
+  std::mt19937 rng(5);
+  auto random = [&] {
+    JointVector q(arm->dof());
+    for (int j = 0; j < arm->dof(); ++j)
+      q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
+                                                    arm->joints()[j].upper)(rng);
+    return q;
+  };
+  std::vector<Eigen::Isometry3d> links;
+  double worst = 0.0;
+  for (const int steps : {1, 2, 7, 63, 64, 65, 200, 3000}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      const JointVector from = random(), to = random();
+      PlanarChain::Walk walk(planar, from, to, steps);
+      for (int k = 0; k <= steps; ++k) {
+        if (k > 0) walk.next();
+        ASSERT_EQ(walk.step(), k);
+        const JointVector q = from + (to - from) * (static_cast<double>(k) / steps);
+        arm->linkFrames(q, links);
+        links.push_back(arm->toolFrame(q));
+        for (size_t i = 0; i < links.size(); ++i)
+          worst = std::max(worst, frameError(walk.frames()[i], links[i]));
+        ASSERT_LT(frameError(walk.tool(), links.back()), 1e-12) << "step " << k << " of " << steps;
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+// An arm model that offers no closed form still gets one from planarChainOf, read off its frames.
+TEST(UrdfArm, PlanarChainOfReadsAnArmThatOffersNone) {
+  const auto arm = test::loadArm();
+  class Opaque : public ArmModel {
+   public:
+    explicit Opaque(const ArmModel& inner) : inner_(inner) {}
+    const std::vector<JointInfo>& joints() const override { return inner_.joints(); }
+    const std::vector<LinkInfo>& links() const override { return inner_.links(); }
+    const std::vector<std::pair<int, int>>& selfCollisionPairs() const override {
+      return inner_.selfCollisionPairs();
+    }
+    void linkFrames(const JointVector& q, std::vector<Eigen::Isometry3d>& f) const override {
+      inner_.linkFrames(q, f);
+    }
+    Eigen::Isometry3d toolFrame(const JointVector& q) const override { return inner_.toolFrame(q); }
+    const Eigen::Isometry3d& toolOffset() const override { return inner_.toolOffset(); }
+
+   private:
+    const ArmModel& inner_;
+  } opaque(*arm);
+  ASSERT_EQ(opaque.planarChain(), nullptr);
+  const std::optional<PlanarChain> derived = planarChainOf(opaque);
+  ASSERT_TRUE(derived.has_value());
+  const JointVector q = (JointVector(3) << 0.4, -1.1, 2.0).finished();
+  PlanarChain::Frames frames;
+  derived->frames(q, frames);
+  EXPECT_LT(frameError(frames[4], arm->toolFrame(q)), 1e-12);
 }
 
 TEST(UrdfArm, NoClosedFormForAnArmThatLeavesThePlane) {

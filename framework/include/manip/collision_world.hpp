@@ -22,6 +22,22 @@ struct ObjectSpec {
 // (a carried piece) and is checked against the other objects and the arm's non-tool links.
 enum class ObjectMode { obstacle, ignored, attached };
 
+// Calls visit(k) for k = 1..steps, each once: `steps` first, then k at the coarsest spacing
+// (the largest power of two below `steps`), then halving the spacing down to 1, each level the
+// odd multiples of its spacing, the points the coarser levels have not visited. Stops early
+// when visit returns true, and returns whether it did.
+template <typename Visit>
+bool coarseToFine(int steps, Visit&& visit) {
+  if (steps < 1) return false;
+  if (visit(steps)) return true;
+  int spacing = 1;
+  while (spacing * 2 < steps) spacing *= 2;
+  for (; spacing >= 1; spacing /= 2)
+    for (int k = spacing; k < steps; k += 2 * spacing)
+      if (visit(k)) return true;
+  return false;
+}
+
 struct Contact {
   std::string first;  // a link name, or "object:<name>"
   std::string second;
@@ -44,6 +60,18 @@ class MANIP_API CollisionWorld : public Plugin {
 
   virtual bool inCollision(const JointVector& q) const = 0;
   virtual std::optional<Contact> explain(const JointVector& q) const = 0;
+
+  // The straight joint-space motion from `from` to `to`, checked at the `steps` configurations
+  // from + (to - from) * k / steps, k = 1..steps (`to` included, `from` not): whether one of
+  // them collides, and how many were checked to find out. The default checks them one by one
+  // in coarseToFine() order, so a colliding motion is usually found after a few checks; a
+  // plugin may override it to check several at once, in any order, with the same answer.
+  struct SegmentCheck {
+    bool collides = false;
+    int checked = 0;
+  };
+  virtual SegmentCheck checkSegment(const JointVector& from, const JointVector& to,
+                                    int steps) const;
 
   // An independent copy, so each thread can own one.
   virtual std::unique_ptr<CollisionWorld> clone() const = 0;

@@ -1,41 +1,129 @@
 // Closed-form kinematics of a planar arm: every joint turns about an axis parallel to the base
-// z axis, so the tool pose in the table plane is a sum of rotated offsets, a handful of sines
-// and cosines instead of a chain of 3D transforms (Hand/Eye tool pose: 61 ns against 153 ns
-// through the general chain, `manip_benchmarks --benchmark_filter=ToolFrame|PlanarToolPose`). An
-// arm model offers it when its description is planar (ArmModel::planarChain()); planners' hot loops
-// use it where they can.
+// z axis, so each link frame in the table plane is a sum of rotated offsets, a handful of sines
+// and cosines instead of a chain of 3D transforms. An arm model offers it when its description
+// is planar (ArmModel::planarChain()); the IK, the c-bracket and sat2d_collision use it.
+//
+// Along a straight joint-space motion every joint turns at a constant rate, so PlanarChain::Walk
+// advances each frame's rotation by a fixed increment, a complex multiplication, and needs
+// sines and cosines only where it starts (it re-anchors exactly every kReanchor steps, so
+// rounding cannot build up). The motion checks of the constraint and of the collision world
+// walk their configurations this way.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <optional>
+#include <span>
+#include <utility>
 #include <vector>
 
+#include "manip/planar_geometry.hpp"
 #include "manip/types.hpp"
 
 namespace manip {
 
-struct PlanarChain {
-  // Joint j's frame in the frame before it (the base for j = 0), at q = 0: an offset in the
+class ArmModel;
+
+class PlanarChain {
+ public:
+  // Joint j's frame in the frame of link j (the base for j = 0), at q = 0: an offset in the
   // plane and a turn about z; the joint then turns by `sign` * q[j].
   struct Joint {
     double x = 0.0, y = 0.0, angle = 0.0, sign = 1.0;
   };
-  std::vector<Joint> joints;
-  Joint tool;  // the tool frame in the last joint's frame (sign unused)
+  // Frames of links 0 (the base, the identity) to dof, then the tool frame: dof + 2 of them.
+  static constexpr int kMaxFrames = kMaxJoints + 2;
+  using Frames = std::array<planar::Frame2, kMaxFrames>;
+
+  // `tool` is the tool frame in the last link's frame (its sign is unused).
+  PlanarChain(std::vector<Joint> joints, const Joint& tool)
+      : joints_(std::move(joints)),
+        tool_{std::cos(tool.angle), std::sin(tool.angle), {tool.x, tool.y}},
+        tool_angle_(tool.angle) {}
+
+  const std::vector<Joint>& joints() const { return joints_; }
+  int dof() const { return static_cast<int>(joints_.size()); }
+  int frameCount() const { return dof() + 2; }
+  const planar::Frame2& toolOffset() const { return tool_; }
+
+  void frames(const JointVector& q, Frames& out) const {
+    double heading = 0.0;
+    out[0] = planar::Frame2{};
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      heading += joints_[j].angle + joints_[j].sign * q[static_cast<int>(j)];
+      out[j + 1] = {std::cos(heading), std::sin(heading),
+                    out[j].apply({joints_[j].x, joints_[j].y})};
+    }
+    out[joints_.size() + 1] = out[joints_.size()] * tool_;
+  }
 
   PlanarPose toolPose(const JointVector& q) const {
     double x = 0.0, y = 0.0, heading = 0.0, c = 1.0, s = 0.0;
-    for (size_t j = 0; j < joints.size(); ++j) {
-      const Joint& joint = joints[j];
-      x += c * joint.x - s * joint.y;
-      y += s * joint.x + c * joint.y;
-      heading += joint.angle + joint.sign * q[static_cast<int>(j)];
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      x += c * joints_[j].x - s * joints_[j].y;
+      y += s * joints_[j].x + c * joints_[j].y;
+      heading += joints_[j].angle + joints_[j].sign * q[static_cast<int>(j)];
       c = std::cos(heading);
       s = std::sin(heading);
     }
-    x += c * tool.x - s * tool.y;
-    y += s * tool.x + c * tool.y;
-    return {x, y, wrapAngle(heading + tool.angle)};
+    return {x + c * tool_.t.x() - s * tool_.t.y(), y + s * tool_.t.x() + c * tool_.t.y(),
+            wrapAngle(heading + tool_angle_)};
   }
+
+  // The frames at `steps` + 1 equally spaced configurations from `from` (step 0) to `to`.
+  class Walk {
+   public:
+    static constexpr int kReanchor = 64;
+
+    Walk(const PlanarChain& chain, const JointVector& from, const JointVector& to, int steps)
+        : chain_(chain), from_(from), delta_((to - from) / steps) {
+      double increment = 0.0;
+      for (int j = 0; j < chain.dof(); ++j) {
+        increment += chain.joints_[j].sign * delta_[j];
+        turn_[j] = {std::cos(increment), std::sin(increment)};
+      }
+      chain_.frames(from_, frames_);
+    }
+
+    // Moves to the next configuration.
+    void next() {
+      if (++step_ % kReanchor == 0) {
+        chain_.frames(from_ + delta_ * step_, frames_);
+        return;
+      }
+      const int dof = chain_.dof();
+      for (int j = 0; j < dof; ++j) {
+        planar::Frame2& f = frames_[j + 1];
+        const double c = f.c * turn_[j][0] - f.s * turn_[j][1];
+        f.s = f.s * turn_[j][0] + f.c * turn_[j][1];
+        f.c = c;
+        f.t = frames_[j].apply({chain_.joints_[j].x, chain_.joints_[j].y});
+      }
+      frames_[dof + 1] = frames_[dof] * chain_.tool_;
+    }
+
+    int step() const { return step_; }
+    const Frames& frames() const { return frames_; }
+    const planar::Frame2& tool() const { return frames_[chain_.joints_.size() + 1]; }
+
+   private:
+    const PlanarChain& chain_;
+    JointVector from_, delta_;
+    std::array<std::array<double, 2>, kMaxJoints> turn_{};  // cos, sin of each frame's increment
+    Frames frames_;
+    int step_ = 0;
+  };
+
+ private:
+  std::vector<Joint> joints_;
+  planar::Frame2 tool_;
+  double tool_angle_;
 };
+
+// The closed form of an arm: the one it offers (ArmModel::planarChain()), or else, when all its
+// joints turn about the base z axis and all its frames are upright, one read off its link frames
+// at q = 0; none otherwise. Plugins that need the closed form call this, so arm models that do
+// not offer one still work with them.
+MANIP_API std::optional<PlanarChain> planarChainOf(const ArmModel& arm);
 
 }  // namespace manip

@@ -1,6 +1,7 @@
 // What belongs to the role interfaces themselves: their destructors (one home for each vtable
 // and its type info, so objects and exceptions cross plugin boundaries safely), their enums by
 // name, and IK's search for a nearby heading that every IK solver inherits.
+#include "manip/collision_world.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/planner.hpp"
 #include "manip/plugin_loader.hpp"
@@ -8,6 +9,16 @@
 namespace manip {
 
 Plugin::~Plugin() = default;
+
+CollisionWorld::SegmentCheck CollisionWorld::checkSegment(const JointVector& from,
+                                                          const JointVector& to, int steps) const {
+  SegmentCheck result;
+  result.collides = coarseToFine(steps, [&](int k) {
+    ++result.checked;
+    return inCollision(from + (to - from) * (static_cast<double>(k) / steps));
+  });
+  return result;
+}
 PluginError::~PluginError() = default;
 
 const char* toString(IkFailure failure) {

@@ -56,12 +56,9 @@ MotionCheck MotionValidator::checkStraight(const JointVector& from, const JointV
   if (!withinLimits(to)) return MotionCheck::out_of_limits;  // a box: the whole segment is inside
   const double longest = (to - from).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(longest / resolution_)));
-  for (int k = 1; k <= steps; ++k) {
-    ++collision_checks_;
-    if (world_.inCollision(from + (to - from) * (static_cast<double>(k) / steps)))
-      return MotionCheck::collision;
-  }
-  return MotionCheck::valid;
+  const CollisionWorld::SegmentCheck check = world_.checkSegment(from, to, steps);
+  collision_checks_ += check.checked;
+  return check.collides ? MotionCheck::collision : MotionCheck::valid;
 }
 
 bool MotionValidator::appendMotion(const JointVector& from, const JointVector& to,

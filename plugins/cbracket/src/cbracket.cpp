@@ -59,6 +59,7 @@ class CBracket : public MotionConstraint {
  public:
   explicit CBracket(PluginContext& context) : arm_(context.arm), ik_(context.ik) {
     if (!arm_ || !ik_) throw Error("cbracket needs an arm_model and an ik_solver");
+    planar_ = arm_->planarChain();
     PluginParams& params = context.params;
     max_deviation_ = params.number("max_deviation", 40.0 * kDegree);
     push_deviation_ = params.number("push_deviation", 27.0 * kDegree);
@@ -102,23 +103,26 @@ class CBracket : public MotionConstraint {
 
   // No trigonometry in the walk: with unit finger directions f0, f1 at the ends of a walk
   // step, the turn is at most |f0 x f1| / (f0 . f1) (tan >= angle), and the step's direction is
-  // compared with f0 + f1, the direction halfway.
+  // compared with f0 + f1, the direction halfway. On a planar arm the walk's tool frames come
+  // from PlanarChain::Walk, a complex multiplication per joint and step.
   bool admissible(const JointVector& from, const JointVector& to) const override {
     const double longest = (to - from).cwiseAbs().maxCoeff();
     const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
+    if (planar_) {
+      PlanarChain::Walk walk(*planar_, from, to, steps);
+      Bracket previous = bracketAt(walk.tool());
+      for (int k = 1; k <= steps; ++k) {
+        walk.next();
+        const Bracket here = bracketAt(walk.tool());
+        if (!admissibleStep(previous, here)) return false;
+        previous = here;
+      }
+      return true;
+    }
     Bracket previous = bracket(from);
     for (int k = 1; k <= steps; ++k) {
       const Bracket here = bracket(from + (to - from) * (static_cast<double>(k) / steps));
-      const Eigen::Vector2d moved = here.centre - previous.centre;
-      const double length = moved.norm();
-      const double along = previous.fingers.dot(here.fingers);
-      const double across = std::abs(previous.fingers.x() * here.fingers.y() -
-                                     previous.fingers.y() * here.fingers.x());
-      if (along <= 0.0 || across > max_turn_rate_ * length * along) return false;
-      if (length > 1e-12) {
-        const Eigen::Vector2d middle = previous.fingers + here.fingers;
-        if (moved.dot(middle) < cos_push_deviation_ * length * middle.norm()) return false;
-      }
+      if (!admissibleStep(previous, here)) return false;
       previous = here;
     }
     return true;
@@ -260,10 +264,28 @@ class CBracket : public MotionConstraint {
     return true;
   }
 
+  // One walk step from `previous` to `here`: (a) and (b) of the rule above.
+  bool admissibleStep(const Bracket& previous, const Bracket& here) const {
+    const Eigen::Vector2d moved = here.centre - previous.centre;
+    const double length = moved.norm();
+    const double along = previous.fingers.dot(here.fingers);
+    const double across =
+        std::abs(previous.fingers.x() * here.fingers.y() - previous.fingers.y() * here.fingers.x());
+    if (along <= 0.0 || across > max_turn_rate_ * length * along) return false;
+    if (length > 1e-12) {
+      const Eigen::Vector2d middle = previous.fingers + here.fingers;
+      if (moved.dot(middle) < cos_push_deviation_ * length * middle.norm()) return false;
+    }
+    return true;
+  }
+
+  static Bracket bracketAt(const planar::Frame2& tool) { return {tool.t, {tool.c, tool.s}}; }
+
   Bracket bracket(const JointVector& q) const {
-    if (const PlanarChain* planar = arm_->planarChain()) {
-      const PlanarPose pose = planar->toolPose(q);
-      return {{pose.x, pose.y}, {std::cos(pose.heading), std::sin(pose.heading)}};
+    if (planar_) {
+      PlanarChain::Frames frames;
+      planar_->frames(q, frames);
+      return bracketAt(frames[static_cast<size_t>(planar_->dof() + 1)]);
     }
     const Eigen::Isometry3d t = arm_->toolFrame(q);
     return {t.translation().head<2>(),
@@ -291,6 +313,7 @@ class CBracket : public MotionConstraint {
 
   const ArmModel* arm_;
   const IkSolver* ik_;
+  const PlanarChain* planar_ = nullptr;  // the arm's closed form, if it is planar
   double max_deviation_, push_deviation_, max_push_offset_, turn_radius_, max_turn_rate_;
   double walk_step_;
   double waypoint_spacing_, waypoint_turn_, max_joint_jump_, cos_push_deviation_;

@@ -9,6 +9,7 @@
 // solution outside (-pi, pi] may still fit wide joint limits.
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "manip/arm_model.hpp"
 #include "manip/ik_solver.hpp"
@@ -26,24 +27,25 @@ class Planar3AnalyticIk : public IkSolver {
     if (arm.dof() != 3)
       throw Error("planar3_analytic_ik solves arms with exactly 3 joints; this arm has " +
                   std::to_string(arm.dof()));
-    std::vector<Eigen::Isometry3d> frames;
-    JointVector zero = JointVector::Zero(3);
-    arm.linkFrames(zero, frames);
+    const std::optional<PlanarChain> chain = planarChainOf(arm);
+    if (!chain)
+      throw Error(
+          "planar3_analytic_ik: the arm is not planar (every joint must turn about the base z "
+          "axis)");
+    PlanarChain::Frames frames;
+    const JointVector zero = JointVector::Zero(chain->dof());
+    chain->frames(zero, frames);
     Eigen::Vector2d p[4];
     for (int j = 0; j < 3; ++j) {
-      const Eigen::Vector3d axis = frames[j + 1].linear() * arm.joints()[j].axis;
-      if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
-        throw Error("planar3_analytic_ik: joint '" + arm.joints()[j].name +
-                    "' does not turn about the base z axis; the arm is not planar");
-      sign_[j] = axis.z() > 0 ? 1.0 : -1.0;
-      p[j] = frames[j + 1].translation().head<2>();
+      sign_[j] = chain->joints()[static_cast<size_t>(j)].sign;
+      p[j] = frames[static_cast<size_t>(j + 1)].t;
       lower_[j] = arm.joints()[j].lower;
       upper_[j] = arm.joints()[j].upper;
       wraps_[j] = lower_[j] < -std::numbers::pi || upper_[j] > std::numbers::pi;
       any_wraps_ = any_wraps_ || wraps_[j];
     }
-    const Eigen::Isometry3d tool = arm.toolFrame(zero);
-    p[3] = tool.translation().head<2>();
+    const planar::Frame2& tool = frames[4];
+    p[3] = tool.t;
     base_ = p[0];
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector2d d = p[k + 1] - p[k];
@@ -53,7 +55,7 @@ class Planar3AnalyticIk : public IkSolver {
     if (length_[0] < 1e-6 || length_[1] < 1e-6)
       throw Error("planar3_analytic_ik: the first two links must have length (got " +
                   std::to_string(length_[0]) + " m and " + std::to_string(length_[1]) + " m)");
-    heading_offset_ = planarPose(tool).heading;
+    heading_offset_ = std::atan2(tool.s, tool.c);
   }
 
   void solve(const PlanarPose& target, IkSolutions& out) const override {

@@ -30,33 +30,49 @@ struct LinkGeometry {
 
 class Sat2dCollision : public TableWorld {
  public:
-  explicit Sat2dCollision(PluginContext& context) : TableWorld(context.arm, "sat2d_collision") {
-    const int dof = arm().dof();
-    std::vector<Eigen::Isometry3d> frames;
-    arm().linkFrames(JointVector::Zero(dof), frames);
-    for (int j = 0; j < dof; ++j) {
-      const Eigen::Vector3d axis = frames[j + 1].linear() * arm().joints()[j].axis;
-      if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9)
-        throw Error("sat2d_collision: joint '" + arm().joints()[j].name +
-                    "' does not turn about z; the plane test needs parallel vertical joints (use "
-                    "bullet_collision)");
-      if (!isUpright(frames[j].linear()) || !isUpright(frames[j + 1].linear()))
-        throw Error("sat2d_collision: the frames around joint '" + arm().joints()[j].name +
-                    "' are not upright");
-      axis_sign_.push_back(axis.z() > 0 ? 1.0 : -1.0);
-      joint_origin_.push_back(toFrame2(frames[j].inverse() * frames[j + 1]));
-    }
+  explicit Sat2dCollision(PluginContext& context)
+      : TableWorld(context.arm, "sat2d_collision"), chain_(requirePlanar(arm())) {
+    if (arm().links().size() != static_cast<size_t>(arm().dof()) + 1)
+      throw Error("sat2d_collision: the arm model must list one link per joint plus the base");
     for (const LinkInfo& link : arm().links()) links_.push_back(toLinkGeometry(link));
     link_frames_.resize(links_.size());
     bound_centres_.resize(links_.size());
     placed_.resize(links_.size());
     world_bodies_.resize(links_.size());
     for (size_t i = 0; i < links_.size(); ++i) world_bodies_[i].resize(links_[i].bodies.size());
-    tool_offset_ = toFrame2(arm().toolOffset());
   }
 
   std::unique_ptr<CollisionWorld> clone() const override {
     return std::make_unique<Sat2dCollision>(*this);
+  }
+
+  // The arm's frames at every step come from one PlanarChain::Walk (no sines and cosines after
+  // its start); the end is checked first from its own frames, since a colliding motion often
+  // collides there and then no walk is needed.
+  SegmentCheck checkSegment(const JointVector& from, const JointVector& to,
+                            int steps) const override {
+    SegmentCheck result;
+    bool walked = false;
+    result.collides = coarseToFine(steps, [&](int k) {
+      ++result.checked;
+      if (k == steps) {
+        chain_.frames(to, frames_);
+        placeArm(frames_);
+        return checkPlaced(nullptr);
+      }
+      if (!walked) {
+        segment_frames_.resize(static_cast<size_t>(steps));
+        PlanarChain::Walk walk(chain_, from, to, steps);
+        for (int step = 1; step < steps; ++step) {
+          walk.next();
+          segment_frames_[static_cast<size_t>(step)] = walk.frames();
+        }
+        walked = true;
+      }
+      placeArm(segment_frames_[static_cast<size_t>(k)]);
+      return checkPlaced(nullptr);
+    });
+    return result;
   }
 
  private:
@@ -114,17 +130,22 @@ class Sat2dCollision : public TableWorld {
     return geometry;
   }
 
-  // Planar forward kinematics for `q`: link frames and bounding circles. Bodies are placed
-  // lazily, only for links whose bounding circle meets something.
-  void placeArm(const JointVector& q) const {
-    link_frames_[0] = Frame2{};
-    for (size_t j = 0; j < joint_origin_.size(); ++j)
-      link_frames_[j + 1] = link_frames_[j] * joint_origin_[j] *
-                            Frame2::fromAngle(axis_sign_[j] * q[static_cast<int>(j)]);
+  static PlanarChain requirePlanar(const ArmModel& arm) {
+    if (std::optional<PlanarChain> chain = manip::planarChainOf(arm)) return *chain;
+    throw Error(
+        "sat2d_collision: the arm is not planar (every joint must turn about the base z axis and "
+        "every link frame stay upright); use bullet_collision");
+  }
+
+  // The arm's link frames and bounding circles. Bodies are placed lazily, only for links whose
+  // bounding circle meets something.
+  void placeArm(const PlanarChain::Frames& frames) const {
     for (size_t i = 0; i < links_.size(); ++i) {
+      link_frames_[i] = frames[i];
       bound_centres_[i] = link_frames_[i].apply(links_[i].bound_centre);
       placed_[i] = false;
     }
+    tool_frame_ = frames[links_.size()];
   }
 
   const std::vector<Shape2>& bodiesOf(size_t link) const {
@@ -176,7 +197,12 @@ class Sat2dCollision : public TableWorld {
   }
 
   bool check(const JointVector& q, Contact* contact) const override {
-    placeArm(q);
+    chain_.frames(q, frames_);
+    placeArm(frames_);
+    return checkPlaced(contact);
+  }
+
+  bool checkPlaced(Contact* contact) const {
     const size_t tool_link = links_.size() - 1;
     for (const auto& [a, b] : arm().selfCollisionPairs()) {
       const double reach = links_[a].bound + links_[b].bound;
@@ -207,9 +233,8 @@ class Sat2dCollision : public TableWorld {
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].mode != ObjectMode::attached) continue;
       const Eigen::Isometry2d& in_tool = entries[i].in_tool;
-      const Frame2 carried =
-          link_frames_[tool_link] * tool_offset_ *
-          Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0), in_tool.translation()};
+      const Frame2 carried = tool_frame_ * Frame2{in_tool.linear()(0, 0), in_tool.linear()(1, 0),
+                                                  in_tool.translation()};
       const Shape2 shape = local_shapes_[i].placed(carried);
       for (size_t link = 0; link < tool_link; ++link)
         if (linkTouches(link, shape)) return report(contact, objectOf(i), linkOf(link));
@@ -220,14 +245,15 @@ class Sat2dCollision : public TableWorld {
     return false;
   }
 
+  PlanarChain chain_;
   std::vector<LinkGeometry> links_;
-  std::vector<Frame2> joint_origin_;  // joint j's frame in link j's frame
-  std::vector<double> axis_sign_;
-  Frame2 tool_offset_;
   std::vector<Shape2> local_shapes_;  // objects in their own frame, padding included
   std::vector<Shape2> world_shapes_;  // objects where they rest
   // Scratch for one query, sized once: queries allocate nothing.
+  mutable PlanarChain::Frames frames_;
+  mutable std::vector<PlanarChain::Frames> segment_frames_;  // index: step along the segment
   mutable std::vector<Frame2> link_frames_;
+  mutable Frame2 tool_frame_;
   mutable std::vector<std::vector<Shape2>> world_bodies_;
   mutable std::vector<Eigen::Vector2d> bound_centres_;
   mutable std::vector<char> placed_;

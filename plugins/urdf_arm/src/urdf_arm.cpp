@@ -61,7 +61,7 @@ class UrdfArm : public ArmModel {
     const UrdfSource source(robot.urdf);
     buildChain(source, robot.base_link, robot.tool_link);
     buildCollisionPairs(context.params);
-    buildPlanarChain();
+    planar_ = planarChainOf(*this);  // planar_ is still empty: read off the frames
   }
 
   const PlanarChain* planarChain() const override { return planar_ ? &*planar_ : nullptr; }
@@ -147,25 +147,6 @@ class UrdfArm : public ArmModel {
       throw Error(source.path() + ": " + std::to_string(joints_.size()) + " joints; at most " +
                   std::to_string(kMaxJoints) + " are supported");
     tool_offset_ = offset;
-  }
-
-  // The closed form, when every joint axis and every fixed rotation is about the base z axis.
-  void buildPlanarChain() {
-    auto aboutZ = [](const Eigen::Matrix3d& r) { return std::abs(r(2, 2) - 1.0) < 1e-12; };
-    auto inPlane = [](const Eigen::Isometry3d& t) {
-      const PlanarPose pose = planarPose(t);
-      return PlanarChain::Joint{pose.x, pose.y, pose.heading, 1.0};
-    };
-    PlanarChain chain;
-    for (size_t j = 0; j < origins_.size(); ++j) {
-      if (!aboutZ(origins_[j].linear()) || std::abs(std::abs(axes_[j].z()) - 1.0) > 1e-12) return;
-      PlanarChain::Joint joint = inPlane(origins_[j]);
-      joint.sign = axes_[j].z() > 0 ? 1.0 : -1.0;
-      chain.joints.push_back(joint);
-    }
-    if (!aboutZ(tool_offset_.linear())) return;
-    chain.tool = inPlane(tool_offset_);
-    planar_ = std::move(chain);
   }
 
   // Adds the collision bodies of `link`, and of links fixed to it off the chain, to the newest

@@ -327,4 +327,40 @@ inline ::testing::AssertionResult checkCloneIndependent(CollisionWorld& world,
   });
 }
 
+// checkSegment answers what inCollision says of each of its configurations, one by one: it
+// collides exactly when one of them does, and checks all of them when none does. Segments
+// from random configurations, of 1 to 200 steps, among objects placed on the arm.
+inline ::testing::AssertionResult checkSegmentAgrees(CollisionWorld& world, const ArmModel& arm,
+                                                     int segments = 200, unsigned seed = 3) {
+  return guarded([&]() -> ::testing::AssertionResult {
+    std::mt19937 rng(seed);
+    const std::vector<int> links = linksWithBodies(arm);
+    if (links.empty()) return ::testing::AssertionFailure() << "the arm has no collision bodies";
+    for (int k = 0; k < 3; ++k)
+      world.addObject(objectOnLink(arm, "segment_piece" + std::to_string(k), links.back(),
+                                   randomConfiguration(arm, rng), 0.02));
+    int colliding = 0;
+    for (int s = 0; s < segments; ++s) {
+      const JointVector from = randomConfiguration(arm, rng), to = randomConfiguration(arm, rng);
+      const int steps = 1 + s % 200;
+      bool any = false;
+      for (int k = 1; k <= steps && !any; ++k)
+        any = world.inCollision(from + (to - from) * (static_cast<double>(k) / steps));
+      const CollisionWorld::SegmentCheck check = world.checkSegment(from, to, steps);
+      if (check.collides != any || check.checked < 1 || check.checked > steps ||
+          (!any && check.checked != steps))
+        return ::testing::AssertionFailure()
+               << "checkSegment from " << describe(from) << " to " << describe(to) << " in "
+               << steps << " steps says " << (check.collides ? "collides" : "free") << " after "
+               << check.checked << " checks; inCollision, step by step, says "
+               << (any ? "collides" : "free");
+      colliding += any;
+    }
+    if (colliding == 0 || colliding == segments)
+      return ::testing::AssertionFailure() << "expected both colliding and free segments ("
+                                           << colliding << " of " << segments << " collide)";
+    return ::testing::AssertionSuccess() << colliding << " of " << segments << " segments collide";
+  });
+}
+
 }  // namespace manip::testing

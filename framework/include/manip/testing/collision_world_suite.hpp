@@ -9,6 +9,7 @@
 //    (objectPose), may touch the tool link holding it, and collides with other objects.
 //  - addObject throws manip::Error for a duplicate or empty name, a non-positive size or a NaN
 //    pose, leaving no trace; an unknown name throws everywhere.
+//  - checkSegment(from, to, steps) collides exactly when inCollision does at one of its steps.
 //  - clone() is independent: changing the copy leaves the original alone, and back.
 // Objects are upright cylinders and boxes resting on the table (z = 0 at their bottom), placed
 // from the arm model's forward kinematics. Without Setup::make, the world under test is a
@@ -75,6 +76,9 @@ TEST_P(CollisionWorldConformance, InvalidObjectsThrowAndLeaveNoTrace) {
 }
 TEST_P(CollisionWorldConformance, UnknownNamesThrow) {
   MANIP_EXPECT_CONFORMS(checkRejectsUnknownNames(world(), arm()));
+}
+TEST_P(CollisionWorldConformance, SegmentCheckAgreesWithEachConfiguration) {
+  MANIP_EXPECT_CONFORMS(checkSegmentAgrees(world(), arm()));
 }
 TEST_P(CollisionWorldConformance, CloneIsIndependent) {
   MANIP_EXPECT_CONFORMS(checkCloneIndependent(world(), arm()));
