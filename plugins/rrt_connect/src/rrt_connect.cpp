@@ -320,6 +320,7 @@ class RrtConnect : public Planner {
   void dropRedundant() {
     if (path_.size() < 3) return;
     keep_.assign(path_.size(), 0);
+    direct_.resize(path_.size());
     keep_.front() = keep_.back() = 1;
     keepNeeded(0, path_.size() - 1);
     // Between consecutive kept nodes either nothing was dropped, or keepNeeded found the
@@ -329,12 +330,7 @@ class RrtConnect : public Planner {
     size_t previous = 0;
     for (size_t k = 1; k < path_.size(); ++k) {
       if (!keep_[k]) continue;
-      if (k == previous + 1) {
-        edges.push_back(std::move(edges_[previous]));
-      } else {
-        edges.emplace_back();
-        validator_->checkMotion(path_[previous], path_[k], &edges.back());
-      }
+      edges.push_back(std::move(k == previous + 1 ? edges_[previous] : direct_[previous]));
       nodes.push_back(path_[k]);
       previous = k;
     }
@@ -342,8 +338,12 @@ class RrtConnect : public Planner {
     edges_ = std::move(edges);
   }
 
+  // Marks the nodes between i and j that the path needs; a valid direct motion from a node is
+  // kept in direct_, to become its edge.
   void keepNeeded(size_t i, size_t j) {
-    if (j - i < 2 || validator_->motionValid(path_[i], path_[j])) return;
+    if (j - i < 2) return;
+    direct_[i].clear();
+    if (validator_->checkMotion(path_[i], path_[j], &direct_[i]) == MotionCheck::valid) return;
     const size_t middle = (i + j) / 2;
     keep_[middle] = 1;
     keepNeeded(i, middle);
@@ -356,6 +356,7 @@ class RrtConnect : public Planner {
   int restart_after_;    // iterations without a path before the trees start again
   double goal_bias_;     // constrained search: how often to grow towards the other root
   std::vector<char> keep_;
+  std::vector<Path> direct_;  // per path node, the direct motion keepNeeded found valid
   // Per query.
   std::optional<MotionValidator> validator_;  // for the query under way
   const MotionConstraint* constraint_ = nullptr;

@@ -46,32 +46,33 @@ class Sat2dCollision : public TableWorld {
     return std::make_unique<Sat2dCollision>(*this);
   }
 
-  // The arm's frames at every step come from one PlanarChain::Walk (no sines and cosines after
-  // its start); the end is checked first from its own frames, since a colliding motion often
-  // collides there and then no walk is needed.
+  // Coarse to fine, as the default, but each level of coarseToFine() (the odd multiples of one
+  // spacing) is one PlanarChain::Walk: sines and cosines where a level starts, none after. The
+  // end comes first from its own frames, since a colliding motion often collides there.
   SegmentCheck checkSegment(const JointVector& from, const JointVector& to,
                             int steps) const override {
-    SegmentCheck result;
-    bool walked = false;
-    result.collides = coarseToFine(steps, [&](int k) {
-      ++result.checked;
-      if (k == steps) {
-        chain_.frames(to, frames_);
-        placeArm(frames_);
-        return checkPlaced(nullptr);
-      }
-      if (!walked) {
-        segment_frames_.resize(static_cast<size_t>(steps));
-        PlanarChain::Walk walk(chain_, from, to, steps);
-        for (int step = 1; step < steps; ++step) {
-          walk.next();
-          segment_frames_[static_cast<size_t>(step)] = walk.frames();
+    if (steps < 1) return {false, 0};
+    chain_.frames(to, frames_);
+    placeArm(frames_);
+    if (checkPlaced(nullptr)) return {true, 1};
+    SegmentCheck result{false, 1};
+    const JointVector step = (to - from) / steps;
+    int spacing = 1;
+    while (spacing * 2 < steps) spacing *= 2;
+    for (; spacing >= 1; spacing /= 2) {
+      const int count = (steps - spacing + 2 * spacing - 1) / (2 * spacing);  // k < steps
+      const JointVector first = from + step * spacing;
+      PlanarChain::Walk walk(chain_, first, first + step * (2.0 * spacing * count), count);
+      for (int i = 0; i < count; ++i) {
+        if (i > 0) walk.next();
+        ++result.checked;
+        placeArm(walk.frames());
+        if (checkPlaced(nullptr)) {
+          result.collides = true;
+          return result;
         }
-        walked = true;
       }
-      placeArm(segment_frames_[static_cast<size_t>(k)]);
-      return checkPlaced(nullptr);
-    });
+    }
     return result;
   }
 
@@ -251,7 +252,6 @@ class Sat2dCollision : public TableWorld {
   std::vector<Shape2> world_shapes_;  // objects where they rest
   // Scratch for one query, sized once: queries allocate nothing.
   mutable PlanarChain::Frames frames_;
-  mutable std::vector<PlanarChain::Frames> segment_frames_;  // index: step along the segment
   mutable std::vector<Frame2> link_frames_;
   mutable Frame2 tool_frame_;
   mutable std::vector<std::vector<Shape2>> world_bodies_;
