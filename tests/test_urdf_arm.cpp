@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "manip/collision_world.hpp"
 #include "test_support.hpp"
 
 using ::testing::HasSubstr;
@@ -198,6 +199,39 @@ TEST(UrdfArm, PlanarWalkAgreesWithTheGeneralChainAtEveryStep) {
     }
   }
   EXPECT_LT(worst, 1e-12);
+}
+
+// The coarse-to-fine visit gives, in coarseToFine() order, the frames the general chain gives at
+// each step, and stops when asked.
+TEST(UrdfArm, PlanarCoarseToFineVisitAgreesWithTheGeneralChain) {
+  const auto arm = test::loadArm();
+  const PlanarChain& planar = *arm->planarChain();
+  std::mt19937 rng(8);
+  auto random = [&] {
+    JointVector q(arm->dof());
+    for (int j = 0; j < arm->dof(); ++j)
+      q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
+                                                    arm->joints()[j].upper)(rng);
+    return q;
+  };
+  for (const int steps : {1, 2, 3, 5, 64, 129, 300, 2000}) {
+    const JointVector from = random(), to = random();
+    std::vector<int> order;
+    coarseToFine(steps, [&](int k) { return order.push_back(k), false; });
+    size_t visited = 0;
+    EXPECT_FALSE(planar.visitCoarseToFine(from, to, steps, [&](const PlanarChain::Frames& f) {
+      const JointVector q = from + (to - from) * (static_cast<double>(order[visited]) / steps);
+      EXPECT_LT(frameError(f[4], arm->toolFrame(q)), 1e-12)
+          << "step " << order[visited] << " of " << steps;
+      ++visited;
+      return false;
+    }));
+    EXPECT_EQ(visited, order.size());
+  }
+  int visits = 0;
+  EXPECT_TRUE(planar.visitCoarseToFine(random(), random(), 10,
+                                       [&](const PlanarChain::Frames&) { return ++visits == 4; }));
+  EXPECT_EQ(visits, 4);
 }
 
 // An arm model that offers no closed form still gets one from planarChainOf, read off its frames.

@@ -44,8 +44,11 @@ class MANIP_API ArmModel : public Plugin {
   virtual void linkFrames(const JointVector& q, std::vector<Eigen::Isometry3d>& frames) const = 0;
   // The tool frame (the point a pushed object sits at) in the base frame.
   virtual Eigen::Isometry3d toolFrame(const JointVector& q) const = 0;
-  // The tool frame projected onto the table plane.
-  PlanarPose toolPose(const JointVector& q) const { return planarPose(toolFrame(q)); }
+  // The tool frame projected onto the table plane (through the closed form, if the arm has one).
+  PlanarPose toolPose(const JointVector& q) const {
+    const PlanarChain* planar = planarChain();
+    return planar ? planar->toolPose(q) : planarPose(toolFrame(q));
+  }
   // The tool frame relative to the frame of the last link.
   virtual const Eigen::Isometry3d& toolOffset() const = 0;
 

@@ -70,36 +70,25 @@ class PlanarChain {
             wrapAngle(heading + tool_angle_)};
   }
 
+  // The rotation each frame turns by when the joints move by `delta`: cos and sin per frame.
+  using Turns = std::array<std::array<double, 2>, kMaxJoints>;
+
   // The frames at `steps` + 1 equally spaced configurations from `from` (step 0) to `to`.
   class Walk {
    public:
     static constexpr int kReanchor = 64;
 
     Walk(const PlanarChain& chain, const JointVector& from, const JointVector& to, int steps)
-        : chain_(chain), from_(from), delta_((to - from) / steps) {
-      double increment = 0.0;
-      for (int j = 0; j < chain.dof(); ++j) {
-        increment += chain.joints_[j].sign * delta_[j];
-        turn_[j] = {std::cos(increment), std::sin(increment)};
-      }
+        : chain_(chain), from_(from), delta_((to - from) / steps), turn_(chain.turnsOf(delta_)) {
       chain_.frames(from_, frames_);
     }
 
     // Moves to the next configuration.
     void next() {
-      if (++step_ % kReanchor == 0) {
+      if (++step_ % kReanchor == 0)
         chain_.frames(from_ + delta_ * step_, frames_);
-        return;
-      }
-      const int dof = chain_.dof();
-      for (int j = 0; j < dof; ++j) {
-        planar::Frame2& f = frames_[j + 1];
-        const double c = f.c * turn_[j][0] - f.s * turn_[j][1];
-        f.s = f.s * turn_[j][0] + f.c * turn_[j][1];
-        f.c = c;
-        f.t = frames_[j].apply({chain_.joints_[j].x, chain_.joints_[j].y});
-      }
-      frames_[dof + 1] = frames_[dof] * chain_.tool_;
+      else
+        chain_.turn(frames_, turn_);
     }
 
     int step() const { return step_; }
@@ -109,12 +98,78 @@ class PlanarChain {
    private:
     const PlanarChain& chain_;
     JointVector from_, delta_;
-    std::array<std::array<double, 2>, kMaxJoints> turn_{};  // cos, sin of each frame's increment
+    Turns turn_;
     Frames frames_;
     int step_ = 0;
   };
 
+  // Calls visit(frames) with the frames at from + (to - from) * k / steps for k = 1..steps, in
+  // coarseToFine() order (collision_world.hpp), until visit returns true; returns whether it
+  // did. Each level (the odd multiples of one spacing) is walked like Walk; the turns of every
+  // spacing come from the one-step turn by repeated squaring, so the whole segment takes the
+  // sines and cosines of three configurations.
+  template <typename Visit>
+  bool visitCoarseToFine(const JointVector& from, const JointVector& to, int steps,
+                         Visit&& visit) const {
+    if (steps < 1) return false;
+    Frames frames;
+    this->frames(to, frames);
+    if (visit(static_cast<const Frames&>(frames))) return true;
+    const JointVector delta = (to - from) / steps;
+    std::array<Turns, 32> power;  // power[m]: the turn of 2^m steps
+    power[0] = turnsOf(delta);
+    int levels = 1;  // the spacings 2^(levels - 1) .. 1
+    while ((1 << levels) < steps) ++levels;
+    for (int m = 1; m <= levels; ++m) power[m] = squared(power[m - 1]);
+    Frames start;
+    this->frames(from, start);
+    for (int m = levels - 1; m >= 0; --m) {
+      const int spacing = 1 << m;
+      frames = start;
+      turn(frames, power[m]);
+      for (int k = spacing, walked = 0; k < steps; k += 2 * spacing, ++walked) {
+        if (walked > 0 && walked % Walk::kReanchor == 0)
+          this->frames(from + delta * k, frames);
+        else if (walked > 0)
+          turn(frames, power[m + 1]);
+        if (visit(static_cast<const Frames&>(frames))) return true;
+      }
+    }
+    return false;
+  }
+
  private:
+  Turns turnsOf(const JointVector& delta) const {
+    Turns turns{};
+    double increment = 0.0;
+    for (int j = 0; j < dof(); ++j) {
+      increment += joints_[j].sign * delta[j];
+      turns[j] = {std::cos(increment), std::sin(increment)};
+    }
+    return turns;
+  }
+
+  Turns squared(const Turns& turns) const {
+    Turns twice{};
+    for (int j = 0; j < dof(); ++j)
+      twice[j] = {turns[j][0] * turns[j][0] - turns[j][1] * turns[j][1],
+                  2.0 * turns[j][0] * turns[j][1]};
+    return twice;
+  }
+
+  // Turns every frame after the base by its turn and places them again along the chain.
+  void turn(Frames& frames, const Turns& turns) const {
+    const int n = dof();
+    for (int j = 0; j < n; ++j) {
+      planar::Frame2& f = frames[j + 1];
+      const double c = f.c * turns[j][0] - f.s * turns[j][1];
+      f.s = f.s * turns[j][0] + f.c * turns[j][1];
+      f.c = c;
+      f.t = frames[j].apply({joints_[j].x, joints_[j].y});
+    }
+    frames[n + 1] = frames[n] * tool_;
+  }
+
   std::vector<Joint> joints_;
   planar::Frame2 tool_;
   double tool_angle_;

@@ -113,7 +113,8 @@ PushReport checkPushRule(const Path& path, const ToolPose& tool, const PushRule&
 }
 
 ToolPose toolPoseOf(const ArmModel& arm) {
-  return [&arm](const JointVector& q) { return arm.toolPose(q); };
+  // The general chain, not the closed form the constraint uses: the check stays independent.
+  return [&arm](const JointVector& q) { return planarPose(arm.toolFrame(q)); };
 }
 
 }  // namespace manip::check

@@ -100,9 +100,7 @@ bool Session::deliverGoals(double travel, std::vector<Hold>& goals) {
                 "no collision-free way to hold '" + name + "' at the target" +
                     (sample.why ? " (for example " + sample.why->describe() + ")" : "") +
                     (request_.rest == RestType::settle ? " and back off from it" : ""));
-  auto misalignment = [&](const Hold& hold) {
-    return std::abs(wrapAngle(arm_.toolPose(hold.q).heading - travel));
-  };
+  auto misalignment = [&](const Hold& hold) { return std::abs(wrapAngle(hold.heading - travel)); };
   std::stable_sort(goals.begin(), goals.end(),
                    [&](const Hold& a, const Hold& b) { return misalignment(a) < misalignment(b); });
   return true;

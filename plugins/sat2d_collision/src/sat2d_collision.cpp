@@ -46,33 +46,17 @@ class Sat2dCollision : public TableWorld {
     return std::make_unique<Sat2dCollision>(*this);
   }
 
-  // Coarse to fine, as the default, but each level of coarseToFine() (the odd multiples of one
-  // spacing) is one PlanarChain::Walk: sines and cosines where a level starts, none after. The
-  // end comes first from its own frames, since a colliding motion often collides there.
+  // Coarse to fine, as the default, with the arm placed at each step by the closed form's
+  // walk: the whole segment takes the sines and cosines of three configurations.
   SegmentCheck checkSegment(const JointVector& from, const JointVector& to,
                             int steps) const override {
-    if (steps < 1) return {false, 0};
-    chain_.frames(to, frames_);
-    placeArm(frames_);
-    if (checkPlaced(nullptr)) return {true, 1};
-    SegmentCheck result{false, 1};
-    const JointVector step = (to - from) / steps;
-    int spacing = 1;
-    while (spacing * 2 < steps) spacing *= 2;
-    for (; spacing >= 1; spacing /= 2) {
-      const int count = (steps - spacing + 2 * spacing - 1) / (2 * spacing);  // k < steps
-      const JointVector first = from + step * spacing;
-      PlanarChain::Walk walk(chain_, first, first + step * (2.0 * spacing * count), count);
-      for (int i = 0; i < count; ++i) {
-        if (i > 0) walk.next();
-        ++result.checked;
-        placeArm(walk.frames());
-        if (checkPlaced(nullptr)) {
-          result.collides = true;
-          return result;
-        }
-      }
-    }
+    SegmentCheck result;
+    result.collides =
+        chain_.visitCoarseToFine(from, to, steps, [&](const PlanarChain::Frames& frames) {
+          ++result.checked;
+          placeArm(frames);
+          return checkPlaced(nullptr);
+        });
     return result;
   }
 
