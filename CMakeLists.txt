@@ -47,6 +47,11 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 # Where plugins land: one folder for the build tree, one below the install prefix.
 set(MANIP_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins_out)
 set(MANIP_INSTALL_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/manip/plugins)
+# Shipped configs and robot descriptions, laid out as in the source tree so that the configs'
+# relative paths hold: <prefix>/share/manip/config/handeye_sim.yaml names ../robots/...
+set(MANIP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/manip)
+set(MANIP_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/manip)
+install(DIRECTORY config robots DESTINATION ${MANIP_INSTALL_DATADIR})
 include(cmake/ManipPlugin.cmake)
 
 if(MANIP_BUILD_TESTS)

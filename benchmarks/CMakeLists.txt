@@ -1,12 +1,12 @@
-add_executable(manip_benchmarks micro_benchmarks.cpp)
-target_link_libraries(manip_benchmarks PRIVATE manip benchmark::benchmark_main)
-target_include_directories(manip_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(manip_benchmarks PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-set_target_properties(manip_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-
-add_executable(manip_bench manip_bench.cpp bench_report.cpp)
+add_executable(manip_bench manip_bench.cpp bench_setup.cpp bench_report.cpp)
 target_link_libraries(manip_bench PRIVATE manip manip_apps_common Boost::program_options)
 target_include_directories(manip_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(manip_bench PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# An installed manip-bench finds its default config and scenarios from its own folder.
+file(RELATIVE_PATH MANIP_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${MANIP_INSTALL_FULL_DATADIR})
+target_compile_definitions(manip_bench PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}" MANIP_DATA_FROM_BINDIR="${MANIP_DATA_FROM_BINDIR}")
 set_target_properties(manip_bench PROPERTIES OUTPUT_NAME manip-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS manip_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios DESTINATION ${MANIP_INSTALL_DATADIR}/benchmarks FILES_MATCHING PATTERN "*.yaml")
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/bench-campaign.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
+  RENAME manip-bench-campaign)

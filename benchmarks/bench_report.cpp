@@ -2,12 +2,38 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <ctime>
+#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "manip/types.hpp"
+
 namespace manip::bench {
+namespace {
+
+constexpr const char* kRunsHeader =
+    "planner\tscenario\tseed\tsolved\terror\tplanning_time\tplanner_time\tsmoothing_time\t"
+    "joint_length\ttool_length\tcollision_checks\titerations\trecheck_passed";
+
+// The shortest text that reads back as the same double.
+std::string exact(double value) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
+}
+
+template <typename T>
+T parse(const std::string& text, const std::string& where) {
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size())
+    throw Error(where + "'" + text + "' is not a number");
+  return value;
+}
+
+}  // namespace
 
 std::map<std::string, std::map<std::string, Summary>> summarise(const std::vector<Run>& runs) {
   std::map<std::string, std::map<std::string, std::vector<double>>> times;
@@ -58,16 +84,20 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
   for (const auto& [planner, per] : summary)
     if (per.contains("GAME (sum)")) scenarios.insert("GAME (sum)");
   std::ostringstream out;
-  char line[256];
+  // Planner names carry their parameters: the column is as wide as the longest.
+  int width = 22;
+  for (const auto& [planner, per] : summary)
+    width = std::max(width, static_cast<int>(planner.size()));
+  std::vector<char> line(width + 256);
   auto row = [&](const std::string& a, const std::string& b, const std::string& c,
                  const std::string& d, const std::string& e) {
     if (markdown)
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s |\n", a.c_str(), b.c_str(),
+      std::snprintf(line.data(), line.size(), "| %s | %s | %s | %s | %s |\n", a.c_str(), b.c_str(),
                     c.c_str(), d.c_str(), e.c_str());
     else
-      std::snprintf(line, sizeof line, "%-22s  %-16s  %10s  %10s  %8s\n", a.c_str(), b.c_str(),
-                    c.c_str(), d.c_str(), e.c_str());
-    out << line;
+      std::snprintf(line.data(), line.size(), "%-*s  %-16s  %10s  %10s  %8s\n", width, a.c_str(),
+                    b.c_str(), c.c_str(), d.c_str(), e.c_str());
+    out << line.data();
   };
   row("planner", "scenario", "median ms", "p95 ms", "solved");
   if (markdown) out << "|---|---|---:|---:|---:|\n";
@@ -89,7 +119,11 @@ std::string table(const std::vector<Run>& runs, bool markdown) {
 
 std::string plotSvg(const std::vector<Run>& runs) {
   const auto summary = summarise(runs);
-  const int width = 760, bar = 26, left = 190, top = 40;
+  size_t longest = 0;
+  for (const auto& [planner, s] : summary) longest = std::max(longest, planner.size());
+  // Room for the longest label (" (100%)" added) at about 7 px a character.
+  const int left = std::max(190, 7 * static_cast<int>(longest + 7) + 20);
+  const int width = left + 570, bar = 26, top = 40;
   double largest = 1e-6;
   for (const auto& [planner, s] : summary)
     largest = std::max(largest, std::isnan(s.at("ALL").p95) ? 0.0 : s.at("ALL").p95);
@@ -139,6 +173,50 @@ std::string plotSvg(const std::vector<Run>& runs) {
   }
   out << "</svg>\n";
   return out.str();
+}
+
+std::string runsTsv(const std::vector<Run>& runs) {
+  std::ostringstream out;
+  out << kRunsHeader << "\n";
+  for (const Run& r : runs)
+    out << r.planner << '\t' << r.scenario << '\t' << r.seed << '\t' << r.solved << '\t' << r.error
+        << '\t' << exact(r.planning_time) << '\t' << exact(r.planner_time) << '\t'
+        << exact(r.smoothing_time) << '\t' << exact(r.joint_length) << '\t' << exact(r.tool_length)
+        << '\t' << r.collision_checks << '\t' << r.iterations << '\t' << r.recheck_passed << "\n";
+  return out.str();
+}
+
+std::vector<Run> readRunsTsv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file + ": cannot open (not a manip-bench --out folder?)");
+  std::string line;
+  if (!std::getline(in, line) || line != kRunsHeader)
+    throw Error(file + ":1: not a manip-bench runs.tsv (its first line is not the header)");
+  std::vector<Run> runs;
+  for (int number = 2; std::getline(in, line); ++number) {
+    const std::string where = file + ":" + std::to_string(number) + ": ";
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, '\t');) f.push_back(field);
+    if (line.ends_with('\t')) f.emplace_back();
+    if (f.size() != 13) throw Error(where + "expected 13 tab-separated fields");
+    Run r;
+    r.planner = f[0];
+    r.scenario = f[1];
+    r.seed = parse<unsigned>(f[2], where);
+    r.solved = parse<int>(f[3], where) != 0;
+    r.error = f[4];
+    r.planning_time = parse<double>(f[5], where);
+    r.planner_time = parse<double>(f[6], where);
+    r.smoothing_time = parse<double>(f[7], where);
+    r.joint_length = parse<double>(f[8], where);
+    r.tool_length = parse<double>(f[9], where);
+    r.collision_checks = parse<long>(f[10], where);
+    r.iterations = parse<long>(f[11], where);
+    r.recheck_passed = parse<int>(f[12], where) != 0;
+    runs.push_back(std::move(r));
+  }
+  return runs;
 }
 
 std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit,

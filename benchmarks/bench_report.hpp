@@ -1,6 +1,7 @@
 // Outputs of the comparison harness: the summary table (text and Markdown), an SVG plot of
-// planning time per planner, and a log in OMPL's benchmark format, which Debian's
-// ompl_benchmark_statistics turns into the database Planner Arena reads.
+// planning time per planner, a log in OMPL's benchmark format, which Debian's
+// ompl_benchmark_statistics turns into the database Planner Arena reads, and runs.tsv, every
+// run's measurements, from which `manip-bench --merge` summarises the shards of a campaign.
 #pragma once
 
 #include <map>
@@ -12,7 +13,7 @@
 namespace manip::bench {
 
 struct Run {
-  std::string planner;  // e.g. "native/sat2d"
+  std::string planner;  // planner/collision, e.g. "native/sat2d"
   std::string scenario;
   unsigned seed = 0;
   bool solved = false;
@@ -35,6 +36,11 @@ std::map<std::string, std::map<std::string, Summary>> summarise(
     const std::vector<Run>& runs);  // planner -> scenario
 std::string table(const std::vector<Run>& runs, bool markdown);
 std::string plotSvg(const std::vector<Run>& runs);
+// One run a line, tab-separated, every field, times to the last bit: merged shards give the
+// table one unsharded run would.
+std::string runsTsv(const std::vector<Run>& runs);
+// Throws Error with file:line for anything but runsTsv's format.
+std::vector<Run> readRunsTsv(const std::string& file);
 std::string omplLog(const std::vector<Run>& runs, const std::string& experiment, double time_limit,
                     unsigned seed, double total_time);
 

@@ -1,21 +1,27 @@
 // manip-bench: the planner comparison harness. Every scenario (a scene file with a request)
-// is planned by every planner config with every collision plugin, `--runs` times with
-// different seeds; each run's paths are re-checked independently. Results go to stdout as a
-// table, and with --out to results.md, plot.svg and ompl.log (OMPL's benchmark log format).
+// is planned by every planner with every collision world, `--runs` times with different
+// seeds, on the robot of `--config`; each run's paths are re-checked independently. Planners
+// and collision worlds are plugins named as in a config, with their parameters if needed.
+// Results go to stdout as a table, and with --out to results.md, plot.svg, ompl.log (OMPL's
+// benchmark log format) and runs.tsv.
 //
 //   build/bin/manip-bench --runs 20 --out bench-results
-//   build/bin/manip-bench --shard 1/4 ...   (run a quarter of the runs; merge the ompl.log files)
+//   build/bin/manip-bench --planners 'native,my_planner,ompl{planner: BiTRRT}' --collision bullet
+//   build/bin/manip-bench --shard 1/4 --out s1 ...   (a quarter of the runs: one machine's part)
+//   build/bin/manip-bench --merge s1 s2 s3 s4 --out all   (the table of all the shards' runs)
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
+#include <tuple>
 
 #include "bench_report.hpp"
+#include "bench_setup.hpp"
 #include "cli.hpp"
 #include "manip/grasper.hpp"
 #include "path_check.hpp"
-#include "test_support.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -23,38 +29,9 @@ using namespace manip;
 
 namespace {
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ','))
-    if (!part.empty()) parts.push_back(part);
-  return parts;
-}
-
-// A robot config for one planner and one collision plugin, written next to the others.
-std::string writeConfig(const fs::path& folder, const fs::path& urdf, const std::string& planner,
-                        const std::string& collision) {
-  const std::string planner_entry =
-      planner == "native" ? "{ plugin: rrt_connect }"
-      : planner.rfind("ompl:", 0) == 0
-          ? "{ plugin: ompl, planner: " + planner.substr(5) + " }"
-          : throw Error("unknown planner '" + planner + "' (native or ompl:NAME)");
-  if (collision != "sat2d" && collision != "bullet")
-    throw Error("unknown collision plugin '" + collision + "' (sat2d or bullet)");
-  const fs::path file =
-      folder / (planner.substr(planner.find(':') + 1) + "_" + collision + ".yaml");
-  std::ofstream(file)
-      << "robot: { urdf: " << urdf.string() << ", base_link: base, tool_link: gripper }\nplugins:\n"
-      << "  arm_model: { plugin: urdf_arm }\n  ik_solver: { plugin: planar3_analytic_ik }\n"
-      << "  collision_world: { plugin: " << collision
-      << "_collision }\n  planner: " << planner_entry << "\n"
-      << "  motion_constraint: { plugin: cbracket }\n";
-  return file.string();
-}
-
-bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request request,
-                   unsigned seed) {
+bench::Run measure(const bench::Setup& setup, const Scene& scene, Request request, unsigned seed) {
+  const Robot& robot = *setup.robot;
+  Grasper& grasper = *setup.grasper;
   request.seed = seed;
   const auto started = std::chrono::steady_clock::now();
   const GraspResult result = grasper.plan(scene, request);
@@ -69,7 +46,7 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
   run.planner_time = result.planning_time;
   if (!result.ok) return run;
   // The independent re-check: the unpadded scene, 10x the planner's resolution.
-  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
+  const auto world = setup.recheck_world->clone();
   for (const auto& o : scene.objects) world->addObject(o.spec);
   run.recheck_passed = true;
   for (const Phase& phase : result.phases) {
@@ -91,7 +68,7 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
     std::optional<test::BracketRule> rule;
     if (phase.name == "deliver") {
       world->setObjectMode(request.object, ObjectMode::attached, phase.path.front());
-      rule = test::BracketRule{};
+      rule = setup.recheck_rule;
     }
     if (const auto problem =
             test::recheckPath(robot.arm(), *world, phase.path,
@@ -106,82 +83,106 @@ bench::Run measure(Robot& robot, Grasper& grasper, const Scene& scene, Request r
   return run;
 }
 
+// Every run of this shard: scenario by scenario, setup by setup, seed by seed; run k of the
+// whole suite belongs to shard k mod n, so n shards make exactly the runs of one.
+std::vector<bench::Run> runSuite(const po::variables_map& vm) {
+  int shard = 1, shards = 1;
+  if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 ||
+      shard < 1 || shard > shards)
+    throw Error("--shard must be i/n with 1 <= i <= n");
+  std::vector<fs::path> files;
+  const std::string folder = vm["scenarios"].as<std::string>();
+  if (!fs::is_directory(folder)) throw Error("--scenarios: no folder " + folder);
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error("no scene files in " + folder);
+
+  GrasperOptions options;
+  options.planning.time_limit = vm["time-limit"].as<double>();
+  std::vector<bench::Setup> setups = bench::makeSetups(
+      vm["config"].as<std::string>(), bench::splitList(vm["planners"].as<std::string>()),
+      bench::splitList(vm.count("collision") ? vm["collision"].as<std::string>() : ""), options);
+
+  const int runs = vm["runs"].as<int>();
+  const long total = static_cast<long>(files.size() * setups.size()) * runs;
+  std::vector<bench::Run> results;
+  long index = 0;
+  for (const auto& file : files) {
+    const Scene scene = Scene::load(file.string());
+    if (!scene.request) throw Error(file.string() + ": no request to benchmark");
+    Request request = *scene.request;
+    request.time_limit = options.planning.time_limit;
+    for (const auto& setup : setups)
+      for (int r = 0; r < runs; ++r, ++index) {
+        if (index % shards != shard - 1) continue;
+        bench::Run run =
+            measure(setup, scene, request, vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
+        run.planner = setup.name;
+        run.scenario = file.stem().string();
+        results.push_back(run);
+        if (results.size() % 50 == 0)
+          std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs ("
+                    << file.stem().string() << ", " << setup.name << ")\n";
+      }
+  }
+  return results;
+}
+
+// The runs of several --out folders (a campaign's shards), each run once.
+std::vector<bench::Run> mergeRuns(const std::vector<std::string>& folders) {
+  std::vector<bench::Run> all;
+  std::set<std::tuple<std::string, std::string, unsigned>> seen;
+  for (const auto& folder : folders)
+    for (bench::Run& run : bench::readRunsTsv((fs::path(folder) / "runs.tsv").string())) {
+      if (!seen.emplace(run.planner, run.scenario, run.seed).second)
+        throw Error(folder + ": " + run.planner + " on " + run.scenario + " with seed " +
+                    std::to_string(run.seed) +
+                    " is in an earlier folder too (a shard given twice?)");
+      all.push_back(std::move(run));
+    }
+  return all;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   po::options_description options("manip-bench: compare planners on a scenario suite");
   options.add_options()("help,h", "this help")(
+      "config",
+      po::value<std::string>()->default_value(
+          (bench::dataDir() / "config/handeye_sim.yaml").string()),
+      "robot config: the arm, and every role the options below do not set")(
       "scenarios",
-      po::value<std::string>()->default_value(MANIP_SOURCE_DIR "/benchmarks/scenarios"),
+      po::value<std::string>()->default_value((bench::dataDir() / "benchmarks/scenarios").string()),
       "folder of scene files")(
       "planners",
       po::value<std::string>()->default_value(
           "native,ompl:RRTConnect,ompl:RRT,ompl:BiTRRT,ompl:KPIECE1,ompl:PRM"),
-      "comma list: native, ompl:NAME")(
-      "collision", po::value<std::string>()->default_value("sat2d"), "comma list: sat2d, bullet")(
-      "runs", po::value<int>()->default_value(10), "runs per planner and scenario")(
+      "comma list of planner plugins, each NAME or NAME{YAML flow mapping of its parameters}; "
+      "native = rrt_connect, ompl:NAME = ompl{planner: NAME}")(
+      "collision", po::value<std::string>(),
+      "comma list of collision_world plugins, the same way (sat2d, bullet short forms); default: "
+      "the config's")("runs", po::value<int>()->default_value(10), "runs per planner and scenario")(
       "seed", po::value<unsigned>()->default_value(1), "first seed")(
       "time-limit", po::value<double>()->default_value(10.0), "seconds per request")(
       "shard", po::value<std::string>()->default_value("1/1"),
       "i/n: run every n-th run, starting with the i-th")(
-      "out", po::value<std::string>(), "folder for results.md, plot.svg and ompl.log");
+      "merge", po::value<std::vector<std::string>>()->multitoken(),
+      "instead of running: summarise the runs.tsv of these --out folders (a campaign's shards)")(
+      "out", po::value<std::string>(), "folder for results.md, plot.svg, ompl.log and runs.tsv");
   try {
     po::variables_map vm;
     if (!cli::parseCommandLine(argc, argv, options, vm)) return 0;
-    int shard = 1, shards = 1;
-    if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 ||
-        shard < 1 || shard > shards)
-      throw Error("--shard must be i/n with 1 <= i <= n");
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(vm["scenarios"].as<std::string>()))
-      if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw Error("no scene files in " + vm["scenarios"].as<std::string>());
-    const fs::path configs =
-        fs::temp_directory_path() / ("manip-bench-" + std::to_string(getpid()));
-    fs::create_directories(configs);
-    const fs::path urdf = fs::path(MANIP_SOURCE_DIR) / "robots/handeye/handeye.urdf";
-
-    struct Setup {
-      std::string name;
-      std::unique_ptr<Robot> robot;
-      std::unique_ptr<Grasper> grasper;
-    };
-    std::vector<Setup> setups;
-    for (const auto& collision : split(vm["collision"].as<std::string>()))
-      for (const auto& planner : split(vm["planners"].as<std::string>())) {
-        Setup setup{planner + "/" + collision,
-                    Robot::load(writeConfig(configs, urdf, planner, collision)), nullptr};
-        GrasperOptions grasper_options;
-        grasper_options.planning.time_limit = vm["time-limit"].as<double>();
-        setup.grasper = std::make_unique<Grasper>(*setup.robot, grasper_options);
-        setups.push_back(std::move(setup));
-      }
-    fs::remove_all(configs);
-
-    const int runs = vm["runs"].as<int>();
-    const long total = static_cast<long>(files.size() * setups.size()) * runs;
-    std::vector<bench::Run> results;
+    const bool merging = vm.count("merge") > 0;
+    if (merging)
+      for (const char* option :
+           {"config", "scenarios", "planners", "collision", "runs", "seed", "time-limit", "shard"})
+        if (vm.count(option) && !vm[option].defaulted())
+          throw Error(std::string("--merge takes only --out, not --") + option);
     const auto started = std::chrono::steady_clock::now();
-    long index = 0;
-    for (const auto& file : files) {
-      const Scene scene = Scene::load(file.string());
-      if (!scene.request) throw Error(file.string() + ": no request to benchmark");
-      Request request = *scene.request;
-      request.time_limit = vm["time-limit"].as<double>();
-      for (auto& setup : setups)
-        for (int r = 0; r < runs; ++r, ++index) {
-          if (index % shards != shard - 1) continue;
-          bench::Run run = measure(*setup.robot, *setup.grasper, scene, request,
-                                   vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
-          run.planner = setup.name;
-          run.scenario = file.stem().string();
-          results.push_back(run);
-          if (results.size() % 50 == 0)
-            std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs ("
-                      << file.stem().string() << ", " << setup.name << ")\n";
-        }
-    }
+    const std::vector<bench::Run> results =
+        merging ? mergeRuns(vm["merge"].as<std::vector<std::string>>()) : runSuite(vm);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::cout << bench::table(results, false);
@@ -193,11 +194,14 @@ int main(int argc, char** argv) {
       fs::create_directories(out);
       std::ofstream(out / "results.md") << bench::table(results, true);
       std::ofstream(out / "plot.svg") << bench::plotSvg(results);
-      std::ofstream(out / "ompl.log")
-          << bench::omplLog(results, "manip_suite", vm["time-limit"].as<double>(),
-                            vm["seed"].as<unsigned>(), seconds);
-      std::cerr << "manip-bench: wrote " << (out / "results.md").string()
-                << ", plot.svg and ompl.log\n";
+      std::ofstream(out / "runs.tsv") << bench::runsTsv(results);
+      // A campaign's database is made from the shards' own logs (each names its machine).
+      if (!merging)
+        std::ofstream(out / "ompl.log")
+            << bench::omplLog(results, "manip_suite", vm["time-limit"].as<double>(),
+                              vm["seed"].as<unsigned>(), seconds);
+      std::cerr << "manip-bench: wrote " << (out / "results.md").string() << ", plot.svg, "
+                << (merging ? "" : "ompl.log, ") << "runs.tsv\n";
     }
     return recheck_failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {

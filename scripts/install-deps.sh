@@ -6,7 +6,7 @@ packages=(
   libassimp-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libboost-program-options-dev libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev cmake g++ ninja-build pkg-config
-  libtinyxml-dev libconsole-bridge-dev nlohmann-json3-dev chromium ompl-demos ccache
+  libtinyxml-dev libconsole-bridge-dev nlohmann-json3-dev chromium ompl-demos ccache parallel
 )
 missing=()
 for p in "${packages[@]}"; do

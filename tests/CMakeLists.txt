@@ -34,7 +34,8 @@ add_dependencies(test_cli manip_cli)
 # Installs into a temporary prefix and builds an out-of-tree plugin with find_package(manip).
 add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
-          -DWORK_DIR=${PROJECT_BINARY_DIR}/out_of_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run.cmake)
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/out_of_tree -DWITH_BENCH=${MANIP_BUILD_BENCHMARKS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run.cmake)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
 manip_add_test(test_urdf_arm SOURCES test_urdf_arm.cpp)
 manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)
@@ -62,7 +63,12 @@ set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"co
 manip_add_test(test_viewer SOURCES test_viewer.cpp)
 add_dependencies(test_viewer tictactoe)
 if(MANIP_BUILD_BENCHMARKS)
-  add_test(NAME bench_harness COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_harness_test.sh $<TARGET_FILE:manip_bench> ${PROJECT_SOURCE_DIR})
+  # The comparison harness: its outputs, its refusals, and campaigns sharded with
+  # scripts/bench-campaign.sh (GNU parallel, Slurm) against one unsharded run.
+  foreach(test harness errors campaign)
+    add_test(NAME bench_${test} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_${test}_test.sh
+      $<TARGET_FILE:manip_bench> ${PROJECT_SOURCE_DIR})
+  endforeach()
 endif()
 manip_add_test(test_dynamixel SOURCES test_dynamixel.cpp LIBRARIES virtual_ax12)
 add_dependencies(test_dynamixel tictactoe manip_cli)

@@ -1,26 +1,37 @@
 #!/usr/bin/env bash
 # The comparison harness end to end on two scenarios: its outputs exist, the re-check passes,
-# and Debian's ompl_benchmark_statistics turns its log into a Planner Arena database.
+# a planner with parameters gets a row of its own named with them, a config's roles are used
+# where the command line sets none, and Debian's ompl_benchmark_statistics turns its log into
+# a Planner Arena database.
 set -euo pipefail
 bench="$1"; source_dir="$2"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 mkdir "$work/scenarios"
 cp "$source_dir/benchmarks/scenarios/square4.yaml" "$source_dir/benchmarks/scenarios/game_move2.yaml" "$work/scenarios/"
-"$bench" --scenarios "$work/scenarios" --planners native,ompl:RRTConnect --collision sat2d,bullet --runs 2 --out "$work/out" > "$work/table.txt"
-grep -q "re-check failures: 0 of 16 runs" "$work/table.txt"
+bitrrt='ompl{planner: BiTRRT, parameters: {range: 0.3}}'
+"$bench" --scenarios "$work/scenarios" --planners "native,ompl:RRTConnect,$bitrrt" --collision sat2d,bullet --runs 2 --out "$work/out" > "$work/table.txt"
+grep -q "re-check failures: 0 of 24 runs" "$work/table.txt"
 grep -q "native/bullet" "$work/out/results.md"
+grep -qF "| $bitrrt/sat2d | ALL |" "$work/out/results.md"
+grep -qF "| $bitrrt/bullet | square4 |" "$work/out/results.md"
 grep -q "<svg" "$work/out/plot.svg"
+[ "$(wc -l < "$work/out/runs.tsv")" -eq 25 ]  # a header and one line a run
+# Without --collision the config's collision world plays (this one's is Bullet).
+"$bench" --config "$source_dir/tests/config/handeye_bullet_rrt.yaml" --scenarios "$work/scenarios" --planners native --runs 1 > "$work/config.txt"
+grep -q "^native/bullet  *ALL " "$work/config.txt"
+! grep -q "sat2d" "$work/config.txt"
 # Two shards make the same runs as one, split in two.
 "$bench" --scenarios "$work/scenarios" --planners native --runs 2 --shard 1/2 --out "$work/s1" > /dev/null
 "$bench" --scenarios "$work/scenarios" --planners native --runs 2 --shard 2/2 --out "$work/s2" > /dev/null
 ompl_benchmark_statistics "$work/out/ompl.log" "$work/s1/ompl.log" "$work/s2/ompl.log" -d "$work/bench.db" > /dev/null
-python3 - "$work/bench.db" <<'PY'
+python3 - "$work/bench.db" "$bitrrt" <<'PY'
 import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 runs = db.execute("select count(*) from runs").fetchone()[0]
 planners = {row[0] for row in db.execute("select name from plannerConfigs")}
-assert runs == 16 + 2 + 2, runs
+assert runs == 24 + 2 + 2, runs
 assert "manip_native_sat2d" in planners and "manip_ompl:RRTConnect_bullet" in planners, planners
+assert "manip_" + sys.argv[2] + "_sat2d" in planners, planners
 solved = db.execute("select min(solved) from runs").fetchone()[0]
 assert solved == 1, solved
 print("ok:", runs, "runs,", sorted(planners))

@@ -21,6 +21,9 @@ struct RobotDescription {
 struct RoleEntry {
   std::string plugin;  // a plugin name or a library path
   YAML::Node node;     // the whole entry; the plugin reads its keys other than `plugin`
+  // Where `node` was read, for messages: the config file (relative paths in the entry resolve
+  // against its folder), or what a program parsed it from (manip-bench's "--planners 'ompl{}'").
+  std::string source;
 };
 
 struct RobotConfig {
@@ -37,5 +40,7 @@ struct RobotConfig {
 // Reads a whole YAML file; a parse error becomes a ConfigError at its line. Duplicate keys in
 // any mapping are rejected (yaml-cpp keeps the last one silently).
 YAML::Node loadYamlFile(const std::string& path);
+// The same checks for YAML given as text (a command-line value); `source` names it in messages.
+YAML::Node loadYamlText(const std::string& text, const std::string& source);
 
 }  // namespace manip

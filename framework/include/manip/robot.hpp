@@ -19,6 +19,10 @@ class MANIP_API Robot {
   // Loads the config and every plugin it names. Throws ConfigError pointing at the entry that
   // failed (file:line:column), with the loader's explanation.
   static std::unique_ptr<Robot> load(const std::string& config_path);
+  // The same from a loaded config, which the caller may have changed (manip-bench puts the
+  // planner and collision world of its command line in the roles). Each role's messages name
+  // its entry's source.
+  static std::unique_ptr<Robot> create(RobotConfig config);
 
   const RobotConfig& config() const { return config_; }
   const ArmModel& arm() const { return *arm_; }

@@ -47,7 +47,7 @@ RobotConfig RobotConfig::load(const std::string& path) {
     const std::string role = entry.first.Scalar();
     const YAML::Node node = entry.second;
     if (!node.IsMap()) r.fail(node, "plugins." + role + " must be a mapping like { plugin: NAME }");
-    config.roles[role] = RoleEntry{requireText(node, "plugin", "plugins." + role), node};
+    config.roles[role] = RoleEntry{requireText(node, "plugin", "plugins." + role), node, path};
   }
   for (const std::string required : {"arm_model", "ik_solver", "collision_world", "planner"}) {
     if (!config.roles.contains(required))

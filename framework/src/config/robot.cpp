@@ -1,5 +1,7 @@
 #include "manip/robot.hpp"
 
+#include <utility>
+
 #include "manip/plugin_loader.hpp"
 #include "manip/plugin_params.hpp"
 
@@ -12,7 +14,8 @@ std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& 
   const auto found = config.roles.find(Role::kRole);
   if (found == config.roles.end()) return nullptr;
   const RoleEntry& entry = found->second;
-  PluginParams params(entry.node, config.file, std::string(Role::kRole) + " '" + entry.plugin + "'",
+  const std::string& source = entry.source.empty() ? config.file : entry.source;
+  PluginParams params(entry.node, source, std::string(Role::kRole) + " '" + entry.plugin + "'",
                       {"plugin"});
   PluginContext context{params, base.robot, base.arm, base.ik};
   try {
@@ -20,15 +23,19 @@ std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& 
   } catch (const ConfigError&) {
     throw;  // already points at the offending key
   } catch (const Error& e) {
-    failAt(config.file, entry.node["plugin"], std::string(Role::kRole) + ": " + e.what());
+    failAt(source, entry.node["plugin"], std::string(Role::kRole) + ": " + e.what());
   }
 }
 
 }  // namespace
 
 std::unique_ptr<Robot> Robot::load(const std::string& config_path) {
+  return create(RobotConfig::load(config_path));
+}
+
+std::unique_ptr<Robot> Robot::create(RobotConfig loaded) {
   auto robot = std::make_unique<Robot>();
-  robot->config_ = RobotConfig::load(config_path);
+  robot->config_ = std::move(loaded);
   const RobotConfig& config = robot->config_;
   const PluginLoader loader(config.plugin_paths);
 

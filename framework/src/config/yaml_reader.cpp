@@ -158,8 +158,11 @@ std::string readLimited(const std::string& file) {
 
 YamlReader::YamlReader(std::string file) : file_(std::move(file)) {}
 
-YAML::Node YamlReader::load() const {
-  const std::string text = readLimited(file_);
+YAML::Node YamlReader::load() const { return parse(readLimited(file_)); }
+
+YAML::Node YamlReader::parse(const std::string& text) const {
+  if (text.size() > kMaxFileBytes)
+    throw ConfigError(file_, 0, 0, "text is too large for a YAML input");
   YAML::Node root;
   try {
     {
@@ -285,6 +288,10 @@ std::string YamlReader::resolvePath(const std::string& path) const {
 // The public entry points, kept for plugins and apps that read YAML of their own.
 
 YAML::Node loadYamlFile(const std::string& path) { return YamlReader(path).load(); }
+
+YAML::Node loadYamlText(const std::string& text, const std::string& source) {
+  return YamlReader(source).parse(text);
+}
 
 std::string where(const std::string& file, const YAML::Node& node) {
   return YamlReader(file).where(node);

@@ -32,6 +32,8 @@ class YamlReader {
   // recursive walk follows forever), nesting deeper than kMaxDepth (counting what aliases bring
   // in), alias expansion beyond kMaxAliasedNodes, and duplicate keys (yaml-cpp keeps the last).
   YAML::Node load() const;
+  // The same for `text`, read from somewhere else than the file (the file names it in messages).
+  YAML::Node parse(const std::string& text) const;
 
   // "file:line:column: " for `node`, or "file: " for a node that was not read from the file.
   std::string where(const YAML::Node& node) const;

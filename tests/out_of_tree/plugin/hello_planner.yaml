@@ -1,5 +1,5 @@
-# hello_planner with the installed first-party plugins in the other roles. The framework does
-# not install robot descriptions: the URDF is the source tree's.
+# hello_planner with the installed first-party plugins in the other roles. The URDF is the
+# source tree's (an install has it in <prefix>/share/manip/robots too).
 robot:
   urdf: ../../../robots/handeye/handeye.urdf
   base_link: base
