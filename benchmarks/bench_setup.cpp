@@ -76,7 +76,7 @@ std::vector<std::string> splitList(const std::string& list) {
   }
   items.push_back(item);
   std::vector<std::string> kept;
-  for (auto& text : items)
+  for (const auto& text : items)
     if (!trim(text).empty()) kept.push_back(trim(text));
   return kept;
 }
@@ -85,14 +85,12 @@ Choice parseChoice(const std::string& written, const std::string& option, const 
   const std::string item = trim(written);
   const std::string source = option + " '" + item + "'";
   const size_t brace = std::min(item.find('{'), item.size());
-  YAML::Node node(YAML::NodeType::Map);
-  if (brace < item.size()) {
-    node = parseAt(item, brace, item.size(), source);
-    if (!node.IsMap())
-      failAt(source, node, "the parameters must be one YAML flow mapping, like {key: value}");
-    if (const YAML::Node& given = node; given["plugin"])
-      failAt(source, given["plugin"], "the plugin is named before the braces, not by 'plugin'");
-  }
+  YAML::Node node = brace < item.size() ? parseAt(item, brace, item.size(), source)
+                                        : YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap())
+    failAt(source, node, "the parameters must be one YAML flow mapping, like {key: value}");
+  if (const YAML::Node& given = node; given["plugin"])
+    failAt(source, given["plugin"], "the plugin is named before the braces, not by 'plugin'");
   if (brace == 0) failAt(source, node, "no plugin name before the parameters");
   size_t name_end = brace;
   if (role == "planner" && item.starts_with("ompl:")) {

@@ -97,6 +97,14 @@ std::vector<bench::Run> runSuite(const po::variables_map& vm) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw Error("no scene files in " + folder);
+  // Every input is read before the first run: a bad one must not stop a campaign half way.
+  std::vector<Scene> scenes;
+  for (const auto& file : files) {
+    scenes.push_back(Scene::load(file.string()));
+    if (!scenes.back().request) throw Error(file.string() + ": no request to benchmark");
+  }
+  const int runs = vm["runs"].as<int>();
+  if (runs < 1) throw Error("--runs must be at least 1");
 
   GrasperOptions options;
   options.planning.time_limit = vm["time-limit"].as<double>();
@@ -104,26 +112,24 @@ std::vector<bench::Run> runSuite(const po::variables_map& vm) {
       vm["config"].as<std::string>(), bench::splitList(vm["planners"].as<std::string>()),
       bench::splitList(vm.count("collision") ? vm["collision"].as<std::string>() : ""), options);
 
-  const int runs = vm["runs"].as<int>();
   const long total = static_cast<long>(files.size() * setups.size()) * runs;
   std::vector<bench::Run> results;
   long index = 0;
-  for (const auto& file : files) {
-    const Scene scene = Scene::load(file.string());
-    if (!scene.request) throw Error(file.string() + ": no request to benchmark");
-    Request request = *scene.request;
+  for (size_t f = 0; f < files.size(); ++f) {
+    Request request = *scenes[f].request;
     request.time_limit = options.planning.time_limit;
+    const std::string scenario = files[f].stem().string();
     for (const auto& setup : setups)
       for (int r = 0; r < runs; ++r, ++index) {
         if (index % shards != shard - 1) continue;
-        bench::Run run =
-            measure(setup, scene, request, vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
+        bench::Run run = measure(setup, scenes[f], request,
+                                 vm["seed"].as<unsigned>() + static_cast<unsigned>(r));
         run.planner = setup.name;
-        run.scenario = file.stem().string();
+        run.scenario = scenario;
         results.push_back(run);
         if (results.size() % 50 == 0)
-          std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs ("
-                    << file.stem().string() << ", " << setup.name << ")\n";
+          std::cerr << "manip-bench: " << index + 1 << " of " << total << " runs (" << scenario
+                    << ", " << setup.name << ")\n";
       }
   }
   return results;

@@ -137,6 +137,33 @@ TEST_F(ConfigTest, PluginConstructorFails) {
   expectError(replaced("{ plugin: test_planner }", "{ plugin: test_planner, fail: true }"), 9,
               "test_planner was asked to fail");
 }
+// A program may put an entry of its own into a loaded config (manip-bench does, from its
+// command line): the plugin is created from it, and messages name where the entry came from.
+TEST_F(ConfigTest, ARoleEntryFromElsewhereNamesItsSource) {
+  const RobotConfig loaded = RobotConfig::load(dir.write("robot.yaml", kGood));
+  const std::string source = "--planners 'test_planner{fial: true}'";
+  auto withPlanner = [&](const std::string& text) {
+    RobotConfig config = loaded;
+    YAML::Node node = loadYamlText(text, source);
+    node["plugin"] = "test_planner";
+    config.roles["planner"] = RoleEntry{"test_planner", node, source};
+    return config;
+  };
+  EXPECT_EQ(Robot::create(withPlanner("{fail: false}"))->pluginName("planner"), "test_planner");
+  try {
+    Robot::create(withPlanner("            {fial: true}"));  // where it stands in the item
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr(source + ":1:14: planner 'test_planner': unknown parameter 'fial'"));
+  }
+  try {
+    loadYamlText("{fail: [true}", source);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(source + ":1:13: invalid YAML"));
+  }
+}
 TEST_F(ConfigTest, PluginPathsWrongType) {
   expectError(replaced("plugins:\n", "plugin_paths: 3\nplugins:\n"), 5,
               "'plugin_paths' must be a list");
