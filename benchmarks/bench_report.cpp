@@ -18,6 +18,14 @@ constexpr const char* kRunsHeader =
     "planner\tscenario\tseed\tsolved\terror\tplanning_time\tplanner_time\tsmoothing_time\t"
     "joint_length\ttool_length\tcollision_checks\titerations\trecheck_passed";
 
+// Planner names carry the parameters users typed: `<` or `&` in one must not break the SVG.
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
 // The shortest text that reads back as the same double.
 std::string exact(double value) {
   char text[32];
@@ -144,7 +152,7 @@ std::string plotSvg(const std::vector<Run>& runs) {
     const Summary& all = s.at("ALL");
     const int y = top + i++ * (bar + 10);
     out << "<text x=\"" << left - 8 << "\" y=\"" << y + bar * 0.7 << "\" text-anchor=\"end\">"
-        << planner << " (" << 100 * all.solved / std::max(1, all.runs) << "%)</text>\n";
+        << xmlEscaped(planner) << " (" << 100 * all.solved / std::max(1, all.runs) << "%)</text>\n";
     if (!std::isnan(all.median)) {
       out << "<rect x=\"" << left << "\" y=\"" << y << "\" width=\"" << x(all.median) - left
           << "\" height=\"" << bar << "\" fill=\"#4a7bd0\"/>\n";

@@ -14,7 +14,7 @@ grep -q "re-check failures: 0 of 24 runs" "$work/table.txt"
 grep -q "native/bullet" "$work/out/results.md"
 grep -qF "| $bitrrt/sat2d | ALL |" "$work/out/results.md"
 grep -qF "| $bitrrt/bullet | square4 |" "$work/out/results.md"
-grep -q "<svg" "$work/out/plot.svg"
+python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$work/out/plot.svg"
 [ "$(wc -l < "$work/out/runs.tsv")" -eq 25 ]  # a header and one line a run
 # Without --collision the config's collision world plays (this one's is Bullet).
 "$bench" --config "$source_dir/tests/config/handeye_bullet_rrt.yaml" --scenarios "$work/scenarios" --planners native --runs 1 > "$work/config.txt"
