@@ -66,6 +66,19 @@ void BM_PlanarToolPose(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanarToolPose);
 
+// One step of a walk along a straight joint motion: every link frame and the tool frame, by a
+// complex multiplication per joint (the frames the c-bracket and sat2d_collision walk with).
+void BM_PlanarWalkStep(benchmark::State& state) {
+  const PlanarChain& planar = *handEye().planarChain();
+  const auto& qs = configurations();
+  PlanarChain::Walk walk(planar, qs[0], qs[1], 1 << 30);
+  for (auto _ : state) {
+    walk.next();
+    benchmark::DoNotOptimize(walk.tool());
+  }
+}
+BENCHMARK(BM_PlanarWalkStep);
+
 void BM_IkSolve(benchmark::State& state) {
   std::vector<PlanarPose> targets;
   for (const auto& q : configurations()) targets.push_back(handEye().toolPose(q));
@@ -102,6 +115,32 @@ void BM_CollisionTicTacToe_Bullet(benchmark::State& state) {
 }
 BENCHMARK(BM_CollisionTicTacToe_Sat);
 BENCHMARK(BM_CollisionTicTacToe_Bullet);
+
+// A motion check of 20 steps (0.1 rad at the planners' 5 mrad resolution) on the full board, per
+// configuration checked: sat2d's own checkSegment (the closed form's coarse-to-fine walk)
+// against the interface's default (inCollision one configuration at a time, coarse to fine).
+void segmentCheck(benchmark::State& state, bool own) {
+  const auto w = world("sat2d_collision", test::fullBoardScene());
+  const auto& qs = configurations();
+  size_t i = 0;
+  long checked = 0, colliding = 0;
+  for (auto _ : state) {
+    const JointVector& from = qs[i++ & 1023];
+    const JointVector to = from + JointVector::Constant(3, 0.1);
+    const CollisionWorld::SegmentCheck check =
+        own ? w->checkSegment(from, to, 20) : w->CollisionWorld::checkSegment(from, to, 20);
+    checked += check.checked;
+    colliding += check.collides;
+  }
+  state.counters["configurations"] = benchmark::Counter(
+      static_cast<double>(checked), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["colliding"] =
+      benchmark::Counter(static_cast<double>(colliding) / static_cast<double>(i));
+}
+void BM_SegmentCheck_Sat(benchmark::State& state) { segmentCheck(state, true); }
+void BM_SegmentCheck_SatOneByOne(benchmark::State& state) { segmentCheck(state, false); }
+BENCHMARK(BM_SegmentCheck_Sat);
+BENCHMARK(BM_SegmentCheck_SatOneByOne);
 
 void BM_CollisionScaling_Sat(benchmark::State& state) {
   collisionCheck(state, "sat2d_collision", test::clutterScene(static_cast<int>(state.range(0)), 5));

@@ -144,9 +144,18 @@ class PlanarChain {
     double increment = 0.0;
     for (int j = 0; j < dof(); ++j) {
       increment += joints_[j].sign * delta[j];
-      turns[j] = {std::cos(increment), std::sin(increment)};
+      turns[j] = cosSin(increment);
     }
     return turns;
+  }
+
+  // A walk's increments are small: below 0.05 rad the Taylor series to x^10 is exact in double
+  // precision (the next term is under 1e-21) and costs a few multiplications, not a libm call.
+  static std::array<double, 2> cosSin(double x) {
+    if (std::abs(x) >= 0.05) return {std::cos(x), std::sin(x)};
+    const double x2 = x * x;
+    return {1.0 - x2 / 2 * (1.0 - x2 / 12 * (1.0 - x2 / 30 * (1.0 - x2 / 56 * (1.0 - x2 / 90)))),
+            x * (1.0 - x2 / 6 * (1.0 - x2 / 20 * (1.0 - x2 / 42 * (1.0 - x2 / 72))))};
   }
 
   Turns squared(const Turns& turns) const {
