@@ -13,6 +13,14 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 
+JointVector randomWithinLimits(const ArmModel& arm, std::mt19937& rng) {
+  JointVector q(arm.dof());
+  for (int j = 0; j < arm.dof(); ++j)
+    q[j] =
+        std::uniform_real_distribution<double>(arm.joints()[j].lower, arm.joints()[j].upper)(rng);
+  return q;
+}
+
 // How far a planar frame is from a 3D one projected onto the plane: position and rotation.
 double frameError(const planar::Frame2& planar, const Eigen::Isometry3d& general) {
   return std::max({std::abs(planar.t.x() - general.translation().x()),
@@ -173,13 +181,7 @@ TEST(UrdfArm, PlanarWalkAgreesWithTheGeneralChainAtEveryStep) {
   const auto arm = test::loadArm();
   const PlanarChain& planar = *arm->planarChain();
   std::mt19937 rng(5);
-  auto random = [&] {
-    JointVector q(arm->dof());
-    for (int j = 0; j < arm->dof(); ++j)
-      q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
-                                                    arm->joints()[j].upper)(rng);
-    return q;
-  };
+  auto random = [&] { return randomWithinLimits(*arm, rng); };
   std::vector<Eigen::Isometry3d> links;
   double worst = 0.0;
   for (const int steps : {1, 2, 7, 63, 64, 65, 200, 3000}) {
@@ -207,13 +209,7 @@ TEST(UrdfArm, PlanarCoarseToFineVisitAgreesWithTheGeneralChain) {
   const auto arm = test::loadArm();
   const PlanarChain& planar = *arm->planarChain();
   std::mt19937 rng(8);
-  auto random = [&] {
-    JointVector q(arm->dof());
-    for (int j = 0; j < arm->dof(); ++j)
-      q[j] = std::uniform_real_distribution<double>(arm->joints()[j].lower,
-                                                    arm->joints()[j].upper)(rng);
-    return q;
-  };
+  auto random = [&] { return randomWithinLimits(*arm, rng); };
   for (const int steps : {1, 2, 3, 5, 64, 129, 300, 2000}) {
     const JointVector from = random(), to = random();
     std::vector<int> order;
