@@ -44,7 +44,10 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
     scene.objects.push_back(piece(name, test::kSpawnX, test::kSpawnY));
     resetSim(scene);
     Request request = Request::moveTo(name, {test::kSquareX[square], test::kSquareY[square]});
-    request.time_limit = 120.0;  // outcomes must not depend on how fast this machine is today
+    // Outcomes must not depend on how fast this machine is today: OMPL with Bullet takes from
+    // seconds to over 120 s for the last squares (its deliveries share the request's time, so
+    // a loaded machine changes which branches it tries).
+    request.time_limit = 300.0;
     // The plan for this scene, re-checked; then the run (which may re-plan from what it sees).
     recheck(*robot, scene, request, grasper.plan(scene, request));
     const GraspResult result = grasper.run(scene, request);
