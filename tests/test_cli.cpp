@@ -159,5 +159,23 @@ request: { type: move_to, object: a, target: [0.23, -0.23] }
   EXPECT_THAT(result.output, HasSubstr("needs a scene file and --config CFG"));
 }
 
+TEST(Cli, CheckConfigOfALoopingUrdfExitsTwoAtTheJoint) {
+  // The case: the wrist joint's parent set to its own child made check-config hang.
+  std::string urdf = test::readFile(test::handEyeUrdf());
+  const std::string parent = "<parent link=\"forearm\"/>\n    <child link=\"hand\"/>";
+  ASSERT_NE(urdf.find(parent), std::string::npos);
+  urdf.replace(urdf.find(parent), parent.find('\n'), "<parent link=\"hand\"/>");
+  test::TempDir dir;
+  const std::string file = dir.write("loop.urdf", urdf);
+  std::string yaml = test::readFile(config("handeye_sim.yaml"));
+  yaml.replace(yaml.find("../robots/handeye/handeye.urdf"), 30, "loop.urdf");
+  const std::string robot = dir.write("loop.yaml", yaml);
+  // timeout: a regression fails here instead of hanging the test run.
+  const auto result = test::runCommand("timeout 20 " + manipTool() + " check-config " + robot);
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(file + ":61: joint 'wrist' makes a loop: link 'hand' is "
+                                              "its own ancestor (hand -> hand)"));
+}
+
 }  // namespace
 }  // namespace manip

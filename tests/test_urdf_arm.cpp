@@ -3,7 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <memory>
 #include <random>
+#include <thread>
 
 #include "manip/collision_world.hpp"
 #include "test_support.hpp"
@@ -298,9 +304,108 @@ TEST(UrdfArm, NotARobot) {
   EXPECT_THAT(loadError("<world/>"), HasSubstr("not a URDF: the root element must be <robot>"));
 }
 TEST(UrdfArm, UrdfdomRejection) {
-  EXPECT_THAT(loadError("<robot name='x'><link name='a'/><joint name='j' type='revolute'><parent "
-                        "link='a'/><child link='missing'/></joint></robot>"),
-              HasSubstr("urdfdom rejected the robot description"));
+  EXPECT_THAT(
+      loadError("<robot name='x'><link name='a'/><link name='b'/></robot>"),
+      HasSubstr("urdfdom rejected the robot description: Failed to find root link: Two root "
+                "links found"));
+}
+
+// The error of loading `urdf_text`, failing the test (instead of hanging it) when the load
+// does not finish within seconds. A hung load cannot be stopped, so the process ends.
+std::string loadErrorWithin(const std::string& urdf_text, const std::string& tool = "l2") {
+  auto done = std::make_shared<std::promise<std::string>>();
+  std::future<std::string> error = done->get_future();
+  std::thread([=] { done->set_value(loadError(urdf_text, "base", tool)); }).detach();
+  if (error.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+    ADD_FAILURE() << "loading the URDF hung";
+    std::fflush(nullptr);
+    std::_Exit(1);
+  }
+  return error.get();
+}
+
+// The Hand/Eye URDF with one substring replaced (which must be there).
+std::string handEyeWith(const std::string& from, const std::string& to) {
+  std::string text = test::readFile(test::handEyeUrdf());
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+TEST(UrdfArm, WristWhoseParentIsTheHandIsALoopNotAHang) {
+  // The issue's case: the wrist joint (line 61) names its own child as its parent.
+  const std::string looped = handEyeWith("<parent link=\"forearm\"/>\n    <child link=\"hand\"/>",
+                                         "<parent link=\"hand\"/>\n    <child link=\"hand\"/>");
+  EXPECT_THAT(loadErrorWithin(looped, "gripper"),
+              HasSubstr("arm.urdf:61: joint 'wrist' makes a loop: link 'hand' is its own "
+                        "ancestor (hand -> hand)"));
+}
+TEST(UrdfArm, LoopThroughSeveralLinks) {
+  // base -> a -> b -> c -> a: every link has one parent but a, b and c.
+  const std::string urdf = R"(<robot name="r">
+  <link name="base"/><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j0" type="fixed"><parent link="base"/><child link="a"/></joint>
+  <joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint>
+</robot>)";
+  EXPECT_THAT(loadErrorWithin(urdf, "c"),
+              HasSubstr("arm.urdf:6: joint 'j3' makes a loop: link 'a' is its own ancestor "
+                        "(a -> b -> c -> a)"));
+  // Without a way in from the base it is a loop all the same.
+  std::string island = urdf;
+  const std::string j0 =
+      R"(<joint name="j0" type="fixed"><parent link="base"/><child link="a"/></joint>)";
+  island.replace(island.find(j0), j0.size(), "");
+  EXPECT_THAT(loadErrorWithin(island, "c"), HasSubstr("arm.urdf:6: joint 'j3' makes a loop"));
+}
+TEST(UrdfArm, LinkWithTwoParents) {
+  const std::string urdf =
+      smallUrdf("revolute",
+                "</link><joint name='j3' type='fixed'><parent link='base'/><child link='l2'/>"
+                "</joint><link name='l3'>");
+  EXPECT_THAT(loadErrorWithin(urdf),
+              HasSubstr("joint 'j2': link 'l2' already has the parent joint 'j3' (line 8)"));
+}
+TEST(UrdfArm, MissingParentOrChildLink) {
+  std::string urdf = smallUrdf();
+  urdf.replace(urdf.find("<child link=\"l2\"/>"), 18, "<child link=\"l9\"/>");
+  EXPECT_THAT(loadErrorWithin(urdf),
+              HasSubstr("arm.urdf:10: joint 'j2': child link 'l9' is not defined"));
+  urdf = smallUrdf();
+  urdf.replace(urdf.find("<parent link=\"l1\"/>"), 19, "");
+  EXPECT_THAT(loadErrorWithin(urdf), HasSubstr("arm.urdf:9: joint 'j2' has no <parent link="));
+}
+TEST(UrdfArm, NonFiniteNumbers) {
+  std::string urdf = smallUrdf();
+  urdf.replace(urdf.find("xyz=\"0.1 0 0\""), 13, "xyz=\"nan 0 0\"");
+  EXPECT_THAT(loadErrorWithin(urdf),
+              HasSubstr("arm.urdf:10: joint 'j2': <origin> xyz 'nan 0 0' has a number that is "
+                        "not finite"));
+  EXPECT_THAT(loadErrorWithin(smallUrdf("revolute",
+                                        "<collision><origin rpy='0 1e999 0'/>"
+                                        "<geometry><box size='1 1 1'/></geometry>"
+                                        "</collision>")),
+              HasSubstr("arm.urdf:8: link 'l1': <origin> rpy '0 1e999 0' has a number"));
+  EXPECT_THAT(loadErrorWithin(smallUrdf("revolute",
+                                        "<collision><geometry><cylinder radius='inf' "
+                                        "length='1'/></geometry></collision>")),
+              HasSubstr("link 'l1': <cylinder> radius 'inf' has a number that is not finite"));
+  urdf = smallUrdf();
+  urdf.replace(urdf.find("upper=\"1\""), 9, "upper=\"-inf\"");
+  EXPECT_THAT(loadErrorWithin(urdf), HasSubstr("arm.urdf:6: joint 'j1': <limit> upper '-inf'"));
+  urdf = smallUrdf();
+  urdf.replace(urdf.find("xyz=\"0 0 1\""), 11, "xyz=\"0 zero 1\"");
+  EXPECT_THAT(loadErrorWithin(urdf), HasSubstr("<axis> xyz '0 zero 1' is not a list of numbers"));
+}
+TEST(UrdfArm, ZeroAxis) {
+  std::string urdf = smallUrdf();
+  urdf.replace(urdf.rfind("xyz=\"0 0 1\""), 11, "xyz=\"0 0 0\"");
+  EXPECT_THAT(loadErrorWithin(urdf), HasSubstr("arm.urdf:11: joint 'j2' has a zero-length axis"));
+}
+TEST(UrdfArm, DuplicateNames) {
+  EXPECT_THAT(loadErrorWithin(smallUrdf("revolute", "</link><link name='base'>")),
+              HasSubstr("arm.urdf:8: link 'base' is defined twice (first at line 3)"));
 }
 TEST(UrdfArm, NoSuchLink) {
   EXPECT_THAT(loadError(smallUrdf(), "base", "hand"),

@@ -129,10 +129,7 @@ class UrdfArm : public ArmModel {
       if (!joint.limits || joint.limits->lower >= joint.limits->upper)
         throw Error(source.where("joint", joint.name) + "revolute joint '" + joint.name +
                     "' needs <limit lower upper> with lower < upper");
-      const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-      if (axis.norm() < 1e-9)
-        throw Error(source.where("joint", joint.name) + "joint '" + joint.name +
-                    "' has a zero axis");
+      const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);  // not zero: checked
       joints_.push_back({joint.name, joint.limits->lower, joint.limits->upper,
                          joint.limits->velocity, axis.normalized()});
       origins_.push_back(offset * origin);

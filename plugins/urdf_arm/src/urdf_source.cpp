@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "manip/types.hpp"
+#include "urdf_checks.hpp"
 
 namespace manip::urdf_arm {
 namespace {
@@ -43,6 +44,8 @@ UrdfSource::UrdfSource(const std::string& path)
                 ": not valid XML: " + xml_->ErrorDesc());
   if (!xml_->RootElement() || std::string(xml_->RootElement()->Value()) != "robot")
     throw Error(path + ":1: not a URDF: the root element must be <robot>");
+  // Before urdfdom: it links a looping graph into a model that every walk up runs around.
+  checkUrdfXml(*xml_->RootElement(), path);
 
   std::lock_guard lock(parse_mutex);
   CapturingHandler handler;
