@@ -2,9 +2,8 @@
 // dynamixel_ax12 plugin against a virtual servo bus on a pseudo-terminal, with faults.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <fstream>
-#include <sstream>
 
+#include "dynamixel_config.hpp"
 #include "manip/actuator.hpp"
 #include "manip/grasper.hpp"
 #include "protocol.hpp"
@@ -200,13 +199,7 @@ namespace {
 TEST(Ax12EndToEnd, ManipRunMovesAPieceOnTheVirtualBus) {
   test::VirtualAx12Bus bus{{1, 2, 3}, 60.0};
   test::TempDir dir;
-  std::ifstream in(test::sourceDir() / "config/handeye_dynamixel.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string config = text.str();
-  config.replace(config.find("/dev/ttyUSB0"), 12, bus.port() + "\n    time_scale: 0.02");
-  config.replace(config.find("../robots"), 9, (test::sourceDir() / "robots").string());
-  const std::string file = dir.write("dynamixel.yaml", config);
+  const std::string file = test::dynamixelConfig(dir, bus.port(), 0.02);
   const auto result =
       test::runCommand((test::binaryDir() / "bin/manip").string() + " run " +
                        (test::sourceDir() / "config/scenes/move_to_centre.yaml").string() +
@@ -250,13 +243,7 @@ namespace {
 TEST(Ax12EndToEnd, TicTacToeOnTheVirtualBus) {
   test::VirtualAx12Bus bus{{1, 2, 3}, 80.0};
   test::TempDir dir;
-  std::ifstream in(test::sourceDir() / "config/handeye_dynamixel.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string config = text.str();
-  config.replace(config.find("/dev/ttyUSB0"), 12, bus.port() + "\n    time_scale: 0.01");
-  config.replace(config.find("../robots"), 9, (test::sourceDir() / "robots").string());
-  const std::string file = dir.write("dynamixel.yaml", config);
+  const std::string file = test::dynamixelConfig(dir, bus.port(), 0.01);
   const auto result = test::runCommand((test::binaryDir() / "bin/tictactoe").string() +
                                        " --config " + file + " --seed 1 --json 2>/dev/null");
   ASSERT_EQ(result.status, 0) << result.output;

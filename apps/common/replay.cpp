@@ -67,6 +67,15 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
   out["planning_time_s"] = result.planning_time;
   out["replans"] = result.replans;
   if (executed) out["objects"] = objectsJson(result.objects);
+  if (result.error == ErrorKind::actuator_fault) {
+    const ExecutionResult& fault = result.fault;
+    out["fault"] = {
+        {"phase", result.fault_phase},
+        {"servo", fault.servo >= 0 ? nlohmann::json(fault.servo) : nlohmann::json(nullptr)},
+        {"joint", fault.joint.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault.joint)},
+        {"joint_state",
+         fault.joint_state.size() ? joints(fault.joint_state) : nlohmann::json(nullptr)}};
+  }
   return out;
 }
 

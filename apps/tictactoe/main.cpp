@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
 
     int completed = 0, placed = 0, cleared = 0, refused = 0, relocated = 0;
     std::map<std::string, int> failures, winners;
+    nlohmann::json stopped = nlohmann::json::array();  // why each uncompleted game ended
     std::vector<double> planning, placement;
     for (int g = 0; g < games; ++g) {
       std::cerr << "game " << g + 1 << " of " << games << "\n";
@@ -97,6 +98,12 @@ int main(int argc, char** argv) {
       }
       if (!report.completed && report.failure.rfind("sweep", 0) == 0) ++failures["sweep"];
       refused += report.squares_refused;
+      if (!report.completed && !report.failure.empty())
+        stopped.push_back({{"game", g + 1}, {"reason", report.failure}});
+      if (report.arm_fault) {  // every further move would meet the same fault
+        std::cerr << "stopping: the arm has a fault\n";
+        break;
+      }
     }
     if (recording) replay.write(vm["record"].as<std::string>());
     if (json) {
@@ -106,6 +113,7 @@ int main(int argc, char** argv) {
           {"boards_cleared", cleared},
           {"pieces_placed", placed},
           {"failures", failures},
+          {"stopped", stopped},
           {"results", winners},
           {"squares_refused", refused},
           {"relocations", relocated},
@@ -124,6 +132,9 @@ int main(int argc, char** argv) {
         std::cout << "  " << (who == "none" ? "draws" : who + " won") << ": " << count << "\n";
       for (const auto& [kind, count] : failures)
         std::cout << "  failed: " << kind << " x" << count << "\n";
+      for (const auto& stop : stopped)
+        std::cout << "  game " << stop["game"] << " ended: " << stop["reason"].get<std::string>()
+                  << "\n";
       std::printf("  planning time per move: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n",
                   percentile(planning, 0.5) * 1e3, percentile(planning, 0.95) * 1e3,
                   percentile(planning, 1.0) * 1e3);

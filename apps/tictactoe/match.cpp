@@ -93,6 +93,15 @@ bool Match::feasible(Colour colour, int square) {
   return false;
 }
 
+void Match::stopFor(GameReport& report, const manip::GraspResult& result,
+                    const std::string& apology) {
+  report.arm_fault = result.error == manip::ErrorKind::actuator_fault;
+  // The reason goes to the players, the progress log and the replay alike.
+  announce(report.arm_fault ? "The game ends: the arm has a fault (" + result.message + ")."
+                            : apology);
+  progress_ << "  " << report.failure << "\n";
+}
+
 GameReport Match::play(std::istream& in) {
   GameReport report;
   scene_ = manip::Scene{};
@@ -217,9 +226,9 @@ GameReport Match::play(std::istream& in) {
         if (!result.ok) {
           move.error = manip::toString(result.error);
           report.moves.push_back(move);
-          announce(std::string("Sorry! I cannot move the ") + toString(turn) + " piece.");
           report.failure = move.error + ": " + result.message;
-          progress_ << "  " << report.failure << "\n";
+          stopFor(report, result,
+                  std::string("Sorry! I cannot move the ") + toString(turn) + " piece.");
           state = State::done;
           break;
         }
@@ -256,9 +265,11 @@ GameReport Match::play(std::istream& in) {
         const manip::GraspResult result = grasper_.run(scene_, sweep);
         if (replay_) replay_->addResult(result);
         report.completed = result.ok && !report.stuck;
-        if (!result.ok)
+        if (!result.ok) {
           report.failure =
               std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
+          stopFor(report, result, "Sorry! I cannot sweep the board.");
+        }
         const Board after = parseBoard(layout_, result.objects);
         report.board_cleared =
             result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);

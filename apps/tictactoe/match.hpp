@@ -35,7 +35,8 @@ struct GameReport {
   Colour winner = Colour::none;
   Board board{};  // as parsed before the sweep
   std::vector<MoveRecord> moves;
-  std::string failure;  // why an uncompleted game stopped
+  std::string failure;     // why an uncompleted game stopped
+  bool arm_fault = false;  // the actuator stopped with a fault: no further game can be played
   bool board_cleared = false;
   int squares_refused = 0;
   bool stuck = false;  // no empty square could be reached: the board was swept early  // squares
@@ -62,6 +63,8 @@ class Match {
   };
 
   void announce(const std::string& message);
+  // Says why the game stops after the failed `result` (report.failure already set).
+  void stopFor(GameReport& report, const manip::GraspResult& result, const std::string& apology);
   bool feasible(Colour colour, int square);
   void layOutPieces(Colour first);
   std::vector<std::string> candidatesFor(Colour colour, int square) const;

@@ -23,6 +23,9 @@ VirtualAx12Bus::VirtualAx12Bus(std::vector<std::uint8_t> ids, double speed_scale
   master_ = posix_openpt(O_RDWR | O_NOCTTY);
   if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0)
     throw std::runtime_error("cannot open a pseudo-terminal");
+  // Not inherited by the processes a test starts (the driver under test among them): a copy
+  // of the master there would keep the port alive after the bus dies.
+  fcntl(master_, F_SETFD, FD_CLOEXEC);
   port_ = ptsname(master_);
   termios raw{};
   tcgetattr(master_, &raw);
@@ -49,7 +52,7 @@ VirtualAx12Bus::VirtualAx12Bus(std::vector<std::uint8_t> ids, double speed_scale
 VirtualAx12Bus::~VirtualAx12Bus() {
   stop_ = true;
   thread_.join();
-  close(master_);
+  if (master_ >= 0) close(master_);
 }
 
 void VirtualAx12Bus::dropReplies(int count) {
@@ -83,6 +86,19 @@ void VirtualAx12Bus::setModel(std::uint8_t id, std::uint16_t model) {
   servos_.at(id).table[model_number + 1] = static_cast<std::uint8_t>(model >> 8);
 }
 
+void VirtualAx12Bus::dieAfter(int packets) {
+  std::lock_guard lock(mutex_);
+  die_after_ = static_cast<std::size_t>(std::max(packets, 0));
+}
+void VirtualAx12Bus::stopAnsweringAfter(int packets) {
+  std::lock_guard lock(mutex_);
+  answer_until_ = static_cast<std::size_t>(std::max(packets, 0));
+}
+bool VirtualAx12Bus::dead() const {
+  std::lock_guard lock(mutex_);
+  return master_ < 0;
+}
+
 std::vector<Bytes> VirtualAx12Bus::instructions() const {
   std::lock_guard lock(mutex_);
   return instructions_;
@@ -99,6 +115,10 @@ void VirtualAx12Bus::run() {
   std::array<std::uint8_t, 512> buffer{};
   auto last = Clock::now();
   while (!stop_) {
+    if (dead()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      continue;
+    }
     pollfd fd{master_, POLLIN, 0};
     if (poll(&fd, 1, 2) > 0 && (fd.revents & POLLIN)) {
       const ssize_t n = ::read(master_, buffer.data(), buffer.size());
@@ -114,6 +134,11 @@ void VirtualAx12Bus::run() {
       instructions_.push_back(raw);
       if (echo_) ::write(master_, raw.data(), raw.size());
       handle(*packet, raw);
+      if (die_after_ > 0 && instructions_.size() >= die_after_) {
+        close(master_);
+        master_ = -1;
+        break;
+      }
     }
   }
 }
@@ -141,7 +166,7 @@ void VirtualAx12Bus::writeTable(Servo& servo, const Bytes& params) {
 }
 
 void VirtualAx12Bus::reply(Servo& servo, std::uint8_t id, const Bytes& params) {
-  if (servo.silent) return;
+  if (servo.silent || (answer_until_ > 0 && instructions_.size() > answer_until_)) return;
   if (drop_ > 0) {
     --drop_;
     return;

@@ -34,6 +34,12 @@ class VirtualAx12Bus {
   void setErrorBits(std::uint8_t id, std::uint8_t bits);  // in every status of that servo
   void silence(std::uint8_t id);                          // the servo never answers
   void setModel(std::uint8_t id, std::uint16_t model);
+  // Counted in instruction packets received since start-up (0: never). Dying closes the
+  // pseudo-terminal, as unplugging the adapter does: the driver's reads and writes then fail
+  // with an I/O error. Stopping answering keeps the port open and silent.
+  void dieAfter(int packets);
+  void stopAnsweringAfter(int packets);
+  bool dead() const;
 
   // What the bus saw and holds.
   std::vector<ax12::Bytes> instructions() const;  // every packet received, whole
@@ -60,6 +66,7 @@ class VirtualAx12Bus {
   mutable std::mutex mutex_;
   std::vector<ax12::Bytes> instructions_;
   int drop_ = 0, corrupt_ = 0, delay_count_ = 0;
+  std::size_t die_after_ = 0, answer_until_ = 0;
   double delay_ = 0.0;
   bool echo_ = false;
   std::atomic<bool> stop_{false};

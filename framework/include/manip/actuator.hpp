@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "manip/collision_world.hpp"
@@ -20,6 +21,19 @@ struct Trajectory {
 struct ExecutionResult {
   bool ok = true;
   std::string message;  // for a fault: which joint or servo, and why
+  // For a fault, so that a caller can act on it without parsing the message: the servo (or
+  // motor) to blame, -1 when none is (a bus that failed while addressing all of them), its
+  // joint, and the last joint state read from the hardware before the fault (empty if none).
+  int servo = -1;
+  std::string joint;
+  JointVector joint_state;
+
+  static ExecutionResult failed(std::string message) {
+    ExecutionResult result;
+    result.ok = false;
+    result.message = std::move(message);
+    return result;
+  }
 };
 
 struct ObjectState {

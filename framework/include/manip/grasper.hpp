@@ -92,6 +92,9 @@ struct GraspResult {
   double planning_time = 0.0;  // s, all phases (and re-plans)
   int replans = 0;
   std::vector<ObjectState> objects;  // after run(), where the actuator saw them
+  // For actuator_fault: the phase being executed and what the actuator said about the fault.
+  std::string fault_phase;
+  ExecutionResult fault;
 };
 
 class MANIP_API Grasper {
@@ -109,7 +112,7 @@ class MANIP_API Grasper {
   const GrasperOptions& options() const { return options_; }
 
  private:
-  bool execute(const GraspResult& plan, std::string& fault);
+  bool execute(GraspResult& result);  // false with result.fault and fault_phase set
   // Executes `planned` and verifies it, re-planning from what is seen when the piece slipped;
   // `current` becomes what is on the table afterwards.
   GraspResult follow(Scene& current, const Request& request, GraspResult planned);

@@ -16,7 +16,7 @@
 namespace manip {
 
 // Raised whenever an interface header changes in a way that breaks plugins built before.
-inline constexpr int kPluginApiVersion = 5;
+inline constexpr int kPluginApiVersion = 6;
 
 class ArmModel;
 class IkSolver;

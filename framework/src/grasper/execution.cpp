@@ -20,15 +20,30 @@ void resetSimulation(Robot& robot, const Scene& scene) {
   simulation->reset(scene.arm ? *scene.arm : JointVector::Zero(robot.arm().dof()), objects);
 }
 
-bool Grasper::execute(const GraspResult& plan, std::string& fault) {
+bool Grasper::execute(GraspResult& result) {
   Actuator* actuator = robot_.actuator();
-  for (const Phase& phase : plan.phases) {
-    const ExecutionResult done = actuator->execute(grasper_detail::timed(
-        phase.path, options_.max_joint_speed, options_.max_joint_acceleration));
-    if (!done.ok) {
-      fault = phase.name + ": " + done.message;
-      return false;
+  for (const Phase& phase : result.phases) {
+    ExecutionResult done;
+    try {
+      done = actuator->execute(grasper_detail::timed(phase.path, options_.max_joint_speed,
+                                                     options_.max_joint_acceleration));
+    } catch (const Error& e) {  // an actuator that throws still leaves a result to report
+      done = ExecutionResult::failed(e.what());
     }
+    if (done.ok) continue;
+    if (done.joint_state.size() == 0) {
+      try {
+        done.joint_state = actuator->jointState();
+      } catch (const Error&) {  // nothing more is known
+      }
+    }
+    result.ok = false;
+    result.error = ErrorKind::actuator_fault;
+    result.failed_step = "execute";
+    result.message = phase.name + ": " + done.message;
+    result.fault_phase = phase.name;
+    result.fault = std::move(done);
+    return false;
   }
   return true;
 }
@@ -68,14 +83,7 @@ GraspResult Grasper::follow(Scene& current, const Request& request, GraspResult 
         return result;
       }
     }
-    std::string fault;
-    if (!execute(result, fault)) {
-      result.ok = false;
-      result.error = ErrorKind::actuator_fault;
-      result.failed_step = "execute";
-      result.message = fault;
-      return result;
-    }
+    if (!execute(result)) return result;
     const bool final = verified(current, request, attempt, result);
     // What is on the table now, for a re-plan or the next move: as seen, or else as planned.
     current.arm = robot_.actuator()->jointState();
@@ -121,6 +129,8 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
     total.replans += part.replans;
     total.planning_time += part.planning_time;
     total.objects = part.objects;
+    total.fault_phase = part.fault_phase;
+    total.fault = part.fault;
     if (!part.ok) {
       total.ok = false;
       total.error = part.error;

@@ -4,9 +4,12 @@
 //   execute    each waypoint as one SYNC_WRITE of goal position and moving speed (never speed
 //              0, which means "no limit"), at the trajectory's times; present positions are
 //              read back, and the motion ends when every joint is within tolerance
-//   faults     overload or overheating latch a fault for that servo; execution stops with a
-//              message naming the servo ID and the error bit
-//   shut-down  torque off
+//   faults     overload or overheating latch a fault for that servo; a servo that stops
+//              answering, a bus that fails (the adapter unplugged) or a goal not reached in
+//              time stop execution too: each is returned (never thrown) with the servo ID, the
+//              error bit where there is one and the last joint state read, and torque is
+//              turned off, as best it can be, so that nothing keeps driving towards old goals
+//   shut-down  torque off (best effort)
 // Radians <-> ticks: 0..1023 over 300 deg, 512 = 0 rad, per-joint offset and direction. No
 // goal outside the joint limits (the config's, the URDF's and the servo's own) is ever sent.
 #include <chrono>
@@ -24,6 +27,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kRadiansPerTick = 300.0 / 1023.0 * M_PI / 180.0;
 constexpr double kRadPerSecondPerSpeedUnit = 0.111 * 2 * M_PI / 60.0;  // 0.111 rpm a unit
+
+// Why a read of the servos failed: the joint (index) to blame and the words.
+struct Fault {
+  size_t joint;
+  std::string message;
+};
 
 struct Joint {
   std::string name;
@@ -61,28 +70,29 @@ class Ax12Actuator : public Actuator {
           "'speed_limit', 'position_tolerance', 'move_timeout' and 'time_scale' must be positive");
     readJoints(p);
     bus_ = std::make_unique<SerialBus>(bus);
-    startUp();
-  }
-
-  ~Ax12Actuator() override {
     try {
-      for (const Joint& joint : joints_)
-        bus_->request(joint.id, writePacket(joint.id, torque_enable, {0}));
-    } catch (...) {  // shutting down: nothing more to do about a bus that is gone
+      startUp();
+    } catch (...) {  // servos already enabled must not stay so
+      torqueOff();
+      throw;
     }
   }
 
+  ~Ax12Actuator() override { torqueOff(); }
+
   ExecutionResult execute(const Trajectory& trajectory) override {
-    for (const Joint& joint : joints_)
-      if (joint.faulted)
-        return {false, "servo " + std::to_string(joint.id) + " (" + joint.name +
-                           ") has a latched fault: " + joint.fault};
+    for (size_t j = 0; j < joints_.size(); ++j)
+      if (joints_[j].faulted)
+        return failure({j, servoName(joints_[j]) + " has a latched fault: " + joints_[j].fault});
+    if (!stopped_.empty())
+      return failure({joints_.size(), "dynamixel_ax12 stopped after a fault (" + stopped_ +
+                                          "); torque is off: restart it to go on"});
     if (trajectory.points.empty()) return {};
     const auto started = Clock::now();
     for (size_t k = 0; k < trajectory.points.size(); ++k) {
       const JointVector& q = trajectory.points[k];
       if (q.size() != static_cast<int>(joints_.size()))
-        return {false, "dynamixel_ax12: trajectory has the wrong number of joints"};
+        return ExecutionResult::failed("dynamixel_ax12: trajectory has the wrong number of joints");
       const double dt = k == 0 ? 0.0 : trajectory.times[k] - trajectory.times[k - 1];
       std::vector<std::pair<std::uint8_t, Bytes>> goals;
       for (size_t j = 0; j < joints_.size(); ++j) {
@@ -102,8 +112,13 @@ class Ax12Actuator : public Actuator {
       std::this_thread::sleep_until(
           started + std::chrono::duration_cast<Clock::duration>(
                         std::chrono::duration<double>(trajectory.times[k] * time_scale_)));
-      bus_->send(syncWritePacket(goal_position, 4, goals));
-      if (auto fault = readPresent()) return {false, *fault};
+      try {
+        bus_->send(syncWritePacket(goal_position, 4, goals));
+      } catch (const Error& e) {
+        return failure(
+            {joints_.size(), std::string("the bus failed commanding every servo: ") + e.what()});
+      }
+      if (auto fault = readPresent()) return failure(*fault);
     }
     // The last waypoint: wait until every joint is there.
     const JointVector& goal = trajectory.points.back();
@@ -117,23 +132,60 @@ class Ax12Actuator : public Actuator {
       if (Clock::now() > deadline) {
         for (size_t j = 0; j < joints_.size(); ++j)
           if (std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) > tolerance_)
-            return {false, "servo " + std::to_string(joints_[j].id) + " (" + joints_[j].name +
-                               ") did not reach its goal within " + std::to_string(move_timeout_) +
-                               " s"};
+            return failure({j, servoName(joints_[j]) + " did not reach its goal within " +
+                                   std::to_string(move_timeout_) + " s"});
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      if (auto fault = readPresent()) return {false, *fault};
+      if (auto fault = readPresent()) return failure(*fault);
     }
   }
 
+  // Never throws: after a fault this is the last state read.
   JointVector jointState() override {
-    readPresent();
+    if (stopped_.empty()) readPresent();
+    return lastState();
+  }
+
+ private:
+  JointVector lastState() const {
     JointVector q(static_cast<int>(joints_.size()));
     for (size_t j = 0; j < joints_.size(); ++j) q[static_cast<int>(j)] = present_[j];
     return q;
   }
 
- private:
+  static std::string servoName(const Joint& joint) {
+    return "servo " + std::to_string(joint.id) + " (" + joint.name + ")";
+  }
+
+  // The result of a fault during execution (`fault.joint` past the end: no one servo); the
+  // first such fault stops the driver and turns torque off.
+  ExecutionResult failure(const Fault& fault) {
+    ExecutionResult result = ExecutionResult::failed(fault.message);
+    if (fault.joint < joints_.size()) {
+      result.servo = joints_[fault.joint].id;
+      result.joint = joints_[fault.joint].name;
+    }
+    result.joint_state = lastState();
+    if (stopped_.empty()) {
+      stopped_ = fault.message;
+      torqueOff();
+    }
+    return result;
+  }
+
+  // Best effort, and quick on a bus that is gone: the first servo that cannot be reached
+  // because the port itself fails ends the attempt.
+  void torqueOff() noexcept {
+    if (!bus_) return;
+    for (const Joint& joint : joints_) {
+      try {
+        bus_->request(joint.id, writePacket(joint.id, torque_enable, {0}));
+      } catch (...) {
+        return;
+      }
+    }
+  }
+
   void readJoints(PluginParams& p) {
     const auto& arm_joints = arm_->joints();
     const YAML::Node list = p.node("joints");
@@ -197,20 +249,27 @@ class Ax12Actuator : public Actuator {
               "a return-delay write");
       require(joint, writePacket(joint.id, torque_enable, {1}), "torque enable");
     }
-    if (auto fault = readPresent()) throw Error("dynamixel_ax12: at start-up: " + *fault);
+    if (auto fault = readPresent()) throw Error("dynamixel_ax12: at start-up: " + fault->message);
   }
 
-  // Reads every present position; a status error bit that latches is returned as the fault.
-  std::optional<std::string> readPresent() {
+  // Reads every present position; silence, a failing bus or a status error bit that latches
+  // is returned as the fault.
+  std::optional<Fault> readPresent() {
     for (size_t j = 0; j < joints_.size(); ++j) {
       Joint& joint = joints_[j];
-      const auto status = bus_->request(joint.id, readPacket(joint.id, present_position, 2));
+      std::optional<Status> status;
+      try {
+        status = bus_->request(joint.id, readPacket(joint.id, present_position, 2));
+      } catch (const Error& e) {
+        return Fault{j, servoName(joint) + " cannot be read: " + e.what()};
+      }
       if (!status)
-        return "servo " + std::to_string(joint.id) + " (" + joint.name + ") stopped answering";
+        return Fault{j, servoName(joint) + " stopped answering (" +
+                            std::to_string(bus_->options().retries + 1) + " tries)"};
       if (status->error & (overload | overheating)) {
         joint.faulted = true;
         joint.fault = describeErrors(status->error & (overload | overheating));
-        return "servo " + std::to_string(joint.id) + " (" + joint.name + ") reports " + joint.fault;
+        return Fault{j, servoName(joint) + " reports " + joint.fault};
       }
       if (status->params.size() == 2)
         present_[j] = fromTicks(joint, status->params[0] | status->params[1] << 8);
@@ -242,6 +301,7 @@ class Ax12Actuator : public Actuator {
   std::unique_ptr<SerialBus> bus_;
   int return_delay_;
   double speed_limit_, tolerance_, move_timeout_, time_scale_;
+  std::string stopped_;  // the fault that stopped execution, if one did
 };
 
 }  // namespace

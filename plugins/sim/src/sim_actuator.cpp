@@ -81,7 +81,7 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
   ExecutionResult execute(const Trajectory& trajectory) override {
     if (trajectory.points.empty()) return {};
     if (trajectory.points.front().size() != arm_->dof())
-      return {false, "sim: trajectory has the wrong number of joints"};
+      return ExecutionResult::failed("sim: trajectory has the wrong number of joints");
     const double duration = trajectory.times.back();
     size_t segment = 0;
     for (double t = 0.0; t <= duration + settle_time_; t += time_step_) {
