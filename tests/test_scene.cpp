@@ -63,6 +63,22 @@ TEST_F(SceneTest, GoodSceneLoads) {
   EXPECT_DOUBLE_EQ((*scene.arm)[1], 0.1);
 }
 
+// A hundred thousand objects load (each is checked against its neighbours only, not against
+// every object before it: this took hours), and an overlap among them is still found.
+TEST_F(SceneTest, AHundredThousandObjectsLoadAndOverlapsAreStillFound) {
+  std::string text = "objects:\n";
+  for (int i = 0; i < 100000; ++i)
+    text += "  - { name: o" + std::to_string(i) +
+            ", shape: cylinder, radius: 0.001, height: 0.02, position: [" +
+            std::to_string(-0.5 - (i / 625) * 0.0025) + ", " +
+            std::to_string(-0.78 + (i % 625) * 0.0025) + "] }\n";
+  const Scene scene = Scene::load(dir.write("many.yaml", text));
+  EXPECT_EQ(scene.objects.size(), 100000u);
+  text +=
+      "  - { name: late, shape: cylinder, radius: 0.002, height: 0.02, position: [-0.6, 0.1] }\n";
+  expectError(text, 100002, "object 'late' overlaps object 'o");
+}
+
 TEST_F(SceneTest, Empty) { expectError("", 1, "the scene file is empty"); }
 TEST_F(SceneTest, BadYaml) {
   expectError("objects:\n  - { name: a, shape: [\n", 3, "invalid YAML");

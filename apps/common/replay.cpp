@@ -104,9 +104,7 @@ Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
 
 void Replay::addObjects(const Scene& scene) {
   for (const auto& object : scene.objects) {
-    bool known = false;
-    for (const auto& o : json_["objects"]) known |= o["name"] == object.spec.name;
-    if (known) continue;
+    if (!object_names_.insert(object.spec.name).second) continue;
     nlohmann::json o = {{"name", object.spec.name},
                         {"shape", toString(object.spec.shape.kind)},
                         {"movable", object.movable},

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unordered_set>
 
 #include "manip/grasper.hpp"
 
@@ -31,6 +32,7 @@ class Replay {
 
   const ArmModel& arm_;
   nlohmann::json json_;
+  std::unordered_set<std::string> object_names_;  // those in json_["objects"]
 };
 
 }  // namespace manip

@@ -1,7 +1,10 @@
 #include "manip/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "config/yaml_reader.hpp"
 #include "manip/planar_geometry.hpp"
@@ -14,6 +17,39 @@ JointVector toJoints(const std::vector<double>& values) {
   for (size_t j = 0; j < values.size(); ++j) q[static_cast<int>(j)] = values[j];
   return q;
 }
+
+// Footprints binned in a uniform grid, so checking each new object against those before it is
+// near constant time: a scene of 100,000 objects loads in seconds, not hours.
+class FootprintGrid {
+ public:
+  // Indices of earlier footprints whose cells `shape` touches, in increasing order.
+  std::vector<int> near(const planar::Shape2& shape) const {
+    std::vector<int> found;
+    forCells(shape, [&](long key) {
+      if (const auto cell = cells_.find(key); cell != cells_.end())
+        found.insert(found.end(), cell->second.begin(), cell->second.end());
+    });
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    return found;
+  }
+  void add(const planar::Shape2& shape, int index) {
+    forCells(shape, [&](long key) { cells_[key].push_back(index); });
+  }
+
+ private:
+  static constexpr double kCell = 0.05;  // m, about a game piece's diameter
+  template <typename Visit>
+  static void forCells(const planar::Shape2& shape, Visit&& visit) {
+    const auto cell = [](double v) { return static_cast<long>(std::floor(v / kCell)); };
+    for (long ix = cell(shape.pose.t.x() - shape.bound); ix <= cell(shape.pose.t.x() + shape.bound);
+         ++ix)
+      for (long iy = cell(shape.pose.t.y() - shape.bound);
+           iy <= cell(shape.pose.t.y() + shape.bound); ++iy)
+        visit(ix * 1'000'003 + iy);
+  }
+  std::unordered_map<long, std::vector<int>> cells_;
+};
 
 planar::Shape2 footprint(const ObjectSpec& o) {
   const auto pose = planar::Frame2::fromAngle(o.pose.heading, {o.pose.x, o.pose.y});
@@ -182,16 +218,20 @@ Scene Scene::load(const std::string& path) {
   if (const YAML::Node objects = root["objects"]) {
     if (!objects.IsSequence() && !objects.IsNull()) r.fail(objects, "'objects' must be a list");
     std::vector<YAML::Node> nodes;
+    std::unordered_set<std::string> names;
+    FootprintGrid grid;
     for (const auto& node : objects) {
       SceneObject object = readObject(r, node);
-      for (size_t k = 0; k < scene.objects.size(); ++k) {
-        const ObjectSpec& other = scene.objects[k].spec;
-        if (other.name == object.spec.name)
-          r.fail(node["name"], "duplicate object name '" + object.spec.name + "'");
-        if (planar::overlap(footprint(other), footprint(object.spec)))
+      if (!names.insert(object.spec.name).second)
+        r.fail(node["name"], "duplicate object name '" + object.spec.name + "'");
+      const planar::Shape2 shape = footprint(object.spec);
+      for (const int k : grid.near(shape)) {
+        const ObjectSpec& other = scene.objects[static_cast<size_t>(k)].spec;
+        if (planar::overlap(footprint(other), shape))
           r.fail(node, "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" +
-                           r.where(nodes[k]) + "is the other)");
+                           r.where(nodes[static_cast<size_t>(k)]) + "is the other)");
       }
+      grid.add(shape, static_cast<int>(scene.objects.size()));
       if (!scene.onTable({object.spec.pose.x, object.spec.pose.y}))
         r.fail(node["position"], "object '" + object.spec.name + "' is off the table (a " +
                                      std::to_string(scene.table_size.x()) + " x " +
