@@ -14,6 +14,7 @@ option(MANIP_WERROR "Treat warnings as errors" OFF)
 option(MANIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANIP_BUILD_TESTS "Build the tests" ON)
 option(MANIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MANIP_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh), everything instrumented" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -33,6 +34,15 @@ if(MANIP_SANITIZE)
   # GCC's flow analysis under the sanitizers reports optional<> members as maybe-uninitialized.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(MANIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MANIP_FUZZ needs clang: configure with CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # Coverage feedback from the framework and every plugin, not only from the fuzz target.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -64,6 +74,8 @@ add_subdirectory(plugins)
 add_subdirectory(apps)
 if(MANIP_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(MANIP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(MANIP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -75,3 +75,5 @@ add_dependencies(test_dynamixel tictactoe manip_cli)
 if(MANIP_AX12_FUZZER)
   add_test(NAME ax12_parser_fuzz COMMAND ${MANIP_AX12_FUZZER} -max_total_time=10 -seed=1)
 endif()
+
+add_subdirectory(fuzz)
