@@ -2,6 +2,7 @@
 // (file:line, the joint or link); never a crash or a hang (the loop check runs before any walk).
 #include "fuzz_input.hpp"
 #include "manip/arm_model.hpp"
+#include "manip/config.hpp"
 #include "manip/plugin_loader.hpp"
 #include "manip/plugin_params.hpp"
 
