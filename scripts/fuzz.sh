@@ -30,6 +30,7 @@ for target in scene config urdf ax12_parser; do
   corpus="$work/corpus/$target"; findings="build-fuzz/findings/$target"
   mkdir -p "$corpus" "$findings"
   for folder in ${seeds[$target]}; do
+    [ -d "$folder" ] || continue
     find "$folder" -type f \( -name '*.yaml' -o -name '*.urdf' \) -exec cp {} "$corpus/" \;
   done
   echo "fuzz_$target: $seconds s" >&2

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds with warnings as errors, and runs every test; then the
 # same tests again in an AddressSanitizer + UndefinedBehaviorSanitizer build.
-# Set MANIP_SKIP_SANITIZERS=1 to skip the second pass.
+# Then each libFuzzer target for 5 s. Set MANIP_SKIP_SANITIZERS=1 or MANIP_SKIP_FUZZ=1 to skip
+# those passes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -22,4 +23,9 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
     -E "PlacesAPieceOnEverySquareAroundTheOthers/bullet_ompl|RestorePutsTheBlockerBack"
+fi
+
+# Each fuzz target for a few seconds (scripts/fuzz.sh; longer runs by hand).
+if [ "${MANIP_SKIP_FUZZ:-0}" != 1 ]; then
+  ./scripts/fuzz.sh 5
 fi

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   };
   for (int a = 1; a < argc; ++a) {
     const std::filesystem::path path = argv[a];
+    if (!std::filesystem::exists(path)) continue;  // a target without regressions yet
     if (std::filesystem::is_directory(path)) {
       for (const auto& entry : std::filesystem::recursive_directory_iterator(path))
         if (entry.is_regular_file()) feed(entry.path());

@@ -113,8 +113,9 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
     step.object = object;
     step.relocate = Relocate::never;
     if (object != request.object) {
+      const std::string& moved = object;  // clang 14 cannot capture a structured binding
       const auto relocation = std::find_if(planned.relocations.begin(), planned.relocations.end(),
-                                           [&](const Relocation& r) { return r.object == object; });
+                                           [&](const Relocation& r) { return r.object == moved; });
       const PlanarPose& to = visits[object]++ == 0 ? relocation->to : relocation->from;
       step.target = Eigen::Vector2d(to.x, to.y);
       step.target_heading.reset();

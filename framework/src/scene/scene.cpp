@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -24,7 +25,12 @@ class FootprintGrid {
  public:
   // Indices of earlier footprints whose cells `shape` touches, in increasing order.
   std::vector<int> near(const planar::Shape2& shape) const {
-    std::vector<int> found;
+    std::vector<int> found = large_;
+    if (large(shape)) {  // every earlier object may be under it
+      found.resize(static_cast<size_t>(count_));
+      std::iota(found.begin(), found.end(), 0);
+      return found;
+    }
     forCells(shape, [&](long key) {
       if (const auto cell = cells_.find(key); cell != cells_.end())
         found.insert(found.end(), cell->second.begin(), cell->second.end());
@@ -34,11 +40,19 @@ class FootprintGrid {
     return found;
   }
   void add(const planar::Shape2& shape, int index) {
-    forCells(shape, [&](long key) { cells_[key].push_back(index); });
+    ++count_;
+    if (large(shape))
+      large_.push_back(index);
+    else
+      forCells(shape, [&](long key) { cells_[key].push_back(index); });
   }
 
  private:
   static constexpr double kCell = 0.05;  // m, about a game piece's diameter
+  // Objects wider than this many cells (a metre) are kept in a list every object is checked
+  // against: binning them would take as long as their area, unbounded for a hostile radius.
+  static constexpr double kLargeSpan = 20.0;
+  static bool large(const planar::Shape2& shape) { return 2.0 * shape.bound / kCell > kLargeSpan; }
   template <typename Visit>
   static void forCells(const planar::Shape2& shape, Visit&& visit) {
     const auto cell = [](double v) { return static_cast<long>(std::floor(v / kCell)); };
@@ -49,6 +63,8 @@ class FootprintGrid {
         visit(ix * 1'000'003 + iy);
   }
   std::unordered_map<long, std::vector<int>> cells_;
+  std::vector<int> large_;
+  int count_ = 0;
 };
 
 planar::Shape2 footprint(const ObjectSpec& o) {
