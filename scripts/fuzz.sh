@@ -13,8 +13,10 @@ if ! command -v clang++ > /dev/null; then
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
   $SUDO apt-get install -y -qq --no-install-recommends clang > /dev/null
 fi
-CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMANIP_FUZZ=ON \
-  -DMANIP_BUILD_TESTS=OFF -DMANIP_BUILD_BENCHMARKS=OFF > /dev/null
+# -O1 with line tables, as libFuzzer's docs suggest: quick to build, and stack traces name lines.
+CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" -DMANIP_FUZZ=ON -DMANIP_BUILD_TESTS=OFF \
+  -DMANIP_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-fuzz -j "$(nproc)"
 
 work=build-fuzz/fuzzing
