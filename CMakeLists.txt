@@ -42,7 +42,9 @@ if(MANIP_FUZZ)
     message(FATAL_ERROR "MANIP_FUZZ needs clang: configure with CXX=clang++ (scripts/fuzz.sh does)")
   endif()
   # Coverage feedback from the framework and every plugin, not only from the fuzz target.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # UB stops the program, so the fuzzers and the tests built here see it as a failure.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

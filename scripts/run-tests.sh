@@ -14,7 +14,10 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 
 if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   # Optimised, so the planners and the simulator run at a useful speed under the sanitizers.
+  # Line tables only (-g1): the sanitizers' reports name the lines, at a fraction of full
+  # debug information's build time.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMANIP_WERROR=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DMANIP_SANITIZE=ON -DMANIP_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   # All but the nine-move game on the Bullet + OMPL setup and the push-aside-and-back run,

@@ -18,6 +18,9 @@ endforeach()
 function(manip_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp)
+  # The tests themselves build at -O1, in half the time: the code they exercise is the
+  # framework's and the plugins', optimised as users get it.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${name} PRIVATE manip GTest::gtest_main GTest::gmock ${ARG_LIBRARIES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "match.hpp"
+#include "result_check.hpp"
 #include "test_support.hpp"
 
 namespace tictactoe {
@@ -88,12 +89,22 @@ struct SimulatedGame : ::testing::Test {
   std::mt19937 rng{1};  // as `tictactoe --seed 1` seeds its players
   std::ostringstream said, progress;
   std::istringstream no_input;
+  int moves_rechecked = 0;
 
   GameReport play(Supply supply, unsigned seed, double move_time_limit = 30.0) {
     MatchOptions options;
     options.supply = supply;
     options.seed = seed;
     options.move_time_limit = move_time_limit;
+    // Every move's phases, relocations included, re-checked by the exact push rule and a fine
+    // collision check among the objects where they were at that moment (a move re-planned
+    // after a slip started from a table the test does not know).
+    options.on_move = [this](const manip::Scene& before, const manip::Request& request,
+                             const manip::GraspResult& result) {
+      if (result.replans > 0) return;
+      ++moves_rechecked;
+      manip::test::recheckResult(*robot, before, request, result);
+    };
     Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress,
                 nullptr);
     return match.play(no_input);
@@ -113,6 +124,7 @@ TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
     EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
   }
   EXPECT_EQ(9 - emptySquares(report.board).size(), report.moves.size());
+  EXPECT_GE(moves_rechecked, 1) << "no move was re-checked";
   EXPECT_NE(said.str().find("Next move."), std::string::npos);
   EXPECT_TRUE(said.str().find(" wins.") != std::string::npos ||
               said.str().find("It's a draw.") != std::string::npos);
@@ -125,7 +137,10 @@ TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
 // end: completed with every piece where it was played, or stopped with the error that stopped
 // it, never hanging or claiming a piece it did not place.
 TEST_F(SimulatedGame, LaidOutGameEndsCompletedOrWithThePlanningError) {
-  const GameReport report = play(Supply::laid_out, 1, 5.0);
+  const GameReport report = play(Supply::laid_out, 1, 2.0);
+  if (!report.moves.empty() && report.moves.front().ok) {
+    EXPECT_GE(moves_rechecked, 1) << "no move was re-checked";
+  }
   for (const auto& move : report.moves) {
     if (move.ok) {
       EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;

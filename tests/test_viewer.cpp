@@ -1,6 +1,7 @@
 // The replay viewer in a real browser: headless Chromium loads a recorded game, and the page's
 // DOM after seeking to the end of the last move shows every piece on its square, exactly where
-// the replay says it is. A screenshot is saved as build/viewer_screenshot.png.
+// the replay says it is, and a move that pushed a piece aside shows its arrows. A screenshot is
+// saved as build/viewer_screenshot.png.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -73,6 +74,31 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
                                      url + "' 2>/dev/null");
   EXPECT_EQ(shot.status, 0);
   EXPECT_GT(std::filesystem::file_size(screenshot), 5000u);
+
+  // A move that pushed a piece aside and back: the viewer draws an arrow each way, from and to
+  // exactly where the replay says.
+  nlohmann::json pushed = replay;
+  auto& events = pushed["events"];
+  size_t move = events.size();
+  for (size_t i = 0; i < events.size() && move == events.size(); ++i)
+    if (events[i].contains("paths") && !events[i]["paths"].empty() &&
+        (i + 1 == events.size() || events[i + 1]["t"] > events[i]["t"]))
+      move = i;
+  ASSERT_LT(move, events.size()) << "no move event in the replay";
+  events[move]["relocations"] = nlohmann::json::array(
+      {{{"object", "green9"}, {"from", {0.21, -0.11}}, {"to", {0.26, -0.06}}, {"restored", true}}});
+  std::ofstream(dir.path() / "pushed.js") << "window.REPLAY_DATA = " << pushed.dump() << ";\n";
+  const auto arrows = test::runCommand(
+      std::string(kChromium) + " --dump-dom 'file://" + (dir.path() / "index.html").string() +
+      "?script=pushed.js&time=" + std::to_string(events[move]["t"].get<double>()) +
+      "' 2>/dev/null");
+  ASSERT_EQ(arrows.status, 0);
+  EXPECT_THAT(arrows.output,
+              ::testing::HasSubstr("class=\"relocation\" data-object=\"green9\" "
+                                   "x1=\"0.21\" y1=\"-0.11\" x2=\"0.26\" y2=\"-0.06\""));
+  EXPECT_THAT(arrows.output,
+              ::testing::HasSubstr("class=\"relocation back\" data-object=\"green9\" x1=\"0.26\" "
+                                   "y1=\"-0.06\" x2=\"0.21\" y2=\"-0.11\""));
 }
 
 }  // namespace

@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
     std::vector<double> planning, placement;
     for (int g = 0; g < games; ++g) {
       std::cerr << "game " << g + 1 << " of " << games << "\n";
-      MatchOptions match_options{supply == "spawn" ? Supply::spawn : Supply::laid_out, first,
-                                 vm["seed"].as<unsigned>() + 1000u * g};
+      MatchOptions match_options;
+      match_options.supply = supply == "spawn" ? Supply::spawn : Supply::laid_out;
+      match_options.first = first;
+      match_options.seed = vm["seed"].as<unsigned>() + 1000u * g;
       Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
       const GameReport report = match.play(std::cin);
       completed += report.completed;

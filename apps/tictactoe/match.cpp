@@ -1,9 +1,14 @@
 #include "match.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 
 namespace tictactoe {
+
+// The laid-out supply's arc: degrees from the x axis of its first piece, and between pieces
+// (14 deg is 69 mm at the spawn point's radius: room for the bracket's fingers either side).
+constexpr double kSupplyFirstAngle = 10.0, kSupplySpacing = 14.0;
 
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
              std::ostream& say, std::ostream& progress, manip::Replay* replay)
@@ -28,22 +33,27 @@ manip::SceneObject makePiece(const Layout& layout, const std::string& name, doub
       true};
 }
 
-// Laid out: every piece of the game within reach at the start, on an arc away from the board
-// (the seed found the Grasper "would rarely find a path" among them).
+// Laid out: every piece of the game within reach at the start, on one arc through the spawn
+// point, the colours alternating. The board lies clockwise of the arc, so a piece is pushed
+// clockwise to it: taken clockwise-most first (candidatesFor), each piece has nothing between
+// it and the board but the board's own pieces, and no piece walls in another. (The seed found
+// the Grasper "would rarely find a path" among pieces laid out in two rows.)
 void Match::layOutPieces(Colour first) {
+  const double radius = std::hypot(layout_.spawn_x, layout_.spawn_y);
   for (int k = 0; k < 9; ++k) {
     const Colour colour = k % 2 == 0 ? first : other(first);
-    const double angle = (25.0 + k * 16.0) * M_PI / 180.0, radius = k % 2 == 0 ? 0.30 : 0.36;
-    scene_.objects.push_back(
-        makePiece(layout_, std::string(toString(colour)) + std::to_string(pieces_made_++),
-                  radius * std::cos(angle), radius * std::sin(angle)));
+    const double angle = (kSupplyFirstAngle + k * kSupplySpacing) * M_PI / 180.0;
+    scene_.objects.push_back(makePiece(layout_, nextPieceName(colour), radius * std::cos(angle),
+                                       radius * std::sin(angle)));
+    ++pieces_made_;
   }
 }
 
-// Pieces of `colour` not yet on the board, the nearest to the square first.
-std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
+// Pieces of `colour` not yet on the board, clockwise-most (nearest the board along the arc)
+// first.
+std::vector<std::string> Match::candidatesFor(Colour colour) const {
   std::vector<std::pair<double, std::string>> found;
-  const Board board = parseBoard(layout_, [&] {
+  const Board board = tictactoe::parseBoard(layout_, [&] {
     std::vector<manip::ObjectState> seen;
     for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
     return seen;
@@ -55,40 +65,51 @@ std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
       on_board |= board[i] != Colour::none &&
                   std::hypot(o.spec.pose.x - layout_.x[i], o.spec.pose.y - layout_.y[i]) <=
                       layout_.square_tolerance;
-    if (!on_board)
-      found.emplace_back(
-          std::hypot(o.spec.pose.x - layout_.x[square], o.spec.pose.y - layout_.y[square]),
-          o.spec.name);
+    if (!on_board) found.emplace_back(std::atan2(o.spec.pose.y, o.spec.pose.x), o.spec.name);
   }
   std::sort(found.begin(), found.end());
   std::vector<std::string> names;
-  for (auto& [distance, name] : found) names.push_back(name);
+  for (auto& [angle, name] : found) names.push_back(name);
   return names;
 }
 
-// Whether the next piece of `colour` can be planned onto `square` (executing nothing).
+manip::Request Match::moveRequest(const std::string& object, int square) const {
+  manip::Request request = manip::Request::moveTo(object, {layout_.x[square], layout_.y[square]});
+  request.type = manip::RequestType::check_movable;
+  // A square walled in by placed pieces is reached by pushing one aside and back.
+  request.relocate = manip::Relocate::restore;
+  request.seed = options_.seed + move_number_;
+  request.time_limit = options_.move_time_limit;
+  return request;
+}
+
+std::string Match::nextPieceName(Colour colour) const {
+  return std::string(toString(colour)) + std::to_string(pieces_made_);
+}
+
+// Whether a piece of `colour` can be planned onto `square` (executing nothing); the piece that
+// can becomes the one to move.
 bool Match::feasible(Colour colour, int square) {
   manip::Scene trial = scene_;
-  std::vector<std::string> names;
+  std::vector<std::string> pieces;
   if (options_.supply == Supply::spawn) {
-    names.push_back(std::string(toString(colour)) + "_trial");
-    trial.objects.push_back(makePiece(layout_, names.back(), layout_.spawn_x, layout_.spawn_y));
+    // The piece as it will be put down, under the name it will have.
+    pieces.push_back(nextPieceName(colour));
+    trial.objects.push_back(makePiece(layout_, pieces.back(), layout_.spawn_x, layout_.spawn_y));
   } else {
-    // Laid out, moving the piece decides: the move tries the pieces nearest first.
-    return !candidatesFor(colour, square).empty();
+    pieces = candidatesFor(colour);
+    if (static_cast<int>(pieces.size()) > options_.supply_pieces_tried)
+      pieces.resize(static_cast<size_t>(std::max(0, options_.supply_pieces_tried)));
   }
-  for (const auto& name : names) {
-    manip::Request request = manip::Request::moveTo(name, {layout_.x[square], layout_.y[square]});
-    request.type = manip::RequestType::check_movable;
-    // A square walled in by placed pieces is reached by pushing one aside and back.
-    request.relocate = manip::Relocate::restore;
-    request.seed = options_.seed + static_cast<unsigned>(pieces_made_);
-    request.time_limit = options_.move_time_limit;
-    const manip::GraspResult planned = grasper_.plan(trial, request);
+  for (const auto& name : pieces) {
+    const manip::GraspResult planned = grasper_.plan(trial, moveRequest(name, square));
     feasibility_time_ += planned.planning_time;
-    if (planned.ok) return true;
-    progress_ << "  square " << square << ": " << manip::toString(planned.error) << ": "
-              << planned.message << "\n";
+    if (planned.ok) {
+      piece_ = name;
+      return true;
+    }
+    progress_ << "  square " << square << ", " << name << ": " << manip::toString(planned.error)
+              << ": " << planned.message << "\n";
   }
   return false;
 }
@@ -106,181 +127,166 @@ GameReport Match::play(std::istream& in) {
   GameReport report;
   scene_ = manip::Scene{};
   scene_.arm = manip::JointVector::Zero(robot_.arm().dof());
-  Colour turn = Colour::blue;
-  int square = -1;
-  std::string piece;
+  move_number_ = 0;
   State state = State::who_goes_first;
   while (state != State::done) {
     switch (state) {
-      case State::who_goes_first: {
-        if (options_.first == "ask") {
-          say_ << "Who goes first, blue or green? " << std::flush;
-          std::string answer;
-          in >> answer;
-          turn = answer == "green" ? Colour::green : Colour::blue;
-        } else {
-          turn = options_.first == "green" ? Colour::green : Colour::blue;
-        }
-        announce(std::string(toString(turn)) + " goes first.");
-        if (options_.supply == Supply::laid_out) layOutPieces(turn);
-        state = State::read_board;
+      case State::who_goes_first:
+        state = whoGoesFirst(in);
         break;
-      }
       case State::read_board:  // the scene holds what the actuator last saw
-      case State::parse_board: {
-        std::vector<manip::ObjectState> seen;
-        for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
-        report.board = parseBoard(layout_, seen);
-        report.winner = winner(report.board);
-        if (report.winner != Colour::none || full(report.board)) {
-          announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins."
-                                                 : "It's a draw.");
-          state = State::sweep;
-        } else {
-          state = State::choose_square;
-        }
+      case State::parse_board:
+        state = parseBoard(report);
         break;
-      }
-      case State::choose_square: {
-        announce("Next move.");
-        // The player chooses among the squares the robot can still fill: a square it cannot
-        // reach around the pieces already placed is taken off the player's board and the
-        // player chooses again.
-        Board offered = report.board;
-        bool reachable = false;
-        while (!reachable && !emptySquares(offered).empty()) {
-          square = (turn == Colour::blue ? blue_ : green_)(offered, turn);
-          reachable = feasible(turn, square);
-          if (reachable) break;
-          announce("Sorry! I cannot reach square " + std::to_string(square) +
-                   ". Please choose another.");
-          ++report.squares_refused;
-          offered[square] = other(turn);  // looks taken to the player
-        }
-        if (!reachable) {
-          announce("Sorry! I cannot reach any empty square around the pieces on the board.");
-          report.failure = "no_reachable_square";
-          MoveRecord stuck;
-          stuck.colour = turn;
-          stuck.error = "no_reachable_square";
-          stuck.planning_time = feasibility_time_;
-          feasibility_time_ = 0.0;
-          report.moves.push_back(stuck);
-          report.stuck = true;
-          state = State::sweep;
-          break;
-        }
-        progress_ << "  " << toString(turn) << " to square " << square << "\n";
-        state = options_.supply == Supply::spawn ? State::put_down_next_piece : State::find_pieces;
+      case State::choose_square:
+        state = chooseSquare(report);
         break;
-      }
       case State::put_down_next_piece:
-        piece = std::string(toString(turn)) + std::to_string(pieces_made_++);
-        scene_.objects.push_back(makePiece(layout_, piece, layout_.spawn_x, layout_.spawn_y));
-        if (replay_) replay_->addObjects(scene_);
-        state = State::find_pieces;
+        state = putDownNextPiece();
         break;
-      case State::find_pieces:
+      case State::find_pieces:  // the scene holds where every piece is
         state = State::move_piece;
         break;
-      case State::move_piece: {
-        MoveRecord move;
-        move.colour = turn;
-        move.square = square;
-        move.planning_time = feasibility_time_;
-        feasibility_time_ = 0.0;
-        std::vector<std::string> candidates = options_.supply == Supply::spawn
-                                                  ? std::vector<std::string>{piece}
-                                                  : candidatesFor(turn, square);
-        manip::GraspResult result;
-        const manip::Request check_only = [&] {
-          manip::Request r = manip::Request::moveTo("", {layout_.x[square], layout_.y[square]});
-          r.type = manip::RequestType::check_movable;
-          r.relocate = manip::Relocate::restore;
-          r.seed = options_.seed + pieces_made_;
-          r.time_limit = options_.move_time_limit;
-          return r;
-        }();
-        // Laid out, the app picks the order: the nearest piece that can be moved goes.
-        for (const auto& name : candidates) {
-          manip::Request request = check_only;
-          request.object = name;
-          if (candidates.size() > 1) {
-            const manip::GraspResult planned = grasper_.plan(scene_, request);
-            move.planning_time += planned.planning_time;
-            if (!planned.ok) {
-              result = planned;
-              continue;
-            }
-          }
-          request.type = manip::RequestType::move_to;
-          // The table as the game knows it (with a newly put-down piece) is the simulator's.
-          manip::resetSimulation(robot_, scene_);
-          result = grasper_.run(scene_, request);
-          move.planning_time += result.planning_time;
-          piece = name;
-          if (result.ok || result.error == manip::ErrorKind::lost_object) break;
-        }
-        if (replay_) replay_->addResult(result);
-        move.ok = result.ok;
-        if (!result.ok) {
-          move.error = manip::toString(result.error);
-          report.moves.push_back(move);
-          report.failure = move.error + ": " + result.message;
-          stopFor(report, result,
-                  std::string("Sorry! I cannot move the ") + toString(turn) + " piece.");
-          state = State::done;
-          break;
-        }
-        if (robot_.actuator()->observer()) {
-          for (auto& object : scene_.objects)
-            for (const auto& seen : result.objects)
-              if (seen.name == object.spec.name) object.spec.pose = seen.pose;
-          for (const auto& seen : result.objects)
-            if (seen.name == piece)
-              move.placement_error =
-                  std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
-        } else {
-          // An actuator that cannot see the table (servos without a camera): the piece is
-          // taken to be where it was delivered.
-          for (auto& object : scene_.objects)
-            if (object.spec.name == piece)
-              object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
-        }
-        scene_.arm = robot_.actuator()->jointState();
-        move.relocations = static_cast<int>(result.relocations.size());
-        for (const manip::Relocation& pushed : result.relocations)
-          announce("I pushed " + pushed.object + " out of the way" +
-                   (pushed.restored ? " and back." : "."));
-        report.moves.push_back(move);
-        turn = other(turn);
-        state = State::read_board;
+      case State::move_piece:
+        state = movePiece(report);
         break;
-      }
-      case State::sweep: {
-        announce("Sweeping the board.");
-        manip::Request sweep = manip::Request::sweep(M_PI / 2, -M_PI);
-        sweep.time_limit = 30.0;
-        manip::resetSimulation(robot_, scene_);
-        const manip::GraspResult result = grasper_.run(scene_, sweep);
-        if (replay_) replay_->addResult(result);
-        report.completed = result.ok && !report.stuck;
-        if (!result.ok) {
-          report.failure =
-              std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
-          stopFor(report, result, "Sorry! I cannot sweep the board.");
-        }
-        const Board after = parseBoard(layout_, result.objects);
-        report.board_cleared =
-            result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);
-        state = State::done;
+      case State::sweep:
+        state = sweep(report);
         break;
-      }
       case State::done:
         break;
     }
   }
   return report;
+}
+
+Match::State Match::whoGoesFirst(std::istream& in) {
+  if (options_.first == "ask") {
+    say_ << "Who goes first, blue or green? " << std::flush;
+    std::string answer;
+    in >> answer;
+    turn_ = answer == "green" ? Colour::green : Colour::blue;
+  } else {
+    turn_ = options_.first == "green" ? Colour::green : Colour::blue;
+  }
+  announce(std::string(toString(turn_)) + " goes first.");
+  if (options_.supply == Supply::laid_out) layOutPieces(turn_);
+  return State::read_board;
+}
+
+Match::State Match::parseBoard(GameReport& report) {
+  std::vector<manip::ObjectState> seen;
+  for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
+  report.board = tictactoe::parseBoard(layout_, seen);
+  report.winner = winner(report.board);
+  if (report.winner == Colour::none && !full(report.board)) return State::choose_square;
+  announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins."
+                                         : "It's a draw.");
+  return State::sweep;
+}
+
+Match::State Match::chooseSquare(GameReport& report) {
+  announce("Next move.");
+  // The player chooses among the squares the robot can still fill: a square it cannot reach
+  // around the pieces already placed is taken off the player's board and the player chooses
+  // again.
+  Board offered = report.board;
+  while (!emptySquares(offered).empty()) {
+    square_ = (turn_ == Colour::blue ? blue_ : green_)(offered, turn_);
+    if (feasible(turn_, square_)) {
+      progress_ << "  " << toString(turn_) << " to square " << square_ << "\n";
+      return options_.supply == Supply::spawn ? State::put_down_next_piece : State::find_pieces;
+    }
+    announce("Sorry! I cannot reach square " + std::to_string(square_) +
+             ". Please choose another.");
+    ++report.squares_refused;
+    offered[square_] = other(turn_);  // looks taken to the player
+  }
+  announce("Sorry! I cannot reach any empty square around the pieces on the board.");
+  report.failure = "no_reachable_square";
+  MoveRecord stuck;
+  stuck.colour = turn_;
+  stuck.error = "no_reachable_square";
+  stuck.planning_time = feasibility_time_;
+  feasibility_time_ = 0.0;
+  report.moves.push_back(stuck);
+  report.stuck = true;
+  return State::sweep;
+}
+
+Match::State Match::putDownNextPiece() {
+  piece_ = nextPieceName(turn_);  // as feasibility named it
+  ++pieces_made_;
+  scene_.objects.push_back(makePiece(layout_, piece_, layout_.spawn_x, layout_.spawn_y));
+  if (replay_) replay_->addObjects(scene_);
+  return State::find_pieces;
+}
+
+Match::State Match::movePiece(GameReport& report) {
+  MoveRecord move;
+  move.colour = turn_;
+  move.square = square_;
+  move.planning_time = feasibility_time_;
+  feasibility_time_ = 0.0;
+  // The move as feasibility planned it: the same request, so the same plan.
+  manip::Request request = moveRequest(piece_, square_);
+  request.type = manip::RequestType::move_to;
+  // The table as the game knows it (with a newly put-down piece) is the simulator's.
+  manip::resetSimulation(robot_, scene_);
+  const manip::GraspResult result = grasper_.run(scene_, request);
+  if (options_.on_move) options_.on_move(scene_, request, result);
+  move.planning_time += result.planning_time;
+  ++move_number_;
+  if (replay_) replay_->addResult(result);
+  move.ok = result.ok;
+  if (!result.ok) {
+    move.error = manip::toString(result.error);
+    report.moves.push_back(move);
+    report.failure = move.error + ": " + result.message;
+    stopFor(report, result, std::string("Sorry! I cannot move the ") + toString(turn_) + " piece.");
+    return State::done;
+  }
+  if (robot_.actuator()->observer()) {
+    for (auto& object : scene_.objects)
+      for (const auto& seen : result.objects)
+        if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+    for (const auto& seen : result.objects)
+      if (seen.name == piece_)
+        move.placement_error =
+            std::hypot(seen.pose.x - layout_.x[square_], seen.pose.y - layout_.y[square_]);
+  } else {
+    // An actuator that cannot see the table (servos without a camera): the piece is taken to
+    // be where it was delivered.
+    for (auto& object : scene_.objects)
+      if (object.spec.name == piece_)
+        object.spec.pose = {layout_.x[square_], layout_.y[square_], object.spec.pose.heading};
+  }
+  scene_.arm = robot_.actuator()->jointState();
+  move.relocations = static_cast<int>(result.relocations.size());
+  for (const manip::Relocation& pushed : result.relocations)
+    announce("I pushed " + pushed.object + " out of the way" +
+             (pushed.restored ? " and back." : "."));
+  report.moves.push_back(move);
+  turn_ = other(turn_);
+  return State::read_board;
+}
+
+Match::State Match::sweep(GameReport& report) {
+  announce("Sweeping the board.");
+  manip::Request sweep = manip::Request::sweep(M_PI / 2, -M_PI);
+  sweep.time_limit = 30.0;
+  manip::resetSimulation(robot_, scene_);
+  const manip::GraspResult result = grasper_.run(scene_, sweep);
+  if (replay_) replay_->addResult(result);
+  report.completed = result.ok && !report.stuck;
+  if (!result.ok) {
+    report.failure = std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
+    stopFor(report, result, "Sorry! I cannot sweep the board.");
+  }
+  const Board after = tictactoe::parseBoard(layout_, result.objects);
+  report.board_cleared =
+      result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);
+  return State::done;
 }
 
 }  // namespace tictactoe

@@ -1,6 +1,7 @@
 // One session of games: the seed's state machine, driving the Grasper.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <ostream>
 #include <random>
@@ -18,6 +19,10 @@ struct MatchOptions {
   std::string first = "blue";  // blue | green | ask
   unsigned seed = 1;
   double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
+  int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
+  // Called after each move is run, with the table before it, the request and the result.
+  std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
+      on_move;
 };
 
 struct MoveRecord {
@@ -38,9 +43,8 @@ struct GameReport {
   std::string failure;     // why an uncompleted game stopped
   bool arm_fault = false;  // the actuator stopped with a fault: no further game can be played
   bool board_cleared = false;
-  int squares_refused = 0;
-  bool stuck = false;  // no empty square could be reached: the board was swept early  // squares
-                       // the robot could not reach when a player chose them
+  int squares_refused = 0;  // squares the robot could not reach when a player chose them
+  bool stuck = false;       // no empty square could be reached: the board was swept early
 };
 
 class Match {
@@ -62,12 +66,25 @@ class Match {
     done
   };
 
+  // The states, one a method, each returning the next (the seed's state machine).
+  State whoGoesFirst(std::istream& in);
+  State parseBoard(GameReport& report);
+  State chooseSquare(GameReport& report);
+  State putDownNextPiece();
+  State movePiece(GameReport& report);
+  State sweep(GameReport& report);
+
   void announce(const std::string& message);
   // Says why the game stops after the failed `result` (report.failure already set).
   void stopFor(GameReport& report, const manip::GraspResult& result, const std::string& apology);
+  // The request that moves `object` to `square`, checking only: feasibility and the move make
+  // the same request, so a square found reachable is planned the same way when it is played.
+  manip::Request moveRequest(const std::string& object, int square) const;
+  std::string nextPieceName(Colour colour) const;
   bool feasible(Colour colour, int square);
   void layOutPieces(Colour first);
-  std::vector<std::string> candidatesFor(Colour colour, int square) const;
+  // Pieces of `colour` in the laid-out supply, in the order they are taken.
+  std::vector<std::string> candidatesFor(Colour colour) const;
 
   manip::Robot& robot_;
   manip::Grasper grasper_;
@@ -79,6 +96,11 @@ class Match {
   manip::Replay* replay_;
   manip::Scene scene_;
   int pieces_made_ = 0;
+  unsigned move_number_ = 0;  // moves tried this game: each plans with its own seed
+  // This game's state between the states.
+  Colour turn_ = Colour::blue;
+  int square_ = -1;
+  std::string piece_;
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };
 
