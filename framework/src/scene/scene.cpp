@@ -52,10 +52,15 @@ class FootprintGrid {
   // Objects wider than this many cells (a metre) are kept in a list every object is checked
   // against: binning them would take as long as their area, unbounded for a hostile radius.
   static constexpr double kLargeSpan = 20.0;
+  static constexpr double kMaxCell = 1e6;
   static bool large(const planar::Shape2& shape) { return 2.0 * shape.bound / kCell > kLargeSpan; }
   template <typename Visit>
   static void forCells(const planar::Shape2& shape, Visit&& visit) {
-    const auto cell = [](double v) { return static_cast<long>(std::floor(v / kCell)); };
+    // Clamped to +-50 km: an object farther out shares the border cells (the grid only picks
+    // the pairs to check exactly), and the index stays far from overflowing a long.
+    const auto cell = [](double v) {
+      return static_cast<long>(std::clamp(std::floor(v / kCell), -kMaxCell, kMaxCell));
+    };
     for (long ix = cell(shape.pose.t.x() - shape.bound); ix <= cell(shape.pose.t.x() + shape.bound);
          ++ix)
       for (long iy = cell(shape.pose.t.y() - shape.bound);
