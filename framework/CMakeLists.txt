@@ -9,6 +9,7 @@ add_library(manip SHARED
   src/core/types.cpp
   src/grasper/execution.cpp
   src/grasper/grasper.cpp
+  src/grasper/grasper_options.cpp
   src/grasper/holds.cpp
   src/grasper/phases.cpp
   src/grasper/relocation.cpp

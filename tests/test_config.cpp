@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "manip/grasper.hpp"
 #include "manip/robot.hpp"
 #include "test_support.hpp"
 
@@ -51,6 +52,40 @@ TEST_F(ConfigTest, GoodConfigLoadsEveryRoleInOrder) {
   EXPECT_EQ(robot->constraint(), nullptr);
   EXPECT_EQ(robot->actuator(), nullptr);
   EXPECT_EQ(robot->config().robot.urdf, (dir.path() / "robot.urdf").string());
+}
+
+TEST_F(ConfigTest, GrasperSectionSetsTheGraspersOptions) {
+  const auto robot = Robot::load(dir.write(
+      "robot.yaml", std::string(kGood) + "grasper:\n  padding: 0.004\n  max_replans: 0\n"
+                                         "  planning: { step_size: 0.05, smooth: false }\n"
+                                         "  relocation: { max_blockers: 1, spot_distances: [0.2], "
+                                         "direct_share: 0.5 }\n"));
+  const Grasper grasper(*robot);
+  const GrasperOptions& o = grasper.options();
+  EXPECT_DOUBLE_EQ(o.padding, 0.004);
+  EXPECT_EQ(o.max_replans, 0);
+  EXPECT_DOUBLE_EQ(o.planning.step_size, 0.05);
+  EXPECT_FALSE(o.planning.smooth);
+  EXPECT_EQ(o.relocation.max_blockers, 1);
+  EXPECT_EQ(o.relocation.spot_distances, std::vector<double>{0.2});
+  EXPECT_DOUBLE_EQ(o.relocation.direct_share, 0.5);
+  // What the section does not name keeps its default.
+  const GrasperOptions defaults;
+  EXPECT_DOUBLE_EQ(o.placement_tolerance, defaults.placement_tolerance);
+  EXPECT_EQ(o.relocation.max_spots, defaults.relocation.max_spots);
+  // Without the section, the defaults.
+  const auto plain = Robot::load(dir.write("plain.yaml", kGood));
+  EXPECT_DOUBLE_EQ(Grasper(*plain).options().padding, defaults.padding);
+}
+
+TEST_F(ConfigTest, GrasperSectionErrorsPointAtTheKey) {
+  const std::string good = kGood;
+  expectError(good + "grasper:\n  paddin: 0.004\n", 11, "paddin");
+  expectError(good + "grasper:\n  padding: -1\n", 11, "'padding' must not be negative");
+  expectError(good + "grasper:\n  relocation:\n    direct_share: 2\n", 12,
+              "'direct_share' is a share of the time");
+  expectError(good + "grasper:\n  planning: { step_siz: 1 }\n", 11, "step_siz");
+  expectError(good + "grasper: 3\n", 10, "'grasper' must be a mapping");
 }
 
 TEST_F(ConfigTest, RelativePathsResolveAgainstTheConfigFolder) {

@@ -31,6 +31,7 @@ struct RobotConfig {
   RobotDescription robot;
   std::vector<std::string> plugin_paths;  // resolved
   std::map<std::string, RoleEntry> roles;
+  YAML::Node grasper;  // the optional `grasper` section (GrasperOptions::fromConfig reads it)
 
   // Throws ConfigError (file:line:column) for bad YAML, unknown or duplicate keys, wrong types,
   // missing required roles, and files that do not exist.

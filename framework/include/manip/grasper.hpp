@@ -64,6 +64,10 @@ struct GrasperOptions {
   double max_joint_acceleration = 2.0;  // rad/s^2 when executing
   PlanningParameters planning{0.1, 0.005, 1000000, 5.0, 1, true};
   RelocationOptions relocation;
+
+  // The defaults, with what the robot config's `grasper` section sets (docs/formats.md).
+  // Throws ConfigError at the key for an unknown key or a value out of range.
+  static GrasperOptions fromConfig(const RobotConfig& config);
 };
 
 struct Phase {
@@ -99,7 +103,9 @@ struct GraspResult {
 
 class MANIP_API Grasper {
  public:
-  explicit Grasper(Robot& robot, GrasperOptions options = {});
+  // With the options of the robot's config (its `grasper` section), or with `options`.
+  explicit Grasper(Robot& robot);
+  Grasper(Robot& robot, GrasperOptions options);
 
   // Plans the request in `scene`, executing nothing. Planning happens in a copy of the robot's
   // collision world holding the scene; the robot's own world is left as it is.

@@ -12,7 +12,7 @@ RobotConfig RobotConfig::load(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node root = r.load();
   if (!root || root.IsNull()) throw ConfigError(path, 1, 1, "the config file is empty");
-  r.rejectUnknownKeys(root, {"robot", "plugin_paths", "plugins"}, "the config file");
+  r.rejectUnknownKeys(root, {"robot", "plugin_paths", "plugins", "grasper"}, "the config file");
 
   RobotConfig config;
   config.file = path;
@@ -52,6 +52,11 @@ RobotConfig RobotConfig::load(const std::string& path) {
   for (const std::string required : {"arm_model", "ik_solver", "collision_world", "planner"}) {
     if (!config.roles.contains(required))
       r.fail(plugins, "missing required role '" + required + "' in 'plugins'");
+  }
+  if (const YAML::Node grasper = root["grasper"]) {
+    if (!grasper.IsMap() && !grasper.IsNull())
+      r.fail(grasper, "'grasper' must be a mapping of the Grasper's parameters");
+    config.grasper = grasper;
   }
   return config;
 }

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "manip/grasper.hpp"
 #include "manip/plugin_loader.hpp"
 #include "manip/plugin_params.hpp"
 
@@ -49,6 +50,7 @@ std::unique_ptr<Robot> Robot::create(RobotConfig loaded) {
   robot->constraint_ = createRole<MotionConstraint>(loader, config, context);
   robot->planner_ = createRole<Planner>(loader, config, context);
   robot->actuator_ = createRole<Actuator>(loader, config, context);
+  GrasperOptions::fromConfig(config);  // its errors now, as the plugins' are
   return robot;
 }
 

@@ -38,7 +38,10 @@ const char* toString(ErrorKind kind) {
   return "?";
 }
 
-Grasper::Grasper(Robot& robot, GrasperOptions options) : robot_(robot), options_(options) {}
+Grasper::Grasper(Robot& robot) : Grasper(robot, GrasperOptions::fromConfig(robot.config())) {}
+
+Grasper::Grasper(Robot& robot, GrasperOptions options)
+    : robot_(robot), options_(std::move(options)) {}
 
 GraspResult Grasper::plan(const Scene& scene, const Request& request) {
   const bool moves =
