@@ -25,7 +25,8 @@ RobotConfig RobotConfig::load(const std::string& path) {
     return r.text(r.required(map, key, section), section + ": '" + key + "'");
   };
   config.robot.urdf = r.resolvePath(requireText(robot, "urdf", "robot"));
-  if (!std::filesystem::is_regular_file(config.robot.urdf))
+  std::error_code error;  // a path the system refuses (too long, say) is "not found" too
+  if (!std::filesystem::is_regular_file(config.robot.urdf, error))
     r.fail(robot["urdf"], "robot description not found: " + config.robot.urdf);
   config.robot.base_link = requireText(robot, "base_link", "robot");
   config.robot.tool_link = requireText(robot, "tool_link", "robot");

@@ -59,7 +59,8 @@ const PluginDescriptor& descriptorOf(const std::string& path) {
 }
 
 bool looksLikeLibrary(const fs::path& path) {
-  return path.extension() == ".so" && fs::is_regular_file(path);
+  std::error_code ec;  // the non-throwing forms throughout: a hostile path is "not found"
+  return path.extension() == ".so" && fs::is_regular_file(path, ec);
 }
 
 std::vector<std::string> splitPathList(const char* list) {
@@ -97,8 +98,10 @@ PluginLoader::PluginLoader(std::vector<std::string> extra_paths)
 }
 
 PluginRecord PluginLoader::inspect(const std::string& library) {
-  const std::string path = fs::weakly_canonical(library).string();
-  if (!fs::exists(path)) throw PluginError("plugin library not found: " + path);
+  std::error_code ec;
+  const std::string path = fs::weakly_canonical(library, ec).string();
+  if (ec || !fs::is_regular_file(path, ec))
+    throw PluginError("plugin library not found: " + (ec ? library : path));
   const PluginDescriptor& d = descriptorOf(path);
   return PluginRecord{d.role ? d.role : "", d.name ? d.name : "", d.api_version, path};
 }
@@ -122,7 +125,7 @@ const PluginScan& scanFolder(const std::string& folder) {
     try {
       listed.plugins.push_back(PluginLoader::inspect(file.string()));
     } catch (const PluginError&) {
-      listed.not_plugins.push_back(fs::weakly_canonical(file).string());
+      listed.not_plugins.push_back(fs::weakly_canonical(file, ec).string());
     }
   }
   return listed;

@@ -32,7 +32,8 @@ std::mutex parse_mutex;  // console_bridge's handler is process-wide
 UrdfSource::UrdfSource(const std::string& path)
     : path_(path), xml_(std::make_unique<TiXmlDocument>()) {
   std::ifstream in(path);
-  if (!std::filesystem::is_regular_file(path) || !in)
+  std::error_code error;  // a path the system refuses (too long, say) is "not found" too
+  if (!std::filesystem::is_regular_file(path, error) || !in)
     throw Error(path + ": robot description not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
