@@ -63,6 +63,8 @@ set(MANIP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/manip)
 set(MANIP_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/manip)
 install(DIRECTORY config robots DESTINATION ${MANIP_INSTALL_DATADIR})
 include(cmake/ManipPlugin.cmake)
+# cmake/FindOpenCV.cmake: OpenCV from Debian's per-module packages.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 if(MANIP_BUILD_TESTS)
   enable_testing()
@@ -70,6 +72,7 @@ if(MANIP_BUILD_TESTS)
 endif()
 
 add_subdirectory(framework)
+add_subdirectory(vision)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 if(MANIP_BUILD_TESTS)

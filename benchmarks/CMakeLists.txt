@@ -17,3 +17,13 @@ install(TARGETS manip_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios DESTINATION ${MANIP_INSTALL_DATADIR}/benchmarks FILES_MATCHING PATTERN "*.yaml")
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/bench-campaign.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
   RENAME manip-bench-campaign)
+
+# The board reader on seeded random boards: accuracy, centroid error and time per frame.
+add_executable(manip_vision_bench vision_bench.cpp)
+target_link_libraries(manip_vision_bench PRIVATE manip_vision manip_apps_common opencv_imgcodecs
+  Boost::program_options)
+target_compile_definitions(manip_vision_bench PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}" MANIP_DATA_FROM_BINDIR="${MANIP_DATA_FROM_BINDIR}")
+set_target_properties(manip_vision_bench PROPERTIES OUTPUT_NAME manip-vision-bench
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS manip_vision_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

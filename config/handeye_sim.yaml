@@ -1,5 +1,5 @@
 # The default setup: the Hand/Eye arm in simulation, with the native planners and the plane
-# collision checker.
+# collision checker, and a simulated camera above the table (the game reads the board from it).
 robot:
   urdf: ../robots/handeye/handeye.urdf
   base_link: base
@@ -11,3 +11,4 @@ plugins:
   planner:           { plugin: rrt_connect }
   motion_constraint: { plugin: cbracket, max_deviation: 0.6981 }
   actuator:          { plugin: sim }
+  camera:            { plugin: sim_camera, calibration: handeye_camera.yaml, seed: 1 }

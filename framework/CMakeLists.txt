@@ -1,6 +1,7 @@
 add_library(manip SHARED
   src/check/push_rule.cpp
   src/collision/object_table.cpp
+  src/config/camera_calibration.cpp
   src/config/config.cpp
   src/config/robot.cpp
   src/config/yaml_reader.cpp

@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
       "who goes first: blue | green | ask")(
       "supply", po::value<std::string>()->default_value("spawn"),
       "spawn (next piece appears at the spawn point) | laid-out")(
-      "record", po::value<std::string>(), "write a replay for apps/viewer")(
+      "board", po::value<std::string>(),
+      "read the board from: camera (the default when the config has a camera) | world")(
+      "record", po::value<std::string>(),
+      "write a replay for apps/viewer (and, reading from the camera, FILE.readN.png per read)")(
       "json", "print a JSON summary on stdout");
   try {
     po::variables_map vm;
@@ -72,6 +75,22 @@ int main(int argc, char** argv) {
             replay.addFrame(t, q, seen);
           });
     std::ostream& say = json ? std::cerr : std::cout;
+    const std::string board_from =
+        vm.count("board") ? vm["board"].as<std::string>() : robot->camera() ? "camera" : "world";
+    if (board_from != "camera" && board_from != "world")
+      throw manip::Error("--board must be camera or world");
+    std::unique_ptr<BoardSource> board;
+    if (board_from == "camera") {
+      if (!robot->camera())
+        throw manip::Error(vm["config"].as<std::string>() +
+                           ": --board camera needs a camera in the config (plugins: camera)");
+      const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
+      board = cameraBoard(*robot->camera(), layout,
+                          record.substr(0, record.size() >= 5 && record.ends_with(".json")
+                                               ? record.size() - 5
+                                               : record.size()),
+                          std::cerr);
+    }
 
     int completed = 0, placed = 0, cleared = 0, refused = 0, relocated = 0;
     std::map<std::string, int> failures, winners;
@@ -81,6 +100,7 @@ int main(int argc, char** argv) {
       std::cerr << "game " << g + 1 << " of " << games << "\n";
       MatchOptions match_options{supply == "spawn" ? Supply::spawn : Supply::laid_out, first,
                                  vm["seed"].as<unsigned>() + 1000u * g};
+      match_options.board = board.get();
       Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
       const GameReport report = match.play(std::cin);
       completed += report.completed;
@@ -109,6 +129,7 @@ int main(int argc, char** argv) {
     if (json) {
       nlohmann::json out = {
           {"games", games},
+          {"board_from", board_from},
           {"completed", completed},
           {"boards_cleared", cleared},
           {"pieces_placed", placed},

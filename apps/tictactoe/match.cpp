@@ -15,7 +15,10 @@ Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, Matc
       options_(std::move(options)),
       say_(say),
       progress_(progress),
-      replay_(replay) {}
+      replay_(replay),
+      own_board_(options_.board ? nullptr
+                                : worldBoard(layout_, robot.actuator() && robot.actuator()->observer())),
+      board_(options_.board ? options_.board : own_board_.get()) {}
 
 void Match::announce(const std::string& message) {
   say_ << message << "\n";
@@ -123,14 +126,20 @@ GameReport Match::play(std::istream& in) {
         }
         announce(std::string(toString(turn)) + " goes first.");
         if (options_.supply == Supply::laid_out) layOutPieces(turn);
+        manip::resetSimulation(robot_, scene_);  // the table as the game sets it out
         state = State::read_board;
         break;
       }
       case State::read_board:  // the scene holds what the actuator last saw
       case State::parse_board: {
-        std::vector<manip::ObjectState> seen;
-        for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
-        report.board = parseBoard(layout_, seen);
+        const BoardRead seen = board_->read(scene_, nullptr);
+        if (!seen.ok) {
+          report.failure = seen.failure;
+          announce("Sorry! I cannot read the board (" + seen.failure + ").");
+          state = State::done;
+          break;
+        }
+        report.board = seen.board;
         report.winner = winner(report.board);
         if (report.winner != Colour::none || full(report.board)) {
           announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins."
@@ -232,14 +241,19 @@ GameReport Match::play(std::istream& in) {
           state = State::done;
           break;
         }
-        if (robot_.actuator()->observer()) {
-          for (auto& object : scene_.objects)
-            for (const auto& seen : result.objects)
-              if (seen.name == object.spec.name) object.spec.pose = seen.pose;
-          for (const auto& seen : result.objects)
-            if (seen.name == piece)
-              move.placement_error =
-                  std::hypot(seen.pose.x - layout_.x[square], seen.pose.y - layout_.y[square]);
+        if (board_->seesTable()) {  // where the piece went, as the board source sees it
+          const BoardRead seen = board_->read(scene_, &result);
+          if (!seen.ok) {
+            report.moves.push_back(move);
+            report.failure = seen.failure;
+            announce("Sorry! I cannot read the board (" + seen.failure + ").");
+            state = State::done;
+            break;
+          }
+          for (const auto& object : scene_.objects)
+            if (object.spec.name == piece)
+              move.placement_error = std::hypot(object.spec.pose.x - layout_.x[square],
+                                                object.spec.pose.y - layout_.y[square]);
         } else {
           // An actuator that cannot see the table (servos without a camera): the piece is
           // taken to be where it was delivered.
@@ -270,9 +284,10 @@ GameReport Match::play(std::istream& in) {
               std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
           stopFor(report, result, "Sorry! I cannot sweep the board.");
         }
-        const Board after = parseBoard(layout_, result.objects);
-        report.board_cleared =
-            result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);
+        manip::Scene swept = scene_;
+        const BoardRead after = board_->read(swept, &result);
+        report.board_cleared = result.ok && (!board_->seesTable() ||
+                                             (after.ok && emptySquares(after.board).size() == 9));
         state = State::done;
         break;
       }

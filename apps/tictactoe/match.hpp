@@ -5,6 +5,7 @@
 #include <ostream>
 #include <random>
 
+#include "board_source.hpp"
 #include "game.hpp"
 #include "manip/grasper.hpp"
 #include "replay.hpp"
@@ -18,6 +19,7 @@ struct MatchOptions {
   std::string first = "blue";  // blue | green | ask
   unsigned seed = 1;
   double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
+  BoardSource* board = nullptr;   // where the board is read from; null: the world (worldBoard)
 };
 
 struct MoveRecord {
@@ -78,6 +80,8 @@ class Match {
   std::ostream& progress_;
   manip::Replay* replay_;
   manip::Scene scene_;
+  std::unique_ptr<BoardSource> own_board_;  // when the options name none
+  BoardSource* board_;
   int pieces_made_ = 0;
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };

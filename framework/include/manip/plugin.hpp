@@ -16,8 +16,9 @@
 namespace manip {
 
 // Raised whenever an interface header changes in a way that breaks plugins built before.
-inline constexpr int kPluginApiVersion = 6;
+inline constexpr int kPluginApiVersion = 7;
 
+class Actuator;
 class ArmModel;
 class IkSolver;
 struct RobotDescription;
@@ -30,12 +31,14 @@ class MANIP_API Plugin {
 
 // What a plugin receives when it is created: its own parameters and the plugins created
 // before it that it may depend on (the order is arm_model, ik_solver, collision_world,
-// motion_constraint, planner, actuator). A pointer is null when that role is not configured.
+// motion_constraint, planner, actuator, camera). A pointer is null when that role is not
+// configured. `actuator` is there for a simulated camera, which renders the simulator's table.
 struct PluginContext {
   PluginParams& params;
   const RobotDescription* robot = nullptr;
   const ArmModel* arm = nullptr;
   const IkSolver* ik = nullptr;
+  Actuator* actuator = nullptr;
 };
 
 using PluginFactory = Plugin* (*)(PluginContext&);

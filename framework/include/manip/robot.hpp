@@ -6,6 +6,7 @@
 
 #include "manip/actuator.hpp"
 #include "manip/arm_model.hpp"
+#include "manip/camera.hpp"
 #include "manip/collision_world.hpp"
 #include "manip/config.hpp"
 #include "manip/ik_solver.hpp"
@@ -31,6 +32,7 @@ class MANIP_API Robot {
   Planner& planner() { return *planner_; }
   const MotionConstraint* constraint() const { return constraint_.get(); }  // may be null
   Actuator* actuator() { return actuator_.get(); }                          // may be null
+  Camera* camera() { return camera_.get(); }                                // may be null
 
   // Which plugin plays `role` ("" if none), as the config named it.
   std::string pluginName(const std::string& role) const;
@@ -43,6 +45,7 @@ class MANIP_API Robot {
   std::unique_ptr<MotionConstraint> constraint_;
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Actuator> actuator_;
+  std::unique_ptr<Camera> camera_;  // last: a simulated camera renders the actuator's table
 };
 
 }  // namespace manip

@@ -17,7 +17,7 @@ std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& 
   const std::string& source = entry.source.empty() ? config.file : entry.source;
   PluginParams params(entry.node, source, std::string(Role::kRole) + " '" + entry.plugin + "'",
                       {"plugin"});
-  PluginContext context{params, base.robot, base.arm, base.ik};
+  PluginContext context{params, base.robot, base.arm, base.ik, base.actuator};
   try {
     return loader.create<Role>(entry.plugin, context);
   } catch (const ConfigError&) {
@@ -49,6 +49,8 @@ std::unique_ptr<Robot> Robot::create(RobotConfig loaded) {
   robot->constraint_ = createRole<MotionConstraint>(loader, config, context);
   robot->planner_ = createRole<Planner>(loader, config, context);
   robot->actuator_ = createRole<Actuator>(loader, config, context);
+  context.actuator = robot->actuator_.get();
+  robot->camera_ = createRole<Camera>(loader, config, context);
   return robot;
 }
 

@@ -1,0 +1,98 @@
+// Renders the camera's image of a table: the board's lines, pieces as cylinders, boxes (the
+// arm's links, the mast, clutter), seen through the calibrated pinhole camera, with the
+// variation a real camera meets: lighting level, colour cast and gradient, glare, blur, noise,
+// a camera that sits slightly off its calibrated pose, and distractor objects.
+//
+// Everything is drawn with OpenCV (fillConvexPoly with sub-pixel coordinates, GaussianBlur,
+// randn), far to near, so nearer things hide what is behind them as a camera sees it.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <random>
+#include <vector>
+
+#include "manip/camera.hpp"
+#include "manip/vision/camera_geometry.hpp"
+
+namespace manip::vision {
+
+// Colours as the table shows them in even light (blue, green, red order, 0..255).
+namespace palette {
+inline const cv::Scalar table{172, 192, 206}, lines{150, 50, 215}, blue{190, 95, 25},
+    green{60, 165, 40}, arm{70, 70, 74}, mast{95, 95, 100};
+}
+
+struct Cylinder {  // standing on the table
+  Eigen::Vector2d centre{0.0, 0.0};
+  double radius = 0.0185, height = 0.030;
+  cv::Scalar colour = palette::blue;
+};
+
+struct Box {  // anywhere: its centre and axes in table coordinates
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size{0.01, 0.01, 0.01};
+  cv::Scalar colour = palette::arm;
+};
+
+struct TableScene {
+  bool board = true;  // draw the calibration's board lines
+  std::vector<Cylinder> cylinders;
+  std::vector<Box> boxes;
+};
+
+struct Glare {
+  cv::Point2d centre;  // pixels
+  double radius = 40;  // pixels, the spot's standard deviation
+  double strength = 0.6;  // 0..1: how far towards white the spot's centre goes
+};
+
+// How one frame departs from the calibrated camera in even light.
+struct Variation {
+  double gain = 1.0;                 // overall brightness
+  cv::Vec3d cast{1.0, 1.0, 1.0};     // per channel (b, g, r)
+  cv::Vec2d gradient{0.0, 0.0};      // brightness change across the image, per image width/height
+  std::vector<Glare> glare;
+  double blur_sigma = 0.0;           // pixels
+  double noise_sigma = 0.0;          // grey levels
+  cv::Vec3d camera_turn{0, 0, 0};    // rad, rotation vector in the camera frame
+  cv::Vec3d camera_shift{0, 0, 0};   // m, in the camera frame
+  unsigned noise_seed = 0;
+};
+
+// The ranges a seeded Variation is drawn from (each uniform in +-limit, or 0..limit).
+struct VariationLimits {
+  double gain = 0.3;           // gain in 1 +- gain
+  double cast = 0.06;
+  double gradient = 0.25;
+  int glare_spots = 1;         // 0..glare_spots
+  double glare_strength = 0.5;
+  double blur_sigma = 1.0;     // 0.3 .. blur_sigma
+  double noise_sigma = 6.0;    // 1 .. noise_sigma
+  double camera_turn = 0.25 * M_PI / 180.0;
+  double camera_shift = 0.003;
+};
+
+Variation randomVariation(std::mt19937& rng, const VariationLimits& limits, int width, int height);
+
+// Clutter that is neither a piece nor a board line: flat sheets and blocks in other colours,
+// and pens in the pieces' colours (long and thin, so not pieces), placed where `keep_clear` (table
+// points, each with its radius) leaves room, within `area` (x0, y0, x1, y1 on the table).
+void addDistractors(std::mt19937& rng, int count, const cv::Vec4d& area,
+                    const std::vector<std::pair<Eigen::Vector2d, double>>& keep_clear,
+                    TableScene& scene);
+
+class TableRenderer {
+ public:
+  explicit TableRenderer(CameraCalibration calibration);
+
+  cv::Mat render(const TableScene& scene, const Variation& variation = {}) const;
+  const CameraCalibration& calibration() const { return calibration_; }
+
+ private:
+  CameraCalibration calibration_;
+  cv::Matx33d intrinsics_;
+  CameraPose pose_;
+};
+
+}  // namespace manip::vision
