@@ -18,5 +18,5 @@ board:  # the data sheet's board: square 0 at about (0.336, -0.230), square 4 in
 pieces: { radius: 0.0185, height: 0.030 }
 colours:  # OpenCV HSV: hue 0..179, saturation and value 0..255
   lines: { low: [145, 60, 50], high: [172, 255, 255] }
-  blue: { low: [95, 60, 35], high: [125, 255, 255] }
-  green: { low: [45, 60, 35], high: [85, 255, 255] }
+  blue: { low: [95, 45, 35], high: [125, 255, 255] }
+  green: { low: [45, 45, 35], high: [85, 255, 255] }

@@ -61,7 +61,7 @@ manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_cor
 add_test(NAME tictactoe_cli_game COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 2 --seed 1 --json)
 set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"completed\": 2")
 # The board reader on rendered frames, and the camera plugins.
-manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision)
+manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
 manip_add_test(test_viewer SOURCES test_viewer.cpp)
 add_dependencies(test_viewer tictactoe)

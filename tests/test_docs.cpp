@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "manip/camera.hpp"
 #include "manip/robot.hpp"
 #include "manip/scene.hpp"
 #include "test_support.hpp"
@@ -34,7 +35,11 @@ TEST(Docs, EveryYamlExampleInFormatsLoads) {
   std::filesystem::create_directories(work / "config");
   std::filesystem::remove(work / "robots");
   std::filesystem::create_directory_symlink(test::sourceDir() / "robots", work / "robots");
-  int configs = 0, scenes = 0;
+  // The default config's camera names its calibration beside it.
+  std::filesystem::remove(work / "config/handeye_camera.yaml");
+  std::filesystem::create_symlink(test::sourceDir() / "config/handeye_camera.yaml",
+                                  work / "config/handeye_camera.yaml");
+  int configs = 0, scenes = 0, calibrations = 0;
   for (size_t k = 0; k < examples.size(); ++k) {
     const auto file = work / "config" / ("example" + std::to_string(k) + ".yaml");
     std::ofstream(file) << examples[k];
@@ -42,6 +47,9 @@ TEST(Docs, EveryYamlExampleInFormatsLoads) {
     if (examples[k].find("plugins:") != std::string::npos) {
       EXPECT_NO_THROW(Robot::load(file.string()));
       ++configs;
+    } else if (examples[k].find("table_to_image:") != std::string::npos) {
+      EXPECT_NO_THROW(CameraCalibration::load(file.string()));
+      ++calibrations;
     } else {
       EXPECT_NO_THROW(Scene::load(file.string()));
       ++scenes;
@@ -49,12 +57,14 @@ TEST(Docs, EveryYamlExampleInFormatsLoads) {
   }
   EXPECT_GE(configs, 2);
   EXPECT_GE(scenes, 2);
+  EXPECT_GE(calibrations, 1);
 }
 
 TEST(Docs, ExamplesOfShippedFilesShowThemAsTheyAre) {
   const auto examples = yamlExamples(test::readFile(test::sourceDir() / "docs/formats.md"));
   for (const std::string shipped :
-       {"config/handeye_sim.yaml", "config/scenes/move_to_centre.yaml"}) {
+       {"config/handeye_sim.yaml", "config/handeye_camera.yaml",
+        "config/scenes/move_to_centre.yaml"}) {
     const std::string text = test::readFile(test::sourceDir() / shipped);
     EXPECT_NE(std::find(examples.begin(), examples.end(), text), examples.end())
         << shipped << " is not shown in docs/formats.md as it is";

@@ -4,6 +4,7 @@
 // calibration file's checks.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "manip/vision/random_board.hpp"
@@ -74,6 +75,13 @@ Scene pieces(const CameraCalibration& c, const std::vector<std::pair<PieceColour
   return ::testing::AssertionSuccess();
 }
 
+// A failing frame, annotated, in the build tree, for a person to look at.
+void saveForInspection(const std::string& name, const cv::Mat& annotated) {
+  const auto file = test::binaryDir() / ("test_vision_" + name + ".png");
+  cv::imwrite(file.string(), annotated);
+  std::cerr << "annotated frame: " << file.string() << "\n";
+}
+
 struct Vision : ::testing::Test {
   CameraCalibration calibration = handEyeCamera();
   TableRenderer renderer{calibration};
@@ -122,7 +130,7 @@ TEST_F(Vision, TheArmHidingLinesAndPartOfAPieceStillReads) {
   // The forearm lies across the board between squares 3/4 and 6/7, 5 cm above the table, over
   // two lines and over the edge of the piece on square 7.
   Box forearm;
-  forearm.pose = Eigen::Translation3d(0.205, -0.135, 0.048) *
+  forearm.pose = Eigen::Translation3d(0.187, -0.153, 0.048) *
                  Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitZ());
   forearm.size = {0.188, 0.040, 0.048};
   scene.table.boxes.push_back(forearm);
@@ -134,28 +142,22 @@ TEST_F(Vision, TheArmHidingLinesAndPartOfAPieceStillReads) {
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.005));
   EXPECT_EQ(reading.lines_found, 4);
   EXPECT_THAT(reading.notes, ::testing::Contains(HasSubstr("hidden")));
+  if (HasFailure()) saveForInspection("arm", reader.annotate(image, reading));
 }
 
 TEST_F(Vision, AWornLineAndAMissingLineStillRead) {
-  // Half of one line painted over: the other half still places it.
-  cv::Mat worn = renderer.render(scene.table);
-  const cv::Matx33d h = toCv(calibration.table_to_image);
-  auto pixel = [&](const Eigen::Vector2d& p) {
-    const cv::Vec3d q = h * cv::Vec3d(p.x(), p.y(), 1);
-    return cv::Point(cvRound(q[0] / q[2]), cvRound(q[1] / q[2]));
-  };
-  const BoardMarks& b = calibration.board;
-  const Eigen::Vector2d line_middle = b.centre - 0.5 * b.pitch * b.row_direction;
-  cv::line(worn, pixel(line_middle), pixel(line_middle + 1.5 * b.pitch * b.column_direction),
-           palette::table, 9);
-  BoardReading reading = reader.read(worn);
+  // Half of one line worn away: the other half still places it.
+  scene.table.line_drawn[0] = {0.0, 0.5};
+  scene.table.line_drawn[3] = {0.3, 1.0};
+  Variation light;
+  light.noise_sigma = 3;
+  BoardReading reading = reader.read(renderer.render(scene.table, light));
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.002));
   EXPECT_EQ(reading.lines_found, 4);
-  EXPECT_EQ(reading.board_fit_mm >= 0, true);
-  // The whole line gone: the squares come from the calibration, at lower confidence, and say so.
-  cv::line(worn, pixel(line_middle - 1.5 * b.pitch * b.column_direction),
-           pixel(line_middle + 1.5 * b.pitch * b.column_direction), palette::table, 9);
-  reading = reader.read(worn);
+  EXPECT_GT(reading.confidence, 0.9);
+  // A whole line gone: the squares come from the calibration, at lower confidence, and say so.
+  scene.table.line_drawn[0] = {0.0, 0.0};
+  reading = reader.read(renderer.render(scene.table, light));
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.002));
   EXPECT_EQ(reading.lines_found, 3);
   EXPECT_LE(reading.confidence, 0.5);

@@ -168,7 +168,8 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
                        "grey levels): is the lens covered or the camera not exposing?",
                        (mean[0] + mean[1] + mean[2]) / 3, spread));
 
-  cv::Mat hsv, line_mask;
+  cv::Mat& hsv = scratch_.hsv;
+  cv::Mat& line_mask = scratch_.lines;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
   colourMask(hsv(line_roi_), calibration_.lines, line_mask);
   const std::array<Line, 4> lines = findLines(line_mask);
@@ -261,7 +262,7 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
 
 void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceColour colour,
                              const cv::Matx33d& correction, BoardReading& reading) const {
-  cv::Mat mask;
+  cv::Mat& mask = scratch_.pieces;
   colourMask(hsv, range, mask);
   static const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);

@@ -169,13 +169,16 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
 
   if (scene.board) {
     const BoardMarks& b = calibration_.board;
-    for (double side : {-0.5, 0.5}) {
-      fill(lineRectangle(b.centre + side * b.pitch * b.row_direction, b.column_direction,
-                         3 * b.pitch, b.line_width),
-           palette::lines, false);
-      fill(lineRectangle(b.centre + side * b.pitch * b.column_direction, b.row_direction,
-                         3 * b.pitch, b.line_width),
-           palette::lines, false);
+    for (int k = 0; k < 4; ++k) {
+      const double side = k % 2 == 0 ? -0.5 : 0.5;
+      const Eigen::Vector2d across = k < 2 ? b.row_direction : b.column_direction;
+      const Eigen::Vector2d along = k < 2 ? b.column_direction : b.row_direction;
+      const auto [from, to] = scene.line_drawn[k];
+      if (to <= from) continue;
+      const Eigen::Vector2d middle =
+          b.centre + side * b.pitch * across + ((from + to) / 2 - 0.5) * 3 * b.pitch * along;
+      fill(lineRectangle(middle, along, (to - from) * 3 * b.pitch, b.line_width), palette::lines,
+           false);
     }
   }
   std::vector<Solid> solids;

@@ -57,6 +57,8 @@ struct BoardReading {
   std::array<cv::Point2d, 4> corners{};  // the middle square's corners in the image, when found
 };
 
+// One reader per thread: read() reuses its image buffers, since a fresh 640 x 480 buffer per
+// frame costs more in page faults than the reading itself (perf: 28% of the time).
 class BoardReader {
  public:
   explicit BoardReader(CameraCalibration calibration);
@@ -92,6 +94,10 @@ class BoardReader {
   cv::Matx33d table_to_image_, image_to_table_, image_to_piece_middle_;
   std::array<cv::Point2d, 4> expected_line_points_, expected_line_directions_;
   std::array<Eigen::Vector2d, 4> corner_truth_;  // the middle square's corners on the table
+  struct Scratch {
+    cv::Mat hsv, lines, pieces;
+  };
+  mutable Scratch scratch_;
   cv::Rect line_roi_;  // where the board's lines can be: lines are looked for there only
   double piece_area_px_ = 0.0;
   double pixels_per_metre_ = 0.0;

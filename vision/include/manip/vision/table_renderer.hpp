@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <array>
 #include <random>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct Box {  // anywhere: its centre and axes in table coordinates
 
 struct TableScene {
   bool board = true;  // draw the calibration's board lines
+  // The drawn part of each line, as fractions of its length from its start: {0, 1} whole, {0, 0}
+  // worn away. Lines 0 and 1 run along the columns (row 0 | row 1, row 1 | row 2), lines 2 and 3
+  // along the rows (column 0 | 1, column 1 | 2), each from -1.5 to +1.5 squares.
+  std::array<std::array<double, 2>, 4> line_drawn{{{0, 1}, {0, 1}, {0, 1}, {0, 1}}};
   std::vector<Cylinder> cylinders;
   std::vector<Box> boxes;
 };
