@@ -60,6 +60,10 @@ manip_add_test(test_readme_snippet SOURCES test_readme_snippet.cpp)
 manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_core)
 add_test(NAME tictactoe_cli_game COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 2 --seed 1 --json)
 set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"completed\": 2")
+# The default config has a camera: the games above read the board from it; these two read it
+# from the simulator's poses, and a laid-out game from the camera.
+add_test(NAME tictactoe_cli_game_world COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 1 --seed 1 --board world --json)
+set_tests_properties(tictactoe_cli_game_world PROPERTIES PASS_REGULAR_EXPRESSION "\"board_from\": \"world\"[^}]*\"completed\": 1|\"completed\": 1[^}]*\"board_from\": \"world\"")
 # The board reader on rendered frames, and the camera plugins.
 manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)

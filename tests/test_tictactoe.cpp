@@ -89,11 +89,13 @@ struct SimulatedGame : ::testing::Test {
   std::ostringstream said, progress;
   std::istringstream no_input;
 
-  GameReport play(Supply supply, unsigned seed, double move_time_limit = 30.0) {
+  GameReport play(Supply supply, unsigned seed, double move_time_limit = 30.0,
+                  BoardSource* board = nullptr) {
     MatchOptions options;
     options.supply = supply;
     options.seed = seed;
     options.move_time_limit = move_time_limit;
+    options.board = board;
     Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress,
                 nullptr);
     return match.play(no_input);
@@ -134,6 +136,74 @@ TEST_F(SimulatedGame, LaidOutGameEndsCompletedOrWithThePlanningError) {
   if (!report.completed) {
     EXPECT_THAT(report.failure, ::testing::ContainsRegex("no_[a-z_]+|timeout")) << progress.str();
   }
+}
+
+// The same game read from the simulated camera: every read of the board is an image, and the
+// placement check measures where the camera saw each piece. Each read is checked against the
+// simulator's truth: every piece on the table within 5 mm of where the camera put it.
+struct CheckedAgainstTheSimulator : BoardSource {
+  CheckedAgainstTheSimulator(manip::Robot& robot, std::ostream& progress)
+      : robot(robot), camera(cameraBoard(*robot.camera(), Layout{}, "", progress)) {}
+  BoardRead read(manip::Scene& scene, const manip::GraspResult* last) override {
+    const BoardRead read = camera->read(scene, last);
+    ++reads;
+    for (const auto& truth : robot.actuator()->observer()->observeObjects())
+      for (const auto& object : scene.objects)
+        if (object.spec.name == truth.name) {
+          const double off = std::hypot(object.spec.pose.x - truth.pose.x,
+                                        object.spec.pose.y - truth.pose.y);
+          if (off > worst) {
+            worst = std::max(worst, off);
+            worst_case = truth.name + " read " + std::to_string(off * 1e3) + " mm from (" +
+                         std::to_string(truth.pose.x) + ", " + std::to_string(truth.pose.y) +
+                         ") on read " + std::to_string(reads);
+          }
+          ++compared;
+        }
+    return read;
+  }
+  bool seesTable() const override { return true; }
+  manip::Robot& robot;
+  std::unique_ptr<BoardSource> camera;
+  double worst = 0.0;
+  std::string worst_case;
+  int compared = 0, reads = 0;
+};
+
+TEST_F(SimulatedGame, SpawnGameReadFromTheCameraMatchesTheSimulator) {
+  ASSERT_NE(robot->camera(), nullptr);
+  CheckedAgainstTheSimulator camera(*robot, progress);
+  const GameReport report = play(Supply::spawn, 1, 30.0, &camera);
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_TRUE(report.board_cleared);
+  ASSERT_GE(report.moves.size(), 5u);
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010);
+    EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+  }
+  EXPECT_EQ(9 - emptySquares(report.board).size(), report.moves.size());
+  EXPECT_GE(camera.compared, 10);
+  EXPECT_LT(camera.worst, 0.005) << camera.worst_case << "\n" << progress.str();
+}
+
+// A camera that cannot see the board stops the game with the reason, instead of playing on a
+// board it made up.
+TEST_F(SimulatedGame, AnUnreadableCameraStopsTheGameWithTheReason) {
+  struct Blind : manip::Camera {
+    manip::CameraCalibration calibration_ = manip::CameraCalibration::load(
+        (manip::test::sourceDir() / "config/handeye_camera.yaml").string());
+    manip::Image capture() override {
+      return {calibration_.width, calibration_.height,
+              std::vector<std::uint8_t>(calibration_.width * calibration_.height * 3, 0)};
+    }
+    const manip::CameraCalibration& calibration() const override { return calibration_; }
+  } blind;
+  const auto camera = cameraBoard(blind, Layout{}, "", progress);
+  const GameReport report = play(Supply::spawn, 1, 30.0, camera.get());
+  EXPECT_FALSE(report.completed);
+  EXPECT_THAT(report.failure, ::testing::HasSubstr("camera: the image is blank"));
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("Sorry! I cannot read the board"));
 }
 
 }  // namespace

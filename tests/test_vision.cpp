@@ -202,6 +202,24 @@ TEST_F(Vision, PensAndClutterAreNotPieces) {
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.002));
 }
 
+TEST_F(Vision, PiecesPushedTogetherAreSplit) {
+  // Two green pieces touching and three blue ones in a row, as a sweep leaves them.
+  const Scene together = pieces(calibration, {{PieceColour::green, {0.02, -0.36}},
+                                              {PieceColour::green, {0.057, -0.36}},
+                                              {PieceColour::blue, {-0.25, -0.30}},
+                                              {PieceColour::blue, {-0.25, -0.263}},
+                                              {PieceColour::blue, {-0.25, -0.226}}});
+  Variation light;
+  light.noise_sigma = 3;
+  light.blur_sigma = 0.8;
+  const cv::Mat image = renderer.render(together.table, light);
+  const BoardReading reading = reader.read(image);
+  EXPECT_TRUE(readsAsMade(reading, together.squares, together.pieces, 0.004));
+  EXPECT_THAT(reading.notes, ::testing::Contains(HasSubstr("blob split")));
+  EXPECT_LE(reading.confidence, 0.5);
+  if (HasFailure()) saveForInspection("together", reader.annotate(image, reading));
+}
+
 TEST_F(Vision, BadImagesGiveTheReason) {
   const cv::Mat blank(calibration.height, calibration.width, CV_8UC3, cv::Scalar(120, 120, 120));
   BoardReading reading = reader.read(blank);

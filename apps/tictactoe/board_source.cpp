@@ -10,15 +10,19 @@
 namespace tictactoe {
 namespace {
 
+// The poses a request's result gives its objects, taken into the scene.
+void takePoses(manip::Scene& scene, const std::vector<manip::ObjectState>& objects) {
+  for (auto& object : scene.objects)
+    for (const auto& seen : objects)
+      if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+}
+
 class WorldBoard : public BoardSource {
  public:
   WorldBoard(const Layout& layout, bool observes) : layout_(layout), observes_(observes) {}
 
   BoardRead read(manip::Scene& scene, const manip::GraspResult* last) override {
-    if (last && observes_)
-      for (auto& object : scene.objects)
-        for (const auto& seen : last->objects)
-          if (seen.name == object.spec.name) object.spec.pose = seen.pose;
+    if (last && observes_) takePoses(scene, last->objects);
     std::vector<manip::ObjectState> pieces;
     for (const auto& o : scene.objects) pieces.push_back({o.spec.name, o.spec.pose});
     BoardRead read;
@@ -54,7 +58,9 @@ class CameraBoard : public BoardSource {
         record_prefix_(std::move(record_prefix)),
         progress_(progress) {}
 
-  BoardRead read(manip::Scene& scene, const manip::GraspResult*) override {
+  BoardRead read(manip::Scene& scene, const manip::GraspResult* last) override {
+    // Where the request left the pieces is the guess that names what the camera sees.
+    if (last) takePoses(scene, last->objects);
     manip::vision::BoardReading best;
     for (int attempt = 0; attempt < 3; ++attempt) {
       manip::vision::BoardReading reading;

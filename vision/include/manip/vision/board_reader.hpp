@@ -81,6 +81,7 @@ class BoardReader {
   std::array<Line, 4> findLines(const cv::Mat& line_mask) const;
   void findPieces(const cv::Mat& hsv, const HsvRange& range, PieceColour colour,
                   const cv::Matx33d& correction, BoardReading& reading) const;
+  double pieceArea(const cv::Point2d& pixel) const;  // of a whole piece's blob there, pixels
   cv::Point2d undistort(const cv::Point2d& pixel) const;
   std::vector<cv::Point2d> undistort(const std::vector<cv::Point2d>& pixels) const;
   Eigen::Vector2d toTable(const cv::Matx33d& image_to_plane, const cv::Matx33d& correction,
@@ -91,7 +92,7 @@ class BoardReader {
   cv::Matx33d intrinsics_;
   std::vector<double> distortion_;
   bool distorted_ = false;
-  cv::Matx33d table_to_image_, image_to_table_, image_to_piece_middle_;
+  cv::Matx33d table_to_image_, image_to_table_, image_to_piece_middle_, piece_top_to_image_;
   std::array<cv::Point2d, 4> expected_line_points_, expected_line_directions_;
   std::array<Eigen::Vector2d, 4> corner_truth_;  // the middle square's corners on the table
   struct Scratch {
