@@ -193,45 +193,50 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
   }
 
   // Light: level and colour cast, a gradient across the table, glare, then the lens and sensor.
-  cv::Mat light(image.size(), CV_32FC1);
-  for (int v = 0; v < light.rows; ++v) {
-    float* row = light.ptr<float>(v);
-    const double across_v = variation.gradient[1] * (static_cast<double>(v) / light.rows - 0.5);
-    for (int u = 0; u < light.cols; ++u)
-      row[u] = static_cast<float>(
-          variation.gain *
-          (1.0 + variation.gradient[0] * (static_cast<double>(u) / light.cols - 0.5) + across_v));
+  // In float, in buffers kept from frame to frame (fresh ones cost more in page faults).
+  Scratch& s = scratch_;
+  s.light.create(image.size(), CV_32FC3);
+  const cv::Vec3d cast = variation.cast * variation.gain;
+  for (int v = 0; v < image.rows; ++v) {
+    cv::Vec3f* row = s.light.ptr<cv::Vec3f>(v);
+    const double across_v = variation.gradient[1] * (static_cast<double>(v) / image.rows - 0.5);
+    for (int u = 0; u < image.cols; ++u) {
+      const double level =
+          1.0 + variation.gradient[0] * (static_cast<double>(u) / image.cols - 0.5) + across_v;
+      row[u] = cv::Vec3f(cast * level);
+    }
   }
-  cv::Mat glare = cv::Mat::zeros(image.size(), CV_32FC1);
+  s.glare.create(image.size(), CV_32FC3);
+  s.glare.setTo(cv::Scalar::all(0));
   for (const Glare& spot : variation.glare) {
     const int reach = static_cast<int>(3 * spot.radius);
     const cv::Rect box = cv::Rect(cvRound(spot.centre.x) - reach, cvRound(spot.centre.y) - reach,
                                   2 * reach + 1, 2 * reach + 1) &
                          cv::Rect(0, 0, image.cols, image.rows);
-    for (int v = box.y; v < box.y + box.height; ++v)
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      cv::Vec3f* row = s.glare.ptr<cv::Vec3f>(v);
       for (int u = box.x; u < box.x + box.width; ++u) {
         const double d2 = (u - spot.centre.x) * (u - spot.centre.x) +
                           (v - spot.centre.y) * (v - spot.centre.y);
-        glare.at<float>(v, u) = std::min(
-            1.0f, glare.at<float>(v, u) + static_cast<float>(spot.strength *
-                                                            std::exp(-d2 / (2 * spot.radius * spot.radius))));
+        const float g = std::min(
+            1.0f, row[u][0] + static_cast<float>(spot.strength *
+                                                 std::exp(-d2 / (2 * spot.radius * spot.radius))));
+        row[u] = {g, g, g};
       }
+    }
   }
-  cv::Mat lit;
+  cv::Mat& lit = s.lit;
   image.convertTo(lit, CV_32FC3);
-  cv::multiply(lit, cv::Scalar(variation.cast[0], variation.cast[1], variation.cast[2]), lit);
-  cv::Mat light3, glare3;
-  cv::merge(std::vector<cv::Mat>{light, light, light}, light3);
-  cv::merge(std::vector<cv::Mat>{glare, glare, glare}, glare3);
-  lit = lit.mul(light3);
-  cv::Mat to_white = cv::Scalar(255, 255, 255) - lit;
-  lit += to_white.mul(glare3);
+  cv::multiply(lit, s.light, lit);
+  cv::subtract(cv::Scalar::all(255), lit, s.to_white);
+  cv::multiply(s.to_white, s.glare, s.to_white);
+  cv::add(lit, s.to_white, lit);
   if (variation.blur_sigma > 0.05) cv::GaussianBlur(lit, lit, cv::Size(), variation.blur_sigma);
   if (variation.noise_sigma > 0) {
-    cv::Mat noise(lit.size(), CV_32FC3);
+    s.noise.create(lit.size(), CV_32FC3);
     cv::RNG rng(variation.noise_seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, variation.noise_sigma);
-    lit += noise;
+    rng.fill(s.noise, cv::RNG::NORMAL, 0.0, variation.noise_sigma);
+    cv::add(lit, s.noise, lit);
   }
   lit.convertTo(image, CV_8UC3);  // saturating
   return image;

@@ -87,6 +87,7 @@ void addDistractors(std::mt19937& rng, int count, const cv::Vec4d& area,
                     const std::vector<std::pair<Eigen::Vector2d, double>>& keep_clear,
                     TableScene& scene);
 
+// One renderer per thread: render() keeps its float buffers from frame to frame.
 class TableRenderer {
  public:
   explicit TableRenderer(CameraCalibration calibration);
@@ -95,9 +96,13 @@ class TableRenderer {
   const CameraCalibration& calibration() const { return calibration_; }
 
  private:
+  struct Scratch {
+    cv::Mat light, glare, lit, to_white, noise;
+  };
   CameraCalibration calibration_;
   cv::Matx33d intrinsics_;
   CameraPose pose_;
+  mutable Scratch scratch_;
 };
 
 }  // namespace manip::vision
