@@ -28,7 +28,8 @@ fs::path dataDir() {  // the source tree for the build tree's program, else the 
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -54,14 +55,16 @@ int main(int argc, char** argv) {
     const BoardReader reader(calibration);
     std::mt19937 rng(vm["seed"].as<unsigned>());
     const VariationLimits limits;
-    const std::string failures_dir = vm.count("save-failures") ? vm["save-failures"].as<std::string>() : "";
+    const std::string failures_dir =
+        vm.count("save-failures") ? vm["save-failures"].as<std::string>() : "";
     if (!failures_dir.empty()) fs::create_directories(failures_dir);
 
     int cells_right = 0, unreadable = 0, missed = 0, spurious = 0, frames_wrong = 0;
     std::vector<double> errors_mm, read_ms, render_ms, confidence;
     for (int frame = 0; frame < frames; ++frame) {
       const RandomBoard board = randomBoard(rng, calibration);
-      const Variation variation = randomVariation(rng, limits, calibration.width, calibration.height);
+      const Variation variation =
+          randomVariation(rng, limits, calibration.width, calibration.height);
       auto start = std::chrono::steady_clock::now();
       const cv::Mat image = renderer.render(board.scene, variation);
       render_ms.push_back(millisecondsSince(start));
@@ -108,7 +111,8 @@ int main(int argc, char** argv) {
           {"frames", frames},
           {"seed", vm["seed"].as<unsigned>()},
           {"cell_accuracy", accuracy},
-          {"centroid_error_mm", {{"p50", percentile(errors_mm, 0.5)}, {"max", percentile(errors_mm, 1.0)}}},
+          {"centroid_error_mm",
+           {{"p50", percentile(errors_mm, 0.5)}, {"max", percentile(errors_mm, 1.0)}}},
           {"ms_per_frame", {{"p50", percentile(read_ms, 0.5)}, {"max", percentile(read_ms, 1.0)}}},
           {"render_ms_per_frame", {{"p50", percentile(render_ms, 0.5)}}},
           {"pieces", errors_mm.size() + static_cast<size_t>(missed)},
@@ -116,14 +120,17 @@ int main(int argc, char** argv) {
           {"spurious_pieces", spurious},
           {"unreadable_frames", unreadable},
           {"frames_wrong", frames_wrong},
-          {"confidence", {{"p5", percentile(confidence, 0.05)}, {"p50", percentile(confidence, 0.5)}}}};
+          {"confidence",
+           {{"p5", percentile(confidence, 0.05)}, {"p50", percentile(confidence, 0.5)}}}};
       std::cout << out.dump(2) << "\n";
     } else {
-      std::printf("%d frames (seed %u): cells right %.2f%%, %d unreadable, %d frames with an error\n",
-                  frames, vm["seed"].as<unsigned>(), 100 * accuracy, unreadable, frames_wrong);
-      std::printf("pieces: %zu located, %d missed, %d spurious; centroid error p50 %.2f mm, max %.2f mm\n",
-                  errors_mm.size(), missed, spurious, percentile(errors_mm, 0.5),
-                  percentile(errors_mm, 1.0));
+      std::printf(
+          "%d frames (seed %u): cells right %.2f%%, %d unreadable, %d frames with an error\n",
+          frames, vm["seed"].as<unsigned>(), 100 * accuracy, unreadable, frames_wrong);
+      std::printf(
+          "pieces: %zu located, %d missed, %d spurious; centroid error p50 %.2f mm, max %.2f mm\n",
+          errors_mm.size(), missed, spurious, percentile(errors_mm, 0.5),
+          percentile(errors_mm, 1.0));
       std::printf("read time per frame p50 %.2f ms, max %.2f ms (render p50 %.2f ms)\n",
                   percentile(read_ms, 0.5), percentile(read_ms, 1.0), percentile(render_ms, 0.5));
     }

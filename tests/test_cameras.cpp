@@ -17,20 +17,24 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string configWith(const test::TempDir& dir, const std::string& camera, const std::string& actuator = "sim") {
+std::string configWith(const test::TempDir& dir, const std::string& camera,
+                       const std::string& actuator = "sim") {
   const std::string root = test::sourceDir().string();
-  return dir.write("robot.yaml", "robot:\n  urdf: " + root +
-                                     "/robots/handeye/handeye.urdf\n  base_link: base\n"
-                                     "  tool_link: gripper\nplugins:\n"
-                                     "  arm_model: { plugin: urdf_arm }\n"
-                                     "  ik_solver: { plugin: planar3_analytic_ik }\n"
-                                     "  collision_world: { plugin: sat2d_collision }\n"
-                                     "  planner: { plugin: rrt_connect }\n" +
-                                     (actuator.empty() ? "" : "  actuator: { plugin: " + actuator + " }\n") +
-                                     "  camera: " + camera + "\n");
+  return dir.write("robot.yaml",
+                   "robot:\n  urdf: " + root +
+                       "/robots/handeye/handeye.urdf\n  base_link: base\n"
+                       "  tool_link: gripper\nplugins:\n"
+                       "  arm_model: { plugin: urdf_arm }\n"
+                       "  ik_solver: { plugin: planar3_analytic_ik }\n"
+                       "  collision_world: { plugin: sat2d_collision }\n"
+                       "  planner: { plugin: rrt_connect }\n" +
+                       (actuator.empty() ? "" : "  actuator: { plugin: " + actuator + " }\n") +
+                       "  camera: " + camera + "\n");
 }
 
-std::string calibrationFile() { return (test::sourceDir() / "config/handeye_camera.yaml").string(); }
+std::string calibrationFile() {
+  return (test::sourceDir() / "config/handeye_camera.yaml").string();
+}
 
 TEST(SimCamera, SeesThePiecesWhereTheSimulatorHasThem) {
   const auto robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
@@ -64,7 +68,8 @@ TEST(SimCamera, SeesThePiecesWhereTheSimulatorHasThem) {
 TEST(SimCamera, NeedsASimulatorAndACalibration) {
   const test::TempDir dir;
   try {
-    Robot::load(configWith(dir, "{ plugin: sim_camera, calibration: " + calibrationFile() + " }", ""));
+    Robot::load(
+        configWith(dir, "{ plugin: sim_camera, calibration: " + calibrationFile() + " }", ""));
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("actuator must observe the objects"));
@@ -77,8 +82,8 @@ TEST(SimCamera, NeedsASimulatorAndACalibration) {
     EXPECT_THAT(e.what(), HasSubstr("calibration"));
   }
   try {
-    Robot::load(configWith(dir, "{ plugin: sim_camera, calibration: " + calibrationFile() +
-                                    ", nosie: 3 }"));
+    Robot::load(configWith(
+        dir, "{ plugin: sim_camera, calibration: " + calibrationFile() + ", nosie: 3 }"));
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("unknown parameter 'nosie'"));
@@ -97,8 +102,8 @@ TEST(V4l2Camera, AMissingDeviceIsAClearErrorAtOnce) {
     EXPECT_THAT(e.what(), HasSubstr("no camera at '/dev/video-none' (no such device)"));
   }
   try {  // a device that is there but is no camera
-    Robot::load(configWith(dir, "{ plugin: v4l2_camera, device: /dev/null, calibration: " +
-                                    calibrationFile() + " }"));
+    Robot::load(configWith(
+        dir, "{ plugin: v4l2_camera, device: /dev/null, calibration: " + calibrationFile() + " }"));
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("'/dev/null' cannot be opened as a V4L2 camera"));
@@ -108,17 +113,19 @@ TEST(V4l2Camera, AMissingDeviceIsAClearErrorAtOnce) {
 
 TEST(V4l2Camera, ABadCalibrationFileSaysFileAndLine) {
   const test::TempDir dir;
-  const std::string bad = dir.write("camera.yaml", test::readFile(calibrationFile()) + "lens: wide\n");
+  const std::string bad =
+      dir.write("camera.yaml", test::readFile(calibrationFile()) + "lens: wide\n");
   try {
-    Robot::load(configWith(dir, "{ plugin: v4l2_camera, device: /dev/null, calibration: " + bad + " }"));
+    Robot::load(
+        configWith(dir, "{ plugin: v4l2_camera, device: /dev/null, calibration: " + bad + " }"));
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr(bad + ":23:"));
     EXPECT_THAT(e.what(), HasSubstr("lens"));
   }
   try {
-    Robot::load(configWith(dir, "{ plugin: v4l2_camera, calibration: " + dir.path().string() +
-                                    "/none.yaml }"));
+    Robot::load(configWith(
+        dir, "{ plugin: v4l2_camera, calibration: " + dir.path().string() + "/none.yaml }"));
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("none.yaml"));

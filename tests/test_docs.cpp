@@ -62,9 +62,8 @@ TEST(Docs, EveryYamlExampleInFormatsLoads) {
 
 TEST(Docs, ExamplesOfShippedFilesShowThemAsTheyAre) {
   const auto examples = yamlExamples(test::readFile(test::sourceDir() / "docs/formats.md"));
-  for (const std::string shipped :
-       {"config/handeye_sim.yaml", "config/handeye_camera.yaml",
-        "config/scenes/move_to_centre.yaml"}) {
+  for (const std::string shipped : {"config/handeye_sim.yaml", "config/handeye_camera.yaml",
+                                    "config/scenes/move_to_centre.yaml"}) {
     const std::string text = test::readFile(test::sourceDir() / shipped);
     EXPECT_NE(std::find(examples.begin(), examples.end(), text), examples.end())
         << shipped << " is not shown in docs/formats.md as it is";

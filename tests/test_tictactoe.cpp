@@ -150,8 +150,8 @@ struct CheckedAgainstTheSimulator : BoardSource {
     for (const auto& truth : robot.actuator()->observer()->observeObjects())
       for (const auto& object : scene.objects)
         if (object.spec.name == truth.name) {
-          const double off = std::hypot(object.spec.pose.x - truth.pose.x,
-                                        object.spec.pose.y - truth.pose.y);
+          const double off =
+              std::hypot(object.spec.pose.x - truth.pose.x, object.spec.pose.y - truth.pose.y);
           if (off > worst) {
             worst = std::max(worst, off);
             worst_case = truth.name + " read " + std::to_string(off * 1e3) + " mm from (" +

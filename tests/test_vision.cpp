@@ -22,10 +22,11 @@ CameraCalibration handEyeCamera() {
 // The square a table point is on, from the board's definition alone: -1 off the board.
 int trueSquare(const BoardMarks& b, const Eigen::Vector2d& p) {
   for (int i = 0; i < 9; ++i) {
-    const Eigen::Vector2d centre = b.centre + b.pitch * ((i % 3 - 1) * b.column_direction +
-                                                         (i / 3 - 1) * b.row_direction);
+    const Eigen::Vector2d centre =
+        b.centre + b.pitch * ((i % 3 - 1) * b.column_direction + (i / 3 - 1) * b.row_direction);
     const Eigen::Vector2d d = p - centre;
-    if (std::abs(d.dot(b.column_direction)) < b.pitch / 2 && std::abs(d.dot(b.row_direction)) < b.pitch / 2)
+    if (std::abs(d.dot(b.column_direction)) < b.pitch / 2 &&
+        std::abs(d.dot(b.row_direction)) < b.pitch / 2)
       return i;
   }
   return -1;
@@ -37,7 +38,8 @@ struct Scene {
   std::array<PieceColour, 9> squares{};
 };
 
-Scene pieces(const CameraCalibration& c, const std::vector<std::pair<PieceColour, Eigen::Vector2d>>& at) {
+Scene pieces(const CameraCalibration& c,
+             const std::vector<std::pair<PieceColour, Eigen::Vector2d>>& at) {
   Scene s;
   s.squares.fill(PieceColour::none);
   for (const auto& [colour, position] : at) {
@@ -58,19 +60,20 @@ Scene pieces(const CameraCalibration& c, const std::vector<std::pair<PieceColour
   if (!reading.ok) return ::testing::AssertionFailure() << "unreadable: " << reading.failure;
   for (int s = 0; s < 9; ++s)
     if (reading.squares[s] != squares[s])
-      return ::testing::AssertionFailure() << "square " << s << " read " << toString(reading.squares[s])
-                                           << ", made " << toString(squares[s]);
+      return ::testing::AssertionFailure()
+             << "square " << s << " read " << toString(reading.squares[s]) << ", made "
+             << toString(squares[s]);
   if (reading.pieces.size() != truth.size())
-    return ::testing::AssertionFailure() << reading.pieces.size() << " pieces read, " << truth.size()
-                                         << " made";
+    return ::testing::AssertionFailure()
+           << reading.pieces.size() << " pieces read, " << truth.size() << " made";
   for (const TruePiece& t : truth) {
     double nearest = 1e9;
     for (const PieceReading& p : reading.pieces)
       if (p.colour == t.colour) nearest = std::min(nearest, (p.position - t.position).norm());
     if (nearest > tolerance)
-      return ::testing::AssertionFailure() << toString(t.colour) << " piece at (" << t.position.x()
-                                           << ", " << t.position.y() << ") read " << nearest * 1e3
-                                           << " mm away";
+      return ::testing::AssertionFailure()
+             << toString(t.colour) << " piece at (" << t.position.x() << ", " << t.position.y()
+             << ") read " << nearest * 1e3 << " mm away";
   }
   return ::testing::AssertionSuccess();
 }
@@ -87,12 +90,14 @@ struct Vision : ::testing::Test {
   TableRenderer renderer{calibration};
   BoardReader reader{calibration};
   // A few pieces on the board, two off it (one at the spawn point), one near the image's edge.
-  Scene scene = pieces(calibration, {{PieceColour::blue, calibration.board.square(0)},
-                                     {PieceColour::green, calibration.board.square(4) + Eigen::Vector2d(0.008, -0.004)},
-                                     {PieceColour::blue, calibration.board.square(5) + Eigen::Vector2d(-0.006, 0.007)},
-                                     {PieceColour::green, calibration.board.square(7)},
-                                     {PieceColour::green, {0.200, 0.200}},
-                                     {PieceColour::blue, {-0.250, 0.300}}});
+  Scene scene =
+      pieces(calibration,
+             {{PieceColour::blue, calibration.board.square(0)},
+              {PieceColour::green, calibration.board.square(4) + Eigen::Vector2d(0.008, -0.004)},
+              {PieceColour::blue, calibration.board.square(5) + Eigen::Vector2d(-0.006, 0.007)},
+              {PieceColour::green, calibration.board.square(7)},
+              {PieceColour::green, {0.200, 0.200}},
+              {PieceColour::blue, {-0.250, 0.300}}});
 };
 
 TEST_F(Vision, CalibrationPoseReproducesTheHomography) {
@@ -113,7 +118,8 @@ TEST_F(Vision, ReadsACleanFrameToAMillimetre) {
   EXPECT_EQ(reading.lines_found, 4);
   EXPECT_LT(reading.board_fit_mm, 0.5);
   EXPECT_GT(reading.confidence, 0.95);
-  for (const PieceReading& p : reading.pieces) EXPECT_EQ(p.square, trueSquare(calibration.board, p.position));
+  for (const PieceReading& p : reading.pieces)
+    EXPECT_EQ(p.square, trueSquare(calibration.board, p.position));
 }
 
 TEST_F(Vision, ReadsSeededRandomBoardsInVariedLight) {
@@ -182,7 +188,8 @@ TEST_F(Vision, ThePoseErrorOfTheCameraIsCorrectedByTheBoard) {
   const BoardReading reading = reader.read(renderer.render(scene.table, off));
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.004));
   // Without the board's correction the same frame is centimetres off: the test can fail.
-  const CameraPose truth = poseFromCalibration(calibration).perturbed(off.camera_turn, off.camera_shift);
+  const CameraPose truth =
+      poseFromCalibration(calibration).perturbed(off.camera_turn, off.camera_shift);
   const cv::Matx33d seen = planeToImage(toCv(calibration.intrinsics), truth, 0.0);
   const cv::Vec3d p = toCv(calibration.table_to_image).inv() * (seen * cv::Vec3d(0.2, 0.2, 1.0));
   EXPECT_GT(std::hypot(p[0] / p[2] - 0.2, p[1] / p[2] - 0.2), 0.006);
@@ -190,16 +197,32 @@ TEST_F(Vision, ThePoseErrorOfTheCameraIsCorrectedByTheBoard) {
 
 TEST_F(Vision, PensAndClutterAreNotPieces) {
   Box pen;
-  pen.pose = Eigen::Translation3d(0.05, -0.30, 0.0045) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
+  pen.pose =
+      Eigen::Translation3d(0.05, -0.30, 0.0045) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
   pen.size = {0.13, 0.009, 0.009};
   pen.colour = palette::blue;
   scene.table.boxes.push_back(pen);
-  pen.pose = Eigen::Translation3d(0.35, 0.05, 0.0045) * Eigen::AngleAxisd(-1.0, Eigen::Vector3d::UnitZ());
+  pen.pose =
+      Eigen::Translation3d(0.35, 0.05, 0.0045) * Eigen::AngleAxisd(-1.0, Eigen::Vector3d::UnitZ());
   pen.colour = palette::green;
   scene.table.boxes.push_back(pen);
   scene.table.cylinders.push_back({{0.35, 0.25}, 0.02, 0.003, {40, 40, 200}});  // a red disc
-  const BoardReading reading = reader.read(renderer.render(scene.table));
+  BoardReading reading = reader.read(renderer.render(scene.table));
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.002));
+  // manip-vision-bench --seed 3, frame 141: a green pen touching a green piece made one long
+  // blob, refused as a pen, and the piece was missed. It is found now.
+  std::mt19937 rng(3);
+  for (int frame = 0; frame < 141; ++frame) {
+    randomBoard(rng, calibration);
+    randomVariation(rng, {}, calibration.width, calibration.height);
+  }
+  const RandomBoard board = randomBoard(rng, calibration);
+  const Variation variation = randomVariation(rng, {}, calibration.width, calibration.height);
+  const cv::Mat image = renderer.render(board.scene, variation);
+  reading = reader.read(image);
+  EXPECT_TRUE(readsAsMade(reading, board.squares, board.pieces, 0.005));
+  EXPECT_THAT(reading.notes, ::testing::Contains(HasSubstr("a pen?")));
+  if (HasFailure()) saveForInspection("pen", reader.annotate(image, reading));
 }
 
 TEST_F(Vision, PiecesPushedTogetherAreSplit) {

@@ -124,7 +124,8 @@ class CameraBoard : public BoardSource {
     for (size_t s = 0; s < reading.pieces.size(); ++s)
       if (!seen_used[s]) {
         char text[120];
-        std::snprintf(text, sizeof text, "  camera: a %s piece the game does not know at (%.3f, %.3f)\n",
+        std::snprintf(text, sizeof text,
+                      "  camera: a %s piece the game does not know at (%.3f, %.3f)\n",
                       manip::vision::toString(reading.pieces[s].colour),
                       reading.pieces[s].position.x(), reading.pieces[s].position.y());
         progress_ << text;

@@ -75,8 +75,9 @@ int main(int argc, char** argv) {
             replay.addFrame(t, q, seen);
           });
     std::ostream& say = json ? std::cerr : std::cout;
-    const std::string board_from =
-        vm.count("board") ? vm["board"].as<std::string>() : robot->camera() ? "camera" : "world";
+    const std::string board_from = vm.count("board") ? vm["board"].as<std::string>()
+                                   : robot->camera() ? "camera"
+                                                     : "world";
     if (board_from != "camera" && board_from != "world")
       throw manip::Error("--board must be camera or world");
     std::unique_ptr<BoardSource> board;
@@ -85,11 +86,11 @@ int main(int argc, char** argv) {
         throw manip::Error(vm["config"].as<std::string>() +
                            ": --board camera needs a camera in the config (plugins: camera)");
       const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
-      board = cameraBoard(*robot->camera(), layout,
-                          record.substr(0, record.size() >= 5 && record.ends_with(".json")
-                                               ? record.size() - 5
-                                               : record.size()),
-                          std::cerr);
+      board = cameraBoard(
+          *robot->camera(), layout,
+          record.substr(0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5
+                                                                           : record.size()),
+          std::cerr);
     }
 
     int completed = 0, placed = 0, cleared = 0, refused = 0, relocated = 0;

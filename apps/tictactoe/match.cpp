@@ -16,8 +16,9 @@ Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, Matc
       say_(say),
       progress_(progress),
       replay_(replay),
-      own_board_(options_.board ? nullptr
-                                : worldBoard(layout_, robot.actuator() && robot.actuator()->observer())),
+      own_board_(options_.board
+                     ? nullptr
+                     : worldBoard(layout_, robot.actuator() && robot.actuator()->observer())),
       board_(options_.board ? options_.board : own_board_.get()) {}
 
 void Match::announce(const std::string& message) {

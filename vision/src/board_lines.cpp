@@ -61,7 +61,8 @@ std::array<BoardReader::Line, 4> BoardReader::findLines(const cv::Mat& line_mask
     // and along the board's extent only, so that a line-coloured thing beyond it is left out.
     std::vector<cv::Point2d> band;
     for (const cv::Point2d& q : pixels)
-      if (std::abs(n.dot(q - p)) <= width_px / 2 + 2.5 && std::abs(d0.dot(q - p0)) <= 1.6 * pitch_px)
+      if (std::abs(n.dot(q - p)) <= width_px / 2 + 2.5 &&
+          std::abs(d0.dot(q - p0)) <= 1.6 * pitch_px)
         band.push_back(q);
     Line& line = lines[k];
     line.found = true;

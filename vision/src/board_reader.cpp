@@ -79,10 +79,12 @@ std::vector<cv::Point2d> splitBlob(const std::vector<cv::Point>& contour, const 
   for (int k = 0; k < points.rows; ++k)
     labels.at<int>(along[k].second) = static_cast<int>(static_cast<long>(k) * count / points.rows);
   cv::Mat centres;
-  cv::kmeans(points, count, labels, cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 0.05),
-             1, cv::KMEANS_USE_INITIAL_LABELS, centres);
+  cv::kmeans(points, count, labels,
+             cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 0.05), 1,
+             cv::KMEANS_USE_INITIAL_LABELS, centres);
   std::vector<cv::Point2d> out;
-  for (int c = 0; c < count; ++c) out.emplace_back(centres.at<float>(c, 0), centres.at<float>(c, 1));
+  for (int c = 0; c < count; ++c)
+    out.emplace_back(centres.at<float>(c, 0), centres.at<float>(c, 1));
   return out;
 }
 
@@ -126,8 +128,9 @@ BoardReader::BoardReader(CameraCalibration calibration)
   // The board's extent and a square more each way: room for a camera somewhat off its pose.
   std::vector<cv::Point2f> reach;
   for (int corner = 0; corner < 4; ++corner) {
-    const Eigen::Vector2d p = b.centre + 2.5 * b.pitch * ((corner & 1 ? 1 : -1) * b.column_direction +
-                                                          (corner & 2 ? 1 : -1) * b.row_direction);
+    const Eigen::Vector2d p = b.centre + 2.5 * b.pitch *
+                                             ((corner & 1 ? 1 : -1) * b.column_direction +
+                                              (corner & 2 ? 1 : -1) * b.row_direction);
     reach.push_back(apply(table_to_image_, toPoint(p)));
   }
   line_roi_ = cv::boundingRect(reach) & cv::Rect(0, 0, calibration_.width, calibration_.height);
@@ -139,13 +142,31 @@ BoardReader::BoardReader(CameraCalibration calibration)
   piece_area_px_ = M_PI * r * r;
 }
 
+std::vector<std::vector<cv::Point>> BoardReader::withoutThinParts(
+    const std::vector<cv::Point>& contour) const {
+  // An opening with a disc of about a piece's radius: a pen (9 mm wide) goes, a piece (37 mm)
+  // stays, shrunk and grown back to nearly its shape.
+  const int size = std::max(3, cvRound(calibration_.piece_radius * pixels_per_metre_) | 1);
+  const cv::Rect box = cv::boundingRect(contour);
+  const cv::Rect room(box.x - size, box.y - size, box.width + 2 * size, box.height + 2 * size);
+  cv::Mat inside = cv::Mat::zeros(room.size(), CV_8U);
+  cv::drawContours(inside, std::vector<std::vector<cv::Point>>{contour}, 0, 255, cv::FILLED,
+                   cv::LINE_8, cv::noArray(), 0, -room.tl());
+  cv::morphologyEx(inside, inside, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size)));
+  std::vector<std::vector<cv::Point>> parts;
+  cv::findContours(inside, parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, room.tl());
+  return parts;
+}
+
 double BoardReader::pieceArea(const cv::Point2d& pixel) const {
   // A piece here shows its top and, the farther from below the camera, more of its side.
   const cv::Point2d centre = apply(image_to_piece_middle_, undistort(pixel));
   std::vector<cv::Point2f> outline;
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * M_PI * k / 24;
-    const cv::Point2d p = centre + calibration_.piece_radius * cv::Point2d(std::cos(a), std::sin(a));
+    const cv::Point2d p =
+        centre + calibration_.piece_radius * cv::Point2d(std::cos(a), std::sin(a));
     outline.push_back(apply(table_to_image_, p));
     outline.push_back(apply(piece_top_to_image_, p));
   }
@@ -200,9 +221,8 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
   };
   if (bgr.empty()) return fail("the image is empty (no pixels)");
   if (bgr.type() != CV_8UC3)
-    return fail("the image has " + std::to_string(bgr.channels()) +
-                " channels of depth " + std::to_string(bgr.depth()) +
-                "; expected 8-bit blue-green-red");
+    return fail("the image has " + std::to_string(bgr.channels()) + " channels of depth " +
+                std::to_string(bgr.depth()) + "; expected 8-bit blue-green-red");
   if (bgr.cols != calibration_.width || bgr.rows != calibration_.height)
     return fail("the image is " + std::to_string(bgr.cols) + " x " + std::to_string(bgr.rows) +
                 " pixels but the calibration (" + calibration_.file + ") is for " +
@@ -211,9 +231,10 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
   cv::meanStdDev(bgr, mean, deviation);
   const double spread = std::max({deviation[0], deviation[1], deviation[2]});
   if (spread < 4.0)
-    return fail(format("the image is blank: uniform (brightness %.0f, standard deviation %.1f "
-                       "grey levels): is the lens covered or the camera not exposing?",
-                       (mean[0] + mean[1] + mean[2]) / 3, spread));
+    return fail(
+        format("the image is blank: uniform (brightness %.0f, standard deviation %.1f "
+               "grey levels): is the lens covered or the camera not exposing?",
+               (mean[0] + mean[1] + mean[2]) / 3, spread));
 
   cv::Mat& hsv = scratch_.hsv;
   cv::Mat& line_mask = scratch_.lines;
@@ -222,10 +243,10 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
   const std::array<Line, 4> lines = findLines(line_mask);
   for (const Line& line : lines) reading.lines_found += line.found;
   if (reading.lines_found == 0)
-    return fail("no board lines found: nothing of the lines' colour lies where the calibration "
-                "expects the board (" +
-                std::to_string(cv::countNonZero(line_mask)) +
-                " pixels of that colour in the image)");
+    return fail(
+        "no board lines found: nothing of the lines' colour lies where the calibration "
+        "expects the board (" +
+        std::to_string(cv::countNonZero(line_mask)) + " pixels of that colour in the image)");
 
   // The correction from the calibration's table to the board's, from the middle square's corners.
   cv::Matx33d correction = cv::Matx33d::eye();
@@ -249,8 +270,8 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
       const cv::Point2d a = apply(image_to_table_, lines[k].point - 20 * lines[k].direction);
       const cv::Point2d z = apply(image_to_table_, lines[k].point + 20 * lines[k].direction);
       const Eigen::Vector2d along(z.x - a.x, z.y - a.y);
-      const Eigen::Vector2d& truth = k < 2 ? calibration_.board.column_direction
-                                           : calibration_.board.row_direction;
+      const Eigen::Vector2d& truth =
+          k < 2 ? calibration_.board.column_direction : calibration_.board.row_direction;
       double angle = std::atan2(along.x() * truth.y() - along.y() * truth.x(), along.dot(truth));
       if (angle > M_PI / 2) angle -= M_PI;  // a line has no sense of direction
       if (angle < -M_PI / 2) angle += M_PI;
@@ -272,9 +293,10 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
           "squares from the calibration alone",
           reading.board_fit_mm));
     } else if (shift_mm > 25.0) {
-      reading.notes.push_back(format("the board is %.0f mm from where the calibration expects it: "
-                                     "squares from the calibration alone; recalibrate the camera",
-                                     shift_mm));
+      reading.notes.push_back(
+          format("the board is %.0f mm from where the calibration expects it: "
+                 "squares from the calibration alone; recalibrate the camera",
+                 shift_mm));
     } else {
       correction = s;
       board_confidence = 1.0;
@@ -315,7 +337,9 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  for (const auto& contour : contours) {
+  std::vector<bool> recovered(contours.size(), false);
+  for (size_t c = 0; c < contours.size(); ++c) {
+    const std::vector<cv::Point> contour = contours[c];
     const cv::Moments m = cv::moments(contour);
     if (m.m00 < 0.25 * piece_area_px_) continue;  // speckle
     const double visible = m.m00 / pieceArea({m.m10 / m.m00, m.m01 / m.m00});
@@ -325,7 +349,14 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
     const cv::RotatedRect box = cv::minAreaRect(contour);
     const double elongation = std::max(box.size.width, box.size.height) /
                               std::max(1.0f, std::min(box.size.width, box.size.height));
-    if (elongation > (count == 1 ? 2.2 : count + 0.6)) continue;  // a pen or an edge
+    if (elongation > (count == 1 ? 2.2 : count + 0.6)) {  // a pen, or a piece touching one
+      if (!recovered[c])
+        for (auto& part : withoutThinParts(contour)) {
+          contours.push_back(std::move(part));
+          recovered.push_back(true);
+        }
+      continue;
+    }
     std::vector<cv::Point2d> centres;
     if (count > 1) {
       centres = splitBlob(contour, m, count);
@@ -347,8 +378,13 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
       piece.square = squareOf(piece.position, &margin);
       const std::string where = toString(colour) + format(" piece at (%.3f, %.3f)",
                                                           piece.position.x(), piece.position.y());
+      if (recovered[c]) {
+        reading.notes.push_back(where + " touches something long of its colour (a pen?)");
+        reading.confidence = std::min(reading.confidence, 0.7);
+      }
       if (count > 1) {
-        reading.notes.push_back(where + format(" touches %.0f other piece(s): blob split", count - 1));
+        reading.notes.push_back(where +
+                                format(" touches %.0f other piece(s): blob split", count - 1));
         reading.confidence = std::min(reading.confidence, 0.5);
       } else if (visible < 0.85) {
         reading.notes.push_back(where + format(" is %.0f%% hidden", 100 * (1 - visible)));

@@ -37,7 +37,8 @@ CameraPose CameraPose::perturbed(const cv::Vec3d& turn, const cv::Vec3d& shift) 
 
 CameraPose poseFromCalibration(const CameraCalibration& calibration) {
   const cv::Matx33d m = toCv(calibration.intrinsics).inv() * toCv(calibration.table_to_image);
-  cv::Vec3d r1(m(0, 0), m(1, 0), m(2, 0)), r2(m(0, 1), m(1, 1), m(2, 1)), t(m(0, 2), m(1, 2), m(2, 2));
+  cv::Vec3d r1(m(0, 0), m(1, 0), m(2, 0)), r2(m(0, 1), m(1, 1), m(2, 1)),
+      t(m(0, 2), m(1, 2), m(2, 2));
   double scale = 2.0 / (cv::norm(r1) + cv::norm(r2));
   if (!std::isfinite(scale))
     throw Error(calibration.file + ": 'table_to_image' does not map the table plane");
@@ -52,7 +53,8 @@ CameraPose poseFromCalibration(const CameraCalibration& calibration) {
   CameraPose pose;
   pose.rotation = cv::Matx33d(cv::Mat(svd.u * svd.vt));
   pose.translation = t;
-  if (t[2] <= 0) throw Error(calibration.file + ": 'table_to_image' puts the table behind the camera");
+  if (t[2] <= 0)
+    throw Error(calibration.file + ": 'table_to_image' puts the table behind the camera");
   return pose;
 }
 

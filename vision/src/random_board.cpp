@@ -53,8 +53,8 @@ RandomBoard randomBoard(std::mt19937& rng, const CameraCalibration& calibration,
     for (const auto& [centre, radius] : taken)
       clear &= (at - centre).norm() > radius + calibration.piece_radius + 0.01;
     if (!clear) continue;
-    place(std::uniform_int_distribution<int>(0, 1)(rng) ? PieceColour::blue : PieceColour::green, at,
-          -1);
+    place(std::uniform_int_distribution<int>(0, 1)(rng) ? PieceColour::blue : PieceColour::green,
+          at, -1);
     ++placed;
   }
   if (options.mast) {

@@ -27,7 +27,8 @@ Solid cylinderSolid(const Cylinder& c) {
   Solid s;
   for (int k = 0; k < kCircleSides; ++k) {
     const double a = 2 * M_PI * k / kCircleSides;
-    const double x = c.centre.x() + c.radius * std::cos(a), y = c.centre.y() + c.radius * std::sin(a);
+    const double x = c.centre.x() + c.radius * std::cos(a),
+                 y = c.centre.y() + c.radius * std::sin(a);
     s.outline.emplace_back(x, y, 0.0);
     s.outline.emplace_back(x, y, c.height);
     s.top.emplace_back(x, y, c.height);
@@ -42,7 +43,8 @@ Solid boxSolid(const Box& b) {
   double highest = -1e9;
   std::vector<std::pair<double, cv::Point3d>> corners;
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d local((k & 1 ? 0.5 : -0.5) * b.size.x(), (k & 2 ? 0.5 : -0.5) * b.size.y(),
+    const Eigen::Vector3d local((k & 1 ? 0.5 : -0.5) * b.size.x(),
+                                (k & 2 ? 0.5 : -0.5) * b.size.y(),
                                 (k & 4 ? 0.5 : -0.5) * b.size.z());
     const Eigen::Vector3d p = b.pose * local;
     s.outline.emplace_back(p.x(), p.y(), p.z());
@@ -78,11 +80,13 @@ Variation randomVariation(std::mt19937& rng, const VariationLimits& limits, int 
   auto symmetric = [&](double limit) { return uniform(-limit, limit); };
   Variation v;
   v.gain = 1.0 + symmetric(limits.gain);
-  v.cast = {1.0 + symmetric(limits.cast), 1.0 + symmetric(limits.cast), 1.0 + symmetric(limits.cast)};
+  v.cast = {1.0 + symmetric(limits.cast), 1.0 + symmetric(limits.cast),
+            1.0 + symmetric(limits.cast)};
   v.gradient = {symmetric(limits.gradient), symmetric(limits.gradient)};
   const int spots = std::uniform_int_distribution<int>(0, std::max(0, limits.glare_spots))(rng);
   for (int k = 0; k < spots; ++k)
-    v.glare.push_back({{uniform(0, width), uniform(0, height)}, uniform(15, 50),
+    v.glare.push_back({{uniform(0, width), uniform(0, height)},
+                       uniform(15, 50),
                        uniform(0.2, 1.0) * limits.glare_strength});
   v.blur_sigma = limits.blur_sigma > 0.3 ? uniform(0.3, limits.blur_sigma) : limits.blur_sigma;
   v.noise_sigma = limits.noise_sigma > 1.0 ? uniform(1.0, limits.noise_sigma) : limits.noise_sigma;
@@ -97,7 +101,7 @@ Variation randomVariation(std::mt19937& rng, const VariationLimits& limits, int 
 void addDistractors(std::mt19937& rng, int count, const cv::Vec4d& area,
                     const std::vector<std::pair<Eigen::Vector2d, double>>& keep_clear,
                     TableScene& scene) {
-  static const cv::Scalar others[] = {{40, 40, 200},  {40, 200, 220},  {30, 120, 230},
+  static const cv::Scalar others[] = {{40, 40, 200},   {40, 200, 220},  {30, 120, 230},
                                       {235, 235, 235}, {140, 140, 140}, {40, 70, 110}};
   auto uniform = [&](double low, double high) {
     return std::uniform_real_distribution<double>(low, high)(rng);
@@ -128,9 +132,11 @@ void addDistractors(std::mt19937& rng, int count, const cv::Vec4d& area,
     const Eigen::Vector2d centre = box.pose.translation().head<2>();
     const double reach = kind == 3 ? box.size.x() / 2 : box.size.head<2>().norm() / 2;
     bool clear = true;
-    for (const auto& [point, radius] : keep_clear) clear &= (point - centre).norm() > radius + reach;
+    for (const auto& [point, radius] : keep_clear)
+      clear &= (point - centre).norm() > radius + reach;
     for (const Box& b : scene.boxes)
-      clear &= (b.pose.translation().head<2>() - centre).norm() > b.size.head<2>().norm() / 2 + reach;
+      clear &=
+          (b.pose.translation().head<2>() - centre).norm() > b.size.head<2>().norm() / 2 + reach;
     if (!clear) continue;
     box.pose.translation().z() = box.size.z() / 2;
     if (kind == 3)
@@ -216,8 +222,8 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
     for (int v = box.y; v < box.y + box.height; ++v) {
       cv::Vec3f* row = s.glare.ptr<cv::Vec3f>(v);
       for (int u = box.x; u < box.x + box.width; ++u) {
-        const double d2 = (u - spot.centre.x) * (u - spot.centre.x) +
-                          (v - spot.centre.y) * (v - spot.centre.y);
+        const double d2 =
+            (u - spot.centre.x) * (u - spot.centre.x) + (v - spot.centre.y) * (v - spot.centre.y);
         const float g = std::min(
             1.0f, row[u][0] + static_cast<float>(spot.strength *
                                                  std::exp(-d2 / (2 * spot.radius * spot.radius))));

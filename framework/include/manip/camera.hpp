@@ -54,7 +54,7 @@ struct CameraCalibration {
   std::string file;  // where it was read, for messages
   int width = 640;
   int height = 480;
-  Eigen::Matrix3d intrinsics = Eigen::Matrix3d::Identity();    // fx 0 cx; 0 fy cy; 0 0 1
+  Eigen::Matrix3d intrinsics = Eigen::Matrix3d::Identity();   // fx 0 cx; 0 fy cy; 0 0 1
   std::array<double, 5> distortion{0.0, 0.0, 0.0, 0.0, 0.0};  // k1 k2 p1 p2 k3 (OpenCV)
   Eigen::Matrix3d table_to_image = Eigen::Matrix3d::Identity();
   BoardMarks board;

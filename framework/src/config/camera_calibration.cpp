@@ -47,8 +47,9 @@ void readBoard(const YamlReader& r, const YAML::Node& board, BoardMarks& marks) 
   marks.column_direction = readDirection(r, board, "column_direction");
   marks.row_direction = readDirection(r, board, "row_direction");
   if (std::abs(marks.column_direction.dot(marks.row_direction)) > std::sin(M_PI / 180.0))
-    r.fail(board["row_direction"], "board 'row_direction' must be perpendicular to "
-                                   "'column_direction' (within 1 deg)");
+    r.fail(board["row_direction"],
+           "board 'row_direction' must be perpendicular to "
+           "'column_direction' (within 1 deg)");
   marks.line_width = r.positive(r.required(board, "line_width", "board"), "board 'line_width'");
   if (marks.line_width >= marks.pitch / 2)
     r.fail(board["line_width"], "board 'line_width' must be under half the pitch");
@@ -70,10 +71,9 @@ CameraCalibration CameraCalibration::load(const std::string& file) {
   const YamlReader r(file);
   const YAML::Node root = r.load();
   if (!root || root.IsNull()) throw ConfigError(file, 1, 1, "the calibration file is empty");
-  r.rejectUnknownKeys(root,
-                      {"image", "intrinsics", "distortion", "table_to_image", "board", "pieces",
-                       "colours"},
-                      "the calibration file");
+  r.rejectUnknownKeys(
+      root, {"image", "intrinsics", "distortion", "table_to_image", "board", "pieces", "colours"},
+      "the calibration file");
   CameraCalibration c;
   c.file = file;
 
@@ -124,8 +124,8 @@ CameraCalibration CameraCalibration::load(const std::string& file) {
         p.y() / p.z() >= c.height)
       r.fail(h, "'table_to_image' puts the board's corner square at (" +
                     std::to_string(corner.x()) + ", " + std::to_string(corner.y()) +
-                    ") outside the " + std::to_string(c.width) + " x " +
-                    std::to_string(c.height) + " image");
+                    ") outside the " + std::to_string(c.width) + " x " + std::to_string(c.height) +
+                    " image");
   }
   return c;
 }

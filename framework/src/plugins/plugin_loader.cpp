@@ -87,8 +87,8 @@ std::vector<std::string> defaultSearchPaths() {
 
 const std::vector<std::string>& pluginRoles() {
   static const std::vector<std::string> roles = {
-      "arm_model", "ik_solver", "collision_world", "motion_constraint", "planner", "actuator",
-      "camera"};
+      "arm_model", "ik_solver", "collision_world", "motion_constraint",
+      "planner",   "actuator",  "camera"};
   return roles;
 }
 

@@ -34,8 +34,8 @@ class SimCamera : public Camera {
     limits_.camera_shift = p.number("pose_error", limits_.camera_shift);
     limits_.camera_turn = p.number("pose_error_deg", limits_.camera_turn * 180 / M_PI) * M_PI / 180;
     const int distractors = p.integer("distractors", 3);
-    for (const char* key : {"lighting", "colour_cast", "gradient", "glare_strength", "blur", "noise",
-                            "pose_error", "pose_error_deg"})
+    for (const char* key : {"lighting", "colour_cast", "gradient", "glare_strength", "blur",
+                            "noise", "pose_error", "pose_error_deg"})
       if (p.number(key, 0.0) < 0.0) p.fail(key, std::string("'") + key + "' must not be negative");
     if (limits_.gain >= 0.9) p.fail("lighting", "'lighting' must be under 0.9 (a gain of 1 +- it)");
     if (limits_.glare_strength > 1.0) p.fail("glare_strength", "'glare_strength' must be 0..1");
@@ -44,10 +44,12 @@ class SimCamera : public Camera {
     if (distractors < 0 || distractors > 20) p.fail("distractors", "'distractors' must be 0..20");
     if (!arm_) throw Error("sim_camera needs an arm_model");
     if (!context.actuator || !context.actuator->observer())
-      throw Error("sim_camera renders the simulator's table: the config's actuator must observe "
-                  "the objects (plugin 'sim')");
+      throw Error(
+          "sim_camera renders the simulator's table: the config's actuator must observe "
+          "the objects (plugin 'sim')");
     actuator_ = context.actuator;
-    renderer_ = std::make_unique<vision::TableRenderer>(CameraCalibration::load(p.resolvePath(file)));
+    renderer_ =
+        std::make_unique<vision::TableRenderer>(CameraCalibration::load(p.resolvePath(file)));
     rng_.seed(seed);
 
     // Clutter stays where it was put, beyond the arm's reach, so that nothing pushes into it.
@@ -68,8 +70,11 @@ class SimCamera : public Camera {
     const CameraCalibration& c = renderer_->calibration();
     vision::TableScene scene = clutter_;
     for (const ObjectState& object : actuator_->observer()->observeObjects()) {
-      const bool blue = object.name.rfind("blue", 0) == 0, green = object.name.rfind("green", 0) == 0;
-      scene.cylinders.push_back({{object.pose.x, object.pose.y}, c.piece_radius, c.piece_height,
+      const bool blue = object.name.rfind("blue", 0) == 0,
+                 green = object.name.rfind("green", 0) == 0;
+      scene.cylinders.push_back({{object.pose.x, object.pose.y},
+                                 c.piece_radius,
+                                 c.piece_height,
                                  blue    ? vision::palette::blue
                                  : green ? vision::palette::green
                                          : cv::Scalar(150, 150, 150)});

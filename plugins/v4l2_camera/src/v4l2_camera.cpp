@@ -29,8 +29,9 @@ class V4l2Camera : public Camera {
                            "' (no such device): is it plugged in? 'v4l2-ctl --list-devices' "
                            "lists the cameras");
     if (!capture_.open(device_, cv::CAP_V4L2) || !capture_.isOpened())
-      p.fail("device", "'" + device_ + "' cannot be opened as a V4L2 camera (not a video "
-                       "capture device, or busy)");
+      p.fail("device", "'" + device_ +
+                           "' cannot be opened as a V4L2 camera (not a video "
+                           "capture device, or busy)");
     capture_.set(cv::CAP_PROP_FRAME_WIDTH, calibration_.width);
     capture_.set(cv::CAP_PROP_FRAME_HEIGHT, calibration_.height);
     // The first frames of many cameras are dark while the exposure settles.
@@ -41,13 +42,15 @@ class V4l2Camera : public Camera {
   Image capture() override {
     cv::Mat frame;
     if (!capture_.read(frame) || frame.empty())
-      throw Error("v4l2_camera: no frame from '" + device_ + "' (unplugged, or the read timed out)");
+      throw Error("v4l2_camera: no frame from '" + device_ +
+                  "' (unplugged, or the read timed out)");
     if (frame.cols != calibration_.width || frame.rows != calibration_.height)
       throw Error("v4l2_camera: '" + device_ + "' gives " + std::to_string(frame.cols) + " x " +
-                  std::to_string(frame.rows) + " frames but the calibration (" +
-                  calibration_.file + ") is for " + std::to_string(calibration_.width) + " x " +
+                  std::to_string(frame.rows) + " frames but the calibration (" + calibration_.file +
+                  ") is for " + std::to_string(calibration_.width) + " x " +
                   std::to_string(calibration_.height));
-    if (frame.type() != CV_8UC3) throw Error("v4l2_camera: '" + device_ + "' gives no colour frames");
+    if (frame.type() != CV_8UC3)
+      throw Error("v4l2_camera: '" + device_ + "' gives no colour frames");
     return vision::toImage(frame);
   }
 

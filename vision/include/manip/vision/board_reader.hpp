@@ -11,13 +11,15 @@
 //    few millimetres or tenths of a degree off its calibration. A similarity fitted to the
 //    corners alone was tried first: corners a square apart measure a turn 3 times worse than
 //    the lines, and pieces half a metre from the board were 6 mm off (500 frames). The
-//    corners' residual after the fit says whether the lines were the board's. Fewer than four lines, or a poor fit, fall back to the calibration
-//    alone at half the confidence.
+//    corners' residual after the fit says whether the lines were the board's. Fewer than four
+//    lines, or a poor fit, fall back to the calibration alone at half the confidence.
 // 3. Pieces: per colour, an HSV mask, opened, its outer contours; a blob is a piece when its
 //    area and elongation are a piece's. Seen from above a cylinder shows its top and part of
 //    its side, an outline symmetric about the image of its axis's midpoint, so a blob's centre
 //    is mapped to the table through the plane at half the piece's height. A blob partly hidden
-//    (by the arm, a glare) is located by its enclosing circle instead of its centroid.
+//    (by the arm, a glare) is located by its enclosing circle instead of its centroid; a blob
+//    of two or three pieces' area (pushed together) is split by k-means; a long blob (a pen,
+//    or a piece touching one) is opened with a disc of a piece's radius and looked at again.
 // 4. Each piece is on the square whose cell (between the lines) holds its centre, or elsewhere.
 #pragma once
 
@@ -51,9 +53,9 @@ struct BoardReading {
   // 0..1: 1 when the four lines fit the board and every piece is whole, inside its cell and
   // alone there; lower for each doubt (see notes).
   double confidence = 0.0;
-  std::vector<std::string> notes;  // doubts, in words
-  int lines_found = 0;             // of 4
-  double board_fit_mm = -1.0;      // RMS distance of the fitted corners, -1 when not fitted
+  std::vector<std::string> notes;        // doubts, in words
+  int lines_found = 0;                   // of 4
+  double board_fit_mm = -1.0;            // RMS distance of the fitted corners, -1 when not fitted
   std::array<cv::Point2d, 4> corners{};  // the middle square's corners in the image, when found
 };
 
@@ -81,6 +83,7 @@ class BoardReader {
   std::array<Line, 4> findLines(const cv::Mat& line_mask) const;
   void findPieces(const cv::Mat& hsv, const HsvRange& range, PieceColour colour,
                   const cv::Matx33d& correction, BoardReading& reading) const;
+  std::vector<std::vector<cv::Point>> withoutThinParts(const std::vector<cv::Point>& contour) const;
   double pieceArea(const cv::Point2d& pixel) const;  // of a whole piece's blob there, pixels
   cv::Point2d undistort(const cv::Point2d& pixel) const;
   std::vector<cv::Point2d> undistort(const std::vector<cv::Point2d>& pixels) const;

@@ -8,8 +8,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <opencv2/core.hpp>
 #include <array>
+#include <opencv2/core.hpp>
 #include <random>
 #include <vector>
 
@@ -47,33 +47,33 @@ struct TableScene {
 };
 
 struct Glare {
-  cv::Point2d centre;  // pixels
-  double radius = 40;  // pixels, the spot's standard deviation
+  cv::Point2d centre;     // pixels
+  double radius = 40;     // pixels, the spot's standard deviation
   double strength = 0.6;  // 0..1: how far towards white the spot's centre goes
 };
 
 // How one frame departs from the calibrated camera in even light.
 struct Variation {
-  double gain = 1.0;                 // overall brightness
-  cv::Vec3d cast{1.0, 1.0, 1.0};     // per channel (b, g, r)
-  cv::Vec2d gradient{0.0, 0.0};      // brightness change across the image, per image width/height
+  double gain = 1.0;              // overall brightness
+  cv::Vec3d cast{1.0, 1.0, 1.0};  // per channel (b, g, r)
+  cv::Vec2d gradient{0.0, 0.0};   // brightness change across the image, per image width/height
   std::vector<Glare> glare;
-  double blur_sigma = 0.0;           // pixels
-  double noise_sigma = 0.0;          // grey levels
-  cv::Vec3d camera_turn{0, 0, 0};    // rad, rotation vector in the camera frame
-  cv::Vec3d camera_shift{0, 0, 0};   // m, in the camera frame
+  double blur_sigma = 0.0;          // pixels
+  double noise_sigma = 0.0;         // grey levels
+  cv::Vec3d camera_turn{0, 0, 0};   // rad, rotation vector in the camera frame
+  cv::Vec3d camera_shift{0, 0, 0};  // m, in the camera frame
   unsigned noise_seed = 0;
 };
 
 // The ranges a seeded Variation is drawn from (each uniform in +-limit, or 0..limit).
 struct VariationLimits {
-  double gain = 0.3;           // gain in 1 +- gain
+  double gain = 0.3;  // gain in 1 +- gain
   double cast = 0.06;
   double gradient = 0.25;
-  int glare_spots = 1;         // 0..glare_spots
+  int glare_spots = 1;  // 0..glare_spots
   double glare_strength = 0.5;
-  double blur_sigma = 1.0;     // 0.3 .. blur_sigma
-  double noise_sigma = 6.0;    // 1 .. noise_sigma
+  double blur_sigma = 1.0;   // 0.3 .. blur_sigma
+  double noise_sigma = 6.0;  // 1 .. noise_sigma
   double camera_turn = 0.25 * M_PI / 180.0;
   double camera_shift = 0.003;
 };
