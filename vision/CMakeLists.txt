@@ -5,6 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 add_library(manip_vision STATIC
   src/board_annotate.cpp
   src/board_lines.cpp
+  src/board_pieces.cpp
   src/board_reader.cpp
   src/camera_geometry.cpp
   src/random_board.cpp
