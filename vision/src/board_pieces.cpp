@@ -95,6 +95,9 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
     if (m.m00 < 0.25 * piece_area_px_) continue;  // speckle
     const double visible = m.m00 / pieceArea({m.m10 / m.m00, m.m01 / m.m00});
     if (visible < 0.3 || visible > 3.5) continue;  // speckle, or a sheet of that colour
+    // What is left of a long blob after the opening is a piece only if nearly a whole one: the
+    // rounded end of a pen is not (manip-vision-bench seed 2, frame 33).
+    if (recovered[c] && visible < 0.7) continue;
     // Pieces pushed together (a sweep does) make one blob of two or three pieces' area.
     const int count = visible > 1.6 ? std::min(3, static_cast<int>(std::lround(visible))) : 1;
     const cv::RotatedRect box = cv::minAreaRect(contour);
