@@ -187,6 +187,29 @@ TEST_F(SimulatedGame, SpawnGameReadFromTheCameraMatchesTheSimulator) {
   EXPECT_LT(camera.worst, 0.005) << camera.worst_case << "\n" << progress.str();
 }
 
+// Laid out, all nine pieces lie on the table from the start: the camera must tell them apart
+// and the game picks which to move from where they were seen. As with the world's poses, a
+// crowded supply can stop the game with a planning error; every piece placed until then is on
+// its square as the camera read it, and the reads agree with the simulator.
+TEST_F(SimulatedGame, LaidOutGameReadFromTheCamera) {
+  CheckedAgainstTheSimulator camera(*robot, progress);
+  const GameReport report = play(Supply::laid_out, 1, 3.0, &camera);
+  ASSERT_FALSE(report.moves.empty());
+  int placed = 0;
+  for (const auto& move : report.moves)
+    if (move.ok) {
+      ++placed;
+      EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+      EXPECT_LT(move.placement_error, 0.010);
+    }
+  EXPECT_GE(placed, 1) << progress.str();
+  if (!report.completed) {
+    EXPECT_THAT(report.failure, ::testing::ContainsRegex("no_[a-z_]+|timeout")) << progress.str();
+  }
+  EXPECT_GE(camera.compared, 9);  // all nine laid-out pieces, at the first read
+  EXPECT_LT(camera.worst, 0.005) << camera.worst_case << "\n" << progress.str();
+}
+
 // A camera that cannot see the board stops the game with the reason, instead of playing on a
 // board it made up.
 TEST_F(SimulatedGame, AnUnreadableCameraStopsTheGameWithTheReason) {

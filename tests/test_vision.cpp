@@ -211,17 +211,26 @@ TEST_F(Vision, PensAndClutterAreNotPieces) {
   EXPECT_TRUE(readsAsMade(reading, scene.squares, scene.pieces, 0.002));
   // manip-vision-bench --seed 3, frame 141: a green pen touching a green piece made one long
   // blob, refused as a pen, and the piece was missed. It is found now.
-  std::mt19937 rng(3);
-  for (int frame = 0; frame < 141; ++frame) {
-    randomBoard(rng, calibration);
-    randomVariation(rng, {}, calibration.width, calibration.height);
-  }
-  const RandomBoard board = randomBoard(rng, calibration);
-  const Variation variation = randomVariation(rng, {}, calibration.width, calibration.height);
-  const cv::Mat image = renderer.render(board.scene, variation);
+  // And seed 2, frame 33: the rounded end of a green pen, left after that fix's opening, was
+  // read as a piece.
+  auto benchmarkFrame = [&](unsigned seed, int wanted) {
+    std::mt19937 rng(seed);
+    for (int frame = 0; frame < wanted; ++frame) {
+      randomBoard(rng, calibration);
+      randomVariation(rng, {}, calibration.width, calibration.height);
+    }
+    RandomBoard board = randomBoard(rng, calibration);
+    const Variation variation = randomVariation(rng, {}, calibration.width, calibration.height);
+    return std::pair{board, renderer.render(board.scene, variation)};
+  };
+  auto [board, image] = benchmarkFrame(3, 141);
   reading = reader.read(image);
   EXPECT_TRUE(readsAsMade(reading, board.squares, board.pieces, 0.005));
   EXPECT_THAT(reading.notes, ::testing::Contains(HasSubstr("a pen?")));
+  if (HasFailure()) saveForInspection("pen", reader.annotate(image, reading));
+  std::tie(board, image) = benchmarkFrame(2, 33);
+  reading = reader.read(image);
+  EXPECT_TRUE(readsAsMade(reading, board.squares, board.pieces, 0.005));
   if (HasFailure()) saveForInspection("pen", reader.annotate(image, reading));
 }
 
