@@ -79,19 +79,34 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
   // exactly where the replay says.
   nlohmann::json pushed = replay;
   auto& events = pushed["events"];
+  // A move whose event is the one the viewer shows at the first frame after it (the viewer
+  // shows the last event at or before the frame's time).
   size_t move = events.size();
-  for (size_t i = 0; i < events.size() && move == events.size(); ++i)
-    if (events[i].contains("paths") && !events[i]["paths"].empty() &&
-        (i + 1 == events.size() || events[i + 1]["t"] > events[i]["t"]))
+  double shown_at = 0.0;
+  for (size_t i = 0; i < events.size() && move == events.size(); ++i) {
+    if (!events[i].contains("paths") || events[i]["paths"].empty()) continue;
+    const double t = events[i]["t"];
+    double frame_time = -1.0;
+    for (const auto& f : pushed["frames"])
+      if (f["t"].get<double>() >= t) {
+        frame_time = f["t"];
+        break;
+      }
+    bool shown = frame_time >= 0.0;
+    for (size_t j = i + 1; j < events.size() && shown; ++j)
+      shown = events[j]["t"].get<double>() > frame_time;
+    if (shown) {
       move = i;
+      shown_at = frame_time;
+    }
+  }
   ASSERT_LT(move, events.size()) << "no move event in the replay";
   events[move]["relocations"] = nlohmann::json::array(
       {{{"object", "green9"}, {"from", {0.21, -0.11}}, {"to", {0.26, -0.06}}, {"restored", true}}});
   std::ofstream(dir.path() / "pushed.js") << "window.REPLAY_DATA = " << pushed.dump() << ";\n";
   const auto arrows = test::runCommand(
       std::string(kChromium) + " --dump-dom 'file://" + (dir.path() / "index.html").string() +
-      "?script=pushed.js&time=" + std::to_string(events[move]["t"].get<double>()) +
-      "' 2>/dev/null");
+      "?script=pushed.js&time=" + std::to_string(shown_at + 1e-4) + "' 2>/dev/null");
   ASSERT_EQ(arrows.status, 0);
   EXPECT_THAT(arrows.output,
               ::testing::HasSubstr("class=\"relocation\" data-object=\"green9\" "

@@ -6,10 +6,6 @@
 
 namespace tictactoe {
 
-// The laid-out supply's arc: degrees from the x axis of its first piece, and between pieces
-// (14 deg is 69 mm at the spawn point's radius: room for the bracket's fingers either side).
-constexpr double kSupplyFirstAngle = 10.0, kSupplySpacing = 14.0;
-
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
              std::ostream& say, std::ostream& progress, manip::Replay* replay)
     : robot_(robot),
@@ -20,7 +16,11 @@ Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, Matc
       options_(std::move(options)),
       say_(say),
       progress_(progress),
-      replay_(replay) {}
+      replay_(replay),
+      own_board_(options_.board
+                     ? nullptr
+                     : worldBoard(layout_, robot.actuator() && robot.actuator()->observer())),
+      board_(options_.board ? options_.board : own_board_.get()) {}
 
 void Match::announce(const std::string& message) {
   say_ << message << "\n";
@@ -33,25 +33,20 @@ manip::SceneObject makePiece(const Layout& layout, const std::string& name, doub
       true};
 }
 
-// Laid out: every piece of the game within reach at the start, on one arc through the spawn
-// point, the colours alternating. The board lies clockwise of the arc, so a piece is pushed
-// clockwise to it: taken clockwise-most first (candidatesFor), each piece has nothing between
-// it and the board but the board's own pieces, and no piece walls in another. (The seed found
-// the Grasper "would rarely find a path" among pieces laid out in two rows.)
+// Laid out: every piece of the game within reach at the start, on an arc away from the board
+// (the seed found the Grasper "would rarely find a path" among them).
 void Match::layOutPieces(Colour first) {
-  const double radius = std::hypot(layout_.spawn_x, layout_.spawn_y);
   for (int k = 0; k < 9; ++k) {
     const Colour colour = k % 2 == 0 ? first : other(first);
-    const double angle = (kSupplyFirstAngle + k * kSupplySpacing) * M_PI / 180.0;
+    const double angle = (25.0 + k * 16.0) * M_PI / 180.0, radius = k % 2 == 0 ? 0.30 : 0.36;
     scene_.objects.push_back(makePiece(layout_, nextPieceName(colour), radius * std::cos(angle),
                                        radius * std::sin(angle)));
     ++pieces_made_;
   }
 }
 
-// Pieces of `colour` not yet on the board, clockwise-most (nearest the board along the arc)
-// first.
-std::vector<std::string> Match::candidatesFor(Colour colour) const {
+// Pieces of `colour` not yet on the board, the nearest to `square` first.
+std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
   std::vector<std::pair<double, std::string>> found;
   const Board board = tictactoe::parseBoard(layout_, [&] {
     std::vector<manip::ObjectState> seen;
@@ -65,11 +60,14 @@ std::vector<std::string> Match::candidatesFor(Colour colour) const {
       on_board |= board[i] != Colour::none &&
                   std::hypot(o.spec.pose.x - layout_.x[i], o.spec.pose.y - layout_.y[i]) <=
                       layout_.square_tolerance;
-    if (!on_board) found.emplace_back(std::atan2(o.spec.pose.y, o.spec.pose.x), o.spec.name);
+    if (!on_board)
+      found.emplace_back(
+          std::hypot(o.spec.pose.x - layout_.x[square], o.spec.pose.y - layout_.y[square]),
+          o.spec.name);
   }
   std::sort(found.begin(), found.end());
   std::vector<std::string> names;
-  for (auto& [angle, name] : found) names.push_back(name);
+  for (auto& [distance, name] : found) names.push_back(name);
   return names;
 }
 
@@ -97,7 +95,7 @@ bool Match::feasible(Colour colour, int square) {
     pieces.push_back(nextPieceName(colour));
     trial.objects.push_back(makePiece(layout_, pieces.back(), layout_.spawn_x, layout_.spawn_y));
   } else {
-    pieces = candidatesFor(colour);
+    pieces = candidatesFor(colour, square);
     if (static_cast<int>(pieces.size()) > options_.supply_pieces_tried)
       pieces.resize(static_cast<size_t>(std::max(0, options_.supply_pieces_tried)));
   }
@@ -171,13 +169,18 @@ Match::State Match::whoGoesFirst(std::istream& in) {
   }
   announce(std::string(toString(turn_)) + " goes first.");
   if (options_.supply == Supply::laid_out) layOutPieces(turn_);
+  manip::resetSimulation(robot_, scene_);  // the table as the game sets it out
   return State::read_board;
 }
 
 Match::State Match::parseBoard(GameReport& report) {
-  std::vector<manip::ObjectState> seen;
-  for (const auto& o : scene_.objects) seen.push_back({o.spec.name, o.spec.pose});
-  report.board = tictactoe::parseBoard(layout_, seen);
+  const BoardRead seen = board_->read(scene_, nullptr);
+  if (!seen.ok) {
+    report.failure = seen.failure;
+    announce("Sorry! I cannot read the board (" + seen.failure + ").");
+    return State::done;
+  }
+  report.board = seen.board;
   report.winner = winner(report.board);
   if (report.winner == Colour::none && !full(report.board)) return State::choose_square;
   announce(report.winner != Colour::none ? std::string(toString(report.winner)) + " wins."
@@ -246,14 +249,18 @@ Match::State Match::movePiece(GameReport& report) {
     stopFor(report, result, std::string("Sorry! I cannot move the ") + toString(turn_) + " piece.");
     return State::done;
   }
-  if (robot_.actuator()->observer()) {
-    for (auto& object : scene_.objects)
-      for (const auto& seen : result.objects)
-        if (seen.name == object.spec.name) object.spec.pose = seen.pose;
-    for (const auto& seen : result.objects)
-      if (seen.name == piece_)
-        move.placement_error =
-            std::hypot(seen.pose.x - layout_.x[square_], seen.pose.y - layout_.y[square_]);
+  if (board_->seesTable()) {  // where the piece went, as the board source sees it
+    const BoardRead seen = board_->read(scene_, &result);
+    if (!seen.ok) {
+      report.moves.push_back(move);
+      report.failure = seen.failure;
+      announce("Sorry! I cannot read the board (" + seen.failure + ").");
+      return State::done;
+    }
+    for (const auto& object : scene_.objects)
+      if (object.spec.name == piece_)
+        move.placement_error = std::hypot(object.spec.pose.x - layout_.x[square_],
+                                          object.spec.pose.y - layout_.y[square_]);
   } else {
     // An actuator that cannot see the table (servos without a camera): the piece is taken to
     // be where it was delivered.
@@ -283,9 +290,10 @@ Match::State Match::sweep(GameReport& report) {
     report.failure = std::string("sweep: ") + manip::toString(result.error) + ": " + result.message;
     stopFor(report, result, "Sorry! I cannot sweep the board.");
   }
-  const Board after = tictactoe::parseBoard(layout_, result.objects);
+  manip::Scene swept = scene_;
+  const BoardRead after = board_->read(swept, &result);
   report.board_cleared =
-      result.ok && (!robot_.actuator()->observer() || emptySquares(after).size() == 9);
+      result.ok && (!board_->seesTable() || (after.ok && emptySquares(after.board).size() == 9));
   return State::done;
 }
 

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <random>
 
+#include "board_source.hpp"
 #include "game.hpp"
 #include "manip/grasper.hpp"
 #include "replay.hpp"
@@ -20,6 +21,7 @@ struct MatchOptions {
   unsigned seed = 1;
   double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
+  BoardSource* board = nullptr;   // where the board is read from; null: the world (worldBoard)
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
       on_move;
@@ -83,8 +85,8 @@ class Match {
   std::string nextPieceName(Colour colour) const;
   bool feasible(Colour colour, int square);
   void layOutPieces(Colour first);
-  // Pieces of `colour` in the laid-out supply, in the order they are taken.
-  std::vector<std::string> candidatesFor(Colour colour) const;
+  // Pieces of `colour` in the laid-out supply, in the order they are tried for `square`.
+  std::vector<std::string> candidatesFor(Colour colour, int square) const;
 
   manip::Robot& robot_;
   manip::Grasper grasper_;
@@ -95,6 +97,8 @@ class Match {
   std::ostream& progress_;
   manip::Replay* replay_;
   manip::Scene scene_;
+  std::unique_ptr<BoardSource> own_board_;  // when the options name none
+  BoardSource* board_;
   int pieces_made_ = 0;
   unsigned move_number_ = 0;  // moves tried this game: each plans with its own seed
   // This game's state between the states.
