@@ -23,6 +23,7 @@
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
 #include "manip/planner.hpp"
+#include "plane_lattice.hpp"
 #include "tree.hpp"
 
 namespace manip::rrt {
@@ -34,8 +35,9 @@ enum class Growth { trapped, advanced, reached };
 
 class RrtConnect : public Planner {
  public:
-  explicit RrtConnect(PluginContext& context) : arm_(context.arm) {
+  explicit RrtConnect(PluginContext& context) : arm_(context.arm), ik_(context.ik) {
     if (!arm_) throw Error("rrt_connect needs an arm_model");
+    carrying_ = readCarryingSearch(context.params);
     initial_capacity_ = context.params.integer("initial_capacity", 4096);
     direct_attempts_ = context.params.integer("direct_attempts", 3);
     restart_after_ = context.params.integer("restart_after", 5000);
@@ -114,9 +116,19 @@ class RrtConnect : public Planner {
       }
     }
 
+    const int roots = goal_tree_.size();
+    if (constraint_ && carrying_.lattice && ik_) {
+      // The lattice's states are the trees' nodes from the roots on.
+      start_tree_.truncate(1);
+      goal_tree_.truncate(roots);
+      if (const std::optional<PlanStatus> status = searchLattice(problem, started, message))
+        return *status;
+      start_tree_.truncate(1);
+      goal_tree_.truncate(roots);
+    }
+
     Tree* a = &start_tree_;
     Tree* b = &goal_tree_;
-    const int roots = goal_tree_.size();
     for (int iteration = 1; iteration <= parameters.max_iterations; ++iteration) {
       statistics_.iterations = iteration;
       if (iteration % restart_after_ == 0) restart(roots);
@@ -147,6 +159,47 @@ class RrtConnect : public Planner {
       std::swap(a, b);
     }
     message = "no path within " + std::to_string(parameters.max_iterations) + " iterations";
+    return PlanStatus::iteration_limit;
+  }
+
+  // The constrained search over the tool's plane pose (plane_lattice.hpp). nullopt: the lattice
+  // was spent and the rest of the time goes to RRT-Connect (`lattice_fallback`).
+  std::optional<PlanStatus> searchLattice(const PlanningProblem& problem, Clock::time_point started,
+                                          std::string& message) {
+    const PlaneMoves moves(*arm_, *ik_, *constraint_, carrying_.moves);
+    PlaneLattice lattice(moves, *validator_, *constraint_, carrying_.lattice_parameters);
+    const auto deadline =
+        started + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(problem.parameters.time_limit));
+    const int goals = goal_tree_.size();
+    const LatticeResult found = lattice.search(start_tree_, goal_tree_, deadline, problem.cancel);
+    statistics_.iterations = found.expansions;
+    switch (found.outcome) {
+      case LatticeOutcome::reached:
+        extractPath(found.in_start, found.in_goal);
+        return PlanStatus::solved;
+      case LatticeOutcome::cancelled:
+        message = "cancelled";
+        return PlanStatus::cancelled;
+      case LatticeOutcome::time_limit:
+        message = "no path within the time limit of " +
+                  std::to_string(problem.parameters.time_limit) + " s (the lattice search had " +
+                  std::to_string(found.states) + " states)";
+        return PlanStatus::time_limit;
+      case LatticeOutcome::exhausted:
+      case LatticeOutcome::state_limit:
+        break;
+    }
+    if (carrying_.fallback) return std::nullopt;
+    message = found.outcome == LatticeOutcome::exhausted
+                  ? "the hand cannot carry the piece to any of the " + std::to_string(goals) +
+                        " goals: a search over the tool's plane pose, from the start and back "
+                        "from the goals by pushes and arcs (collision-free, within the joint "
+                        "limits), reached every state one side can (" +
+                        std::to_string(found.states) + " in all) and the two sides never meet"
+                  : "the lattice search stopped at its cap of " +
+                        std::to_string(carrying_.lattice_parameters.max_states) +
+                        " states (lattice_max_states) without joining start and goal";
     return PlanStatus::iteration_limit;
   }
 
@@ -351,6 +404,8 @@ class RrtConnect : public Planner {
   }
 
   const ArmModel* arm_;
+  const IkSolver* ik_;  // may be null: then constrained problems are searched by RRT-Connect
+  CarryingSearch carrying_;
   int initial_capacity_;
   int direct_attempts_;  // goals tried by a direct connect before sampling
   int restart_after_;    // iterations without a path before the trees start again

@@ -1,0 +1,257 @@
+#include "plane_lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+namespace manip::rrt {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr std::int64_t kCellBias = 1 << 20;  // grid indices made non-negative for the key
+// Goals closer than this to one another share a position for the heuristic.
+constexpr double kSamePosition = 1e-4;
+
+double distance(const PlanarPose& a, const PlanarPose& b) {
+  return std::hypot(b.x - a.x, b.y - a.y);
+}
+
+}  // namespace
+
+CarryingSearch readCarryingSearch(PluginParams& params) {
+  CarryingSearch search;
+  const std::string kind = params.text("constrained_search", "lattice");
+  if (kind != "lattice" && kind != "rrt")
+    params.fail("constrained_search", "'constrained_search' must be 'lattice' or 'rrt'");
+  search.lattice = kind == "lattice";
+  search.fallback = params.flag("lattice_fallback", false);
+  LatticeParameters& l = search.lattice_parameters;
+  l.cell_size = params.number("lattice_cell", l.cell_size);
+  l.heading_cell = params.number("lattice_heading_cell", l.heading_cell);
+  l.weight = params.number("lattice_weight", l.weight);
+  l.goal_reach = params.number("lattice_goal_reach", l.goal_reach);
+  l.meet_tries = params.integer("lattice_meet_tries", l.meet_tries);
+  l.max_states = params.integer("lattice_max_states", l.max_states);
+  PlaneMoveParameters& m = search.moves;
+  m.push_length = params.number("lattice_push_length", m.push_length);
+  m.push_offsets = params.numbers(
+      "lattice_push_offsets", {0.0, 12.5 * kDegree, -12.5 * kDegree, 25 * kDegree, -25 * kDegree});
+  m.turn_radius = params.number("lattice_turn_radius", m.turn_radius);
+  m.turn_angle = params.number("lattice_turn_angle", m.turn_angle);
+  m.waypoint_spacing = params.number("lattice_waypoint_spacing", m.waypoint_spacing);
+  m.waypoint_turn = params.number("lattice_waypoint_turn", m.waypoint_turn);
+  m.max_joint_jump = params.number("lattice_max_joint_jump", m.max_joint_jump);
+  auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
+  };
+  positive("lattice_cell", l.cell_size);
+  positive("lattice_heading_cell", l.heading_cell);
+  positive("lattice_goal_reach", l.goal_reach);
+  positive("lattice_push_length", m.push_length);
+  positive("lattice_turn_radius", m.turn_radius);
+  positive("lattice_turn_angle", m.turn_angle);
+  positive("lattice_waypoint_spacing", m.waypoint_spacing);
+  positive("lattice_waypoint_turn", m.waypoint_turn);
+  positive("lattice_max_joint_jump", m.max_joint_jump);
+  if (l.heading_cell > std::numbers::pi)
+    params.fail("lattice_heading_cell", "'lattice_heading_cell' must be at most pi");
+  if (l.weight < 1.0) params.fail("lattice_weight", "'lattice_weight' must be at least 1");
+  if (l.meet_tries < 1) params.fail("lattice_meet_tries", "'lattice_meet_tries' must be >= 1");
+  if (l.max_states < 16) params.fail("lattice_max_states", "'lattice_max_states' must be >= 16");
+  for (const double offset : m.push_offsets)
+    if (std::abs(offset) >= std::numbers::pi / 2)
+      params.fail("lattice_push_offsets", "'lattice_push_offsets' must lie within +-pi/2");
+  return search;
+}
+
+LatticeFront::LatticeFront(const PlaneMoves& moves, const MotionValidator& validator, Motion motion,
+                           const LatticeParameters& parameters)
+    : moves_(moves),
+      validator_(validator),
+      motion_(motion),
+      parameters_(parameters),
+      heading_cells_(std::max<std::int64_t>(
+          1, std::llround(2 * std::numbers::pi / parameters.heading_cell))) {}
+
+LatticeFront::Cell LatticeFront::cellOf(const PlanarPose& pose) const {
+  const double turn = (pose.heading + std::numbers::pi) / (2 * std::numbers::pi);
+  return {static_cast<std::int64_t>(std::floor(pose.x / parameters_.cell_size)),
+          static_cast<std::int64_t>(std::floor(pose.y / parameters_.cell_size)),
+          static_cast<std::int64_t>(std::floor(turn * static_cast<double>(heading_cells_)))};
+}
+
+std::uint64_t LatticeFront::keyOf(const Cell& cell) const {
+  const std::int64_t heading = ((cell.heading % heading_cells_) + heading_cells_) % heading_cells_;
+  return (static_cast<std::uint64_t>(cell.x + kCellBias) << 42) |
+         (static_cast<std::uint64_t>(cell.y + kCellBias) << 20) |
+         static_cast<std::uint64_t>(heading);
+}
+
+double LatticeFront::heuristic(const PlanarPose& pose) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const PlanarPose& aim : aims_) nearest = std::min(nearest, distance(aim, pose));
+  return nearest;
+}
+
+void LatticeFront::push(int node) {
+  const State& state = states_[static_cast<size_t>(node)];
+  open_.push_back({state.cost + parameters_.weight * heuristic(state.pose), node});
+  std::push_heap(open_.begin(), open_.end(), std::greater<>());
+}
+
+void LatticeFront::reset(Tree& tree, const std::vector<PlanarPose>& aims) {
+  tree_ = &tree;
+  roots_ = tree.size();
+  expansions_ = 0;
+  aims_.clear();
+  for (const PlanarPose& aim : aims)
+    if (std::none_of(aims_.begin(), aims_.end(),
+                     [&](const PlanarPose& known) { return distance(known, aim) < kSamePosition; }))
+      aims_.push_back(aim);
+  states_.clear();
+  cells_.clear();
+  open_.clear();
+  JointVector q;
+  for (int root = 0; root < roots_; ++root) {
+    states_.push_back({moves_.toolPose(tree.get(root, q)), 0.0, false});
+    cells_.emplace(keyOf(cellOf(states_.back().pose)), root);
+    push(root);  // every root is grown, whatever shares its cell
+  }
+}
+
+void LatticeFront::expandNext(std::vector<int>& added) {
+  int node = -1;
+  while (!open_.empty() && node < 0) {
+    std::pop_heap(open_.begin(), open_.end(), std::greater<>());
+    const int candidate = open_.back().second;
+    open_.pop_back();
+    const State& state = states_[static_cast<size_t>(candidate)];
+    // Skipped: a state already expanded, or one a cheaper state replaced in its cell.
+    if (state.expanded) continue;
+    if (candidate >= roots_ && cells_[keyOf(cellOf(state.pose))] != candidate) continue;
+    node = candidate;
+  }
+  if (node < 0) return;
+  states_[static_cast<size_t>(node)].expanded = true;
+  ++expansions_;
+  JointVector q;
+  tree_->get(node, q);
+  const State from = states_[static_cast<size_t>(node)];  // a copy: states_ grows below
+  const double sense = motion_ == Motion::forward ? 1.0 : -1.0;
+  for (const PlaneMove& move : moves_.moves()) {
+    const PlanarPose end = PlaneMoves::along(from.pose, move, sense * move.length);
+    const double cost = from.cost + move.length;
+    const std::uint64_t key = keyOf(cellOf(end));
+    // The end pose is known before any IK: a cell that holds a cheaper state costs nothing.
+    const auto known = cells_.find(key);
+    if (known != cells_.end()) {
+      const State& there = states_[static_cast<size_t>(known->second)];
+      if (there.expanded || there.cost <= cost) continue;
+    }
+    waypoints_.clear();
+    if (!moves_.follow(q, from.pose, move, motion_, waypoints_)) continue;
+    if (validator_.checkPieces(q, waypoints_) != MotionCheck::valid) continue;
+    const int child = tree_->add(waypoints_.back(), node, waypoints_);
+    states_.push_back({end, cost, false});
+    cells_[key] = child;
+    push(child);
+    added.push_back(child);
+  }
+}
+
+void LatticeFront::near(const PlanarPose& pose, std::vector<int>& out) const {
+  const Cell centre = cellOf(pose);
+  for (std::int64_t dx = -1; dx <= 1; ++dx)
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dh = -1; dh <= 1; ++dh) {
+        const auto found = cells_.find(keyOf({centre.x + dx, centre.y + dy, centre.heading + dh}));
+        if (found != cells_.end()) out.push_back(found->second);
+      }
+}
+
+PlaneLattice::PlaneLattice(const PlaneMoves& moves, const MotionValidator& validator,
+                           const MotionConstraint& constraint, const LatticeParameters& parameters)
+    : moves_(moves),
+      validator_(validator),
+      constraint_(constraint),
+      parameters_(parameters),
+      forward_(moves, validator, Motion::forward, parameters),
+      backward_(moves, validator, Motion::backward, parameters) {}
+
+LatticeResult PlaneLattice::search(Tree& start_tree, Tree& goal_tree, Clock::time_point deadline,
+                                   const std::atomic<bool>* cancel) {
+  start_tree_ = &start_tree;
+  goal_tree_ = &goal_tree;
+  LatticeResult result;
+  std::vector<PlanarPose> goals, start{moves_.toolPose(start_tree.get(0, a_))};
+  for (int g = 0; g < goal_tree.size(); ++g) goals.push_back(moves_.toolPose(goal_tree.get(g, a_)));
+  forward_.reset(start_tree, goals);
+  backward_.reset(goal_tree, start);
+  auto finish = [&](LatticeOutcome outcome) {
+    result.outcome = outcome;
+    result.expansions = forward_.expansions() + backward_.expansions();
+    result.states = start_tree.size() + goal_tree.size();
+    return result;
+  };
+  if (meet(0, true, result)) return finish(LatticeOutcome::reached);
+  for (long round = 0;; ++round) {
+    if ((round & 15) == 0) {
+      if (cancel && cancel->load()) return finish(LatticeOutcome::cancelled);
+      if (Clock::now() > deadline) return finish(LatticeOutcome::time_limit);
+    }
+    // A spent front has reached every state it can: the two cannot meet.
+    if (forward_.spent() || backward_.spent()) return finish(LatticeOutcome::exhausted);
+    const bool forward = forward_.openCount() <= backward_.openCount();
+    added_.clear();
+    (forward ? forward_ : backward_).expandNext(added_);
+    for (const int node : added_)
+      if (meet(node, forward, result)) return finish(LatticeOutcome::reached);
+    if (start_tree.size() + goal_tree.size() >= parameters_.max_states)
+      return finish(LatticeOutcome::state_limit);
+  }
+}
+
+bool PlaneLattice::meet(int node, bool forward, LatticeResult& result) {
+  const LatticeFront& mine = forward ? forward_ : backward_;
+  const LatticeFront& other = forward ? backward_ : forward_;
+  const PlanarPose& here = mine.pose(node);
+  near_.clear();
+  other.near(here, near_);
+  for (int root = 0; root < other.roots(); ++root)
+    if (distance(other.pose(root), here) <= parameters_.goal_reach &&
+        std::find(near_.begin(), near_.end(), root) == near_.end())
+      near_.push_back(root);
+  // Best aligned first: when both headings lie along the chord from the start side's state
+  // to the goal side's, the two are a straight push apart.
+  ranked_.clear();
+  for (const int there : near_) {
+    const PlanarPose& f = forward ? here : other.pose(there);
+    const PlanarPose& b = forward ? other.pose(there) : here;
+    const double gap = distance(f, b);
+    const double chord = gap > 1e-3 ? std::atan2(b.y - f.y, b.x - f.x) : f.heading;
+    ranked_.push_back({std::abs(wrapAngle(f.heading - chord)) +
+                           std::abs(wrapAngle(b.heading - chord)) + gap / parameters_.goal_reach,
+                       there});
+  }
+  std::sort(ranked_.begin(), ranked_.end());
+  const int tries = std::min(parameters_.meet_tries, static_cast<int>(ranked_.size()));
+  for (int t = 0; t < tries; ++t) {
+    const int there = ranked_[static_cast<size_t>(t)].second;
+    if (forward ? join(node, there, result) : join(there, node, result)) return true;
+  }
+  return false;
+}
+
+bool PlaneLattice::join(int in_start, int in_goal, LatticeResult& result) {
+  start_tree_->get(in_start, a_);
+  goal_tree_->get(in_goal, b_);
+  waypoints_.clear();
+  if (!constraint_.steer(a_, b_, Motion::forward, waypoints_)) return false;
+  if (validator_.checkPieces(a_, waypoints_) != MotionCheck::valid) return false;
+  result.in_start = start_tree_->add(b_, in_start, waypoints_);
+  result.in_goal = in_goal;
+  return true;
+}
+
+}  // namespace manip::rrt
