@@ -122,7 +122,8 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
                       std::vector<Phase>& phases) {
   const std::string& name = object_->spec.name;
   world_->setObjectMode(name, ObjectMode::attached, grasped);
-  // A goal whose straight retreat turns out blocked is dropped and the delivery planned again.
+  // A goal whose straight retreat turns out blocked is dropped, with every other goal whose
+  // retreat is blocked too, and the delivery planned again.
   for (int attempt = 0; attempt < 3; ++attempt) {
     std::optional<Phase> carry = planPhase("deliver", grasped, goals, robot_.constraint(),
                                            ErrorKind::no_deliver_path, phases.size(), share);
@@ -140,12 +141,25 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
       return away.has_value();
     }
     std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
-    world_->moveObject(name, object_->spec.pose);
-    world_->setObjectMode(name, ObjectMode::attached, grasped);
+    dropBlockedRetreats(grasped, goals);
     if (goals.empty()) break;
   }
   return fail(ErrorKind::no_rest_path, "disengage",
               "the fingers cannot back off the piece along their axis at any reachable delivery");
+}
+
+void Session::dropBlockedRetreats(const JointVector& grasped, std::vector<JointVector>& goals) {
+  // Checked only once a retreat was found blocked, so that a move whose first delivery backs
+  // off freely pays nothing for it.
+  const std::string& name = object_->spec.name;
+  std::erase_if(goals, [&](const JointVector& goal) {
+    world_->moveObject(name, object_->spec.pose);
+    world_->setObjectMode(name, ObjectMode::attached, grasped);
+    world_->setObjectMode(name, ObjectMode::obstacle, goal);  // left where `goal` holds it
+    return retreatFrom(goal).empty();
+  });
+  world_->moveObject(name, object_->spec.pose);
+  world_->setObjectMode(name, ObjectMode::attached, grasped);
 }
 
 JointVector Session::restState() const {

@@ -112,6 +112,9 @@ class Session {
   // Steps 4 and 5 from `grasped`; the piece is attached while the delivery is planned.
   bool deliver(const JointVector& grasped, std::vector<JointVector> goals, double share,
                std::vector<Phase>& phases);
+  // Drops the goals from which the fingers cannot back off the piece left there; the piece is
+  // attached at `grasped` again afterwards.
+  void dropBlockedRetreats(const JointVector& grasped, std::vector<JointVector>& goals);
   JointVector restState() const;
   void rest();
   // The seed's sweep: to the start pose (elbow straight, wrist turned 45 deg towards the

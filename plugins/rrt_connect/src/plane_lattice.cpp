@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 
@@ -170,6 +171,31 @@ void LatticeFront::near(const PlanarPose& pose, std::vector<int>& out) const {
       }
 }
 
+std::string describeFailure(const LatticeResult& result, int goals,
+                            const LatticeParameters& parameters) {
+  char grid[64];
+  std::snprintf(grid, sizeof grid, "%.1f mm x %.1f deg", parameters.cell_size * 1000,
+                parameters.heading_cell / kDegree);
+  const std::string sides = std::to_string(result.start_states) + " states from the start, " +
+                            std::to_string(result.goal_states) + " traced back from the " +
+                            std::to_string(goals) + " goals";
+  switch (result.outcome) {
+    case LatticeOutcome::exhausted:
+      return std::string(
+                 "the piece cannot be carried there: searching the tool's plane pose by "
+                 "pushes and arcs (collision-free, within the joint limits, on a ") +
+             std::string(grid) + " grid), every state " +
+             (result.goal_side_spent ? "from which a goal can still be pushed into"
+                                     : "the start can push the piece to") +
+             " was reached and the two sides never meet (" + sides + ")";
+    case LatticeOutcome::state_limit:
+      return "the plane search stopped at its cap of " + std::to_string(parameters.max_states) +
+             " states (lattice_max_states) before the two sides met (" + sides + ")";
+    default:
+      return "the plane search had " + sides;
+  }
+}
+
 PlaneLattice::PlaneLattice(const PlaneMoves& moves, const MotionValidator& validator,
                            const MotionConstraint& constraint, const LatticeParameters& parameters)
     : moves_(moves),
@@ -191,7 +217,8 @@ LatticeResult PlaneLattice::search(Tree& start_tree, Tree& goal_tree, Clock::tim
   auto finish = [&](LatticeOutcome outcome) {
     result.outcome = outcome;
     result.expansions = forward_.expansions() + backward_.expansions();
-    result.states = start_tree.size() + goal_tree.size();
+    result.start_states = start_tree.size();
+    result.goal_states = goal_tree.size();
     return result;
   };
   if (meet(0, true, result)) return finish(LatticeOutcome::reached);
@@ -201,7 +228,10 @@ LatticeResult PlaneLattice::search(Tree& start_tree, Tree& goal_tree, Clock::tim
       if (Clock::now() > deadline) return finish(LatticeOutcome::time_limit);
     }
     // A spent front has reached every state it can: the two cannot meet.
-    if (forward_.spent() || backward_.spent()) return finish(LatticeOutcome::exhausted);
+    if (forward_.spent() || backward_.spent()) {
+      result.goal_side_spent = backward_.spent();
+      return finish(LatticeOutcome::exhausted);
+    }
     const bool forward = forward_.openCount() <= backward_.openCount();
     added_.clear();
     (forward ? forward_ : backward_).expandNext(added_);

@@ -20,6 +20,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -105,8 +106,13 @@ struct LatticeResult {
   int in_start = -1;  // reached: the start tree's node that is ...
   int in_goal = -1;   // ... this goal tree node
   int expansions = 0;
-  int states = 0;
+  int start_states = 0, goal_states = 0;  // of each front
+  bool goal_side_spent = false;           // exhausted: the goals' front ran out (else the start's)
 };
+
+// Why the search ended without a path, in words, for the planner's message.
+std::string describeFailure(const LatticeResult& result, int goals,
+                            const LatticeParameters& parameters);
 
 class PlaneLattice {
  public:

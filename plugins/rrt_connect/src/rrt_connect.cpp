@@ -2,10 +2,16 @@
 // to Single-Query Path Planning", ICRA 2000), as the seed thesis uses it for the Grasper:
 //  - one tree grows from the start, one from the goal set (every valid goal is a root of the
 //    goal tree, so any of them will do; the seed used a temporary shared root instead);
-//  - with a motion constraint, every edge is the constraint's steered motion instead of a
-//    straight line: a tree grows by `step_size` along the motion the constraint steers towards
-//    the sample, and the goal tree along motions the robot will run backwards. The seed's
-//    CreateNewQ (turn the bracket when a step would pull) is part of that steering;
+//  - with a motion constraint (carrying), the search is over the tool's plane pose instead
+//    (plane_lattice.hpp: Hybrid A* from both ends, growing by pushes and arcs, joined by the
+//    constraint's steered motion), unless `constrained_search: rrt`: then every edge is the
+//    constraint's steered motion instead of a straight line, a tree growing by `step_size`
+//    along the motion the constraint steers towards the sample, the goal tree along motions
+//    the robot will run backwards (the seed's CreateNewQ, turning the bracket when a step would
+//    pull, is part of that steering). In joint space the carrying motions form thin tubes (one
+//    IK branch, the wrist's +-150 deg, pushes only forwards) that a tree grown towards uniform
+//    joint samples rarely follows: with two pieces on the board it found no delivery to the
+//    far square in 30 s, for any seed, where the plane search answers in milliseconds;
 //  - random shortcut smoothing, 2N attempts for an N-point path, each shortcut one motion of
 //    the same validator, then redundant waypoints go; the constrained path is expanded into
 //    the constraint's waypoints at the end;
@@ -24,6 +30,7 @@
 #include "manip/motion_validator.hpp"
 #include "manip/planner.hpp"
 #include "plane_lattice.hpp"
+#include "smoothing.hpp"
 #include "tree.hpp"
 
 namespace manip::rrt {
@@ -75,7 +82,7 @@ class RrtConnect : public Planner {
     statistics_.planning_time = std::chrono::duration<double>(Clock::now() - started).count();
     if (result.status == PlanStatus::solved) {
       const auto smoothing_started = Clock::now();
-      if (parameters.smooth) smooth();
+      if (parameters.smooth) smoother_.smooth(*validator_, rng_, path_, edges_);
       result.path.assign(path_.begin(), path_.begin() + 1);
       for (const Path& edge : edges_)
         result.path.insert(result.path.end(), edge.begin(), edge.end());
@@ -183,23 +190,15 @@ class RrtConnect : public Planner {
         return PlanStatus::cancelled;
       case LatticeOutcome::time_limit:
         message = "no path within the time limit of " +
-                  std::to_string(problem.parameters.time_limit) + " s (the lattice search had " +
-                  std::to_string(found.states) + " states)";
+                  std::to_string(problem.parameters.time_limit) + " s (" +
+                  describeFailure(found, goals, carrying_.lattice_parameters) + ")";
         return PlanStatus::time_limit;
       case LatticeOutcome::exhausted:
       case LatticeOutcome::state_limit:
         break;
     }
     if (carrying_.fallback) return std::nullopt;
-    message = found.outcome == LatticeOutcome::exhausted
-                  ? "the hand cannot carry the piece to any of the " + std::to_string(goals) +
-                        " goals: a search over the tool's plane pose, from the start and back "
-                        "from the goals by pushes and arcs (collision-free, within the joint "
-                        "limits), reached every state one side can (" +
-                        std::to_string(found.states) + " in all) and the two sides never meet"
-                  : "the lattice search stopped at its cap of " +
-                        std::to_string(carrying_.lattice_parameters.max_states) +
-                        " states (lattice_max_states) without joining start and goal";
+    message = describeFailure(found, goals, carrying_.lattice_parameters);
     return PlanStatus::iteration_limit;
   }
 
@@ -334,75 +333,6 @@ class RrtConnect : public Planner {
     return reversed;
   }
 
-  // Smoothing: waypoints that their neighbours can reach by one valid motion are dropped
-  // (halving the path until each piece is one motion), then the seed's random shortcuts, 2N
-  // attempts for an N-point path, each replacing a stretch by one valid motion when that is
-  // shorter; then dropping again.
-  void smooth() {
-    dropRedundant();
-    const int attempts = 2 * static_cast<int>(path_.size());
-    for (int attempt = 0; attempt < attempts && path_.size() > 2; ++attempt) {
-      const int last = static_cast<int>(path_.size()) - 1;
-      const int i = std::uniform_int_distribution<int>(0, last - 2)(rng_);
-      const int j = std::uniform_int_distribution<int>(i + 2, last)(rng_);
-      double old_length = 0.0;
-      for (int k = i; k < j; ++k) old_length += length(path_[k], edges_[k]);
-      shortcut_.clear();
-      if (validator_->checkMotion(path_[i], path_[j], &shortcut_) != MotionCheck::valid) continue;
-      if (length(path_[i], shortcut_) >= old_length) continue;
-      replace(i, j, shortcut_);
-    }
-    dropRedundant();
-  }
-
-  // Joint-space length of the motion from `from` through `waypoints`.
-  static double length(const JointVector& from, const Path& waypoints) {
-    double total = 0.0;
-    for (size_t k = 0; k < waypoints.size(); ++k)
-      total += (waypoints[k] - (k == 0 ? from : waypoints[k - 1])).norm();
-    return total;
-  }
-
-  // Nodes i+1 .. j-1 go; `motion` becomes the edge from i to j.
-  void replace(size_t i, size_t j, const Path& motion) {
-    path_.erase(path_.begin() + i + 1, path_.begin() + j);
-    edges_.erase(edges_.begin() + i + 1, edges_.begin() + j);
-    edges_[i] = motion;
-  }
-
-  void dropRedundant() {
-    if (path_.size() < 3) return;
-    keep_.assign(path_.size(), 0);
-    direct_.resize(path_.size());
-    keep_.front() = keep_.back() = 1;
-    keepNeeded(0, path_.size() - 1);
-    // Between consecutive kept nodes either nothing was dropped, or keepNeeded found the
-    // direct motion valid: it becomes their edge.
-    Path nodes{path_.front()};
-    std::vector<Path> edges;
-    size_t previous = 0;
-    for (size_t k = 1; k < path_.size(); ++k) {
-      if (!keep_[k]) continue;
-      edges.push_back(std::move(k == previous + 1 ? edges_[previous] : direct_[previous]));
-      nodes.push_back(path_[k]);
-      previous = k;
-    }
-    path_ = std::move(nodes);
-    edges_ = std::move(edges);
-  }
-
-  // Marks the nodes between i and j that the path needs; a valid direct motion from a node is
-  // kept in direct_, to become its edge.
-  void keepNeeded(size_t i, size_t j) {
-    if (j - i < 2) return;
-    direct_[i].clear();
-    if (validator_->checkMotion(path_[i], path_[j], &direct_[i]) == MotionCheck::valid) return;
-    const size_t middle = (i + j) / 2;
-    keep_[middle] = 1;
-    keepNeeded(i, middle);
-    keepNeeded(middle, j);
-  }
-
   const ArmModel* arm_;
   const IkSolver* ik_;  // may be null: then constrained problems are searched by RRT-Connect
   CarryingSearch carrying_;
@@ -410,8 +340,7 @@ class RrtConnect : public Planner {
   int direct_attempts_;  // goals tried by a direct connect before sampling
   int restart_after_;    // iterations without a path before the trees start again
   double goal_bias_;     // constrained search: how often to grow towards the other root
-  std::vector<char> keep_;
-  std::vector<Path> direct_;  // per path node, the direct motion keepNeeded found valid
+  PathSmoother smoother_;
   // Per query.
   std::optional<MotionValidator> validator_;  // for the query under way
   const MotionConstraint* constraint_ = nullptr;
@@ -420,7 +349,7 @@ class RrtConnect : public Planner {
   std::mt19937 rng_;
   // Kept between queries so a warm planner does not allocate.
   Tree start_tree_, goal_tree_;
-  Path path_, steered_, shortcut_;
+  Path path_, steered_;
   std::vector<Path> edges_;  // edges_[k]: the executed waypoints from path_[k] to path_[k + 1]
   JointVector random_, reached_, from_, to_;
 };
