@@ -207,11 +207,70 @@ TEST_P(PlannerTest, SameSeedSamePath) {
   for (size_t k = 0; k < first.path.size(); ++k) EXPECT_EQ(first.path[k], second.path[k]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest,
-                         ::testing::Values(PlannerCase{"rrt_connect", "{}", "native"},
-                                           PlannerCase{"ompl", "{planner: RRTConnect}",
-                                                       "OmplRRTConnect"}),
+INSTANTIATE_TEST_SUITE_P(
+    Planners, PlannerTest,
+    ::testing::Values(PlannerCase{"rrt_connect", "{}", "native"},
+                      // The native planner's carrying search in joint space, as it was before
+                      // the search over the plane pose.
+                      PlannerCase{"rrt_connect", "{constrained_search: rrt}", "nativeJointRrt"},
+                      PlannerCase{"ompl", "{planner: RRTConnect}", "OmplRRTConnect"}),
+    [](const auto& info) { return info.param.label; });
+
+// The native planner's carrying search over the tool's plane pose (plugins/rrt_connect).
+class PlaneSearchTest : public PlannerTest {};
+
+// A goal caged in by pieces: the states traced back from it are soon spent, and the search
+// says so with a status of its own instead of running out of time.
+TEST_P(PlaneSearchTest, ACagedGoalIsReportedUnreachable) {
+  const JointVector goal = ikNear(0.30, -0.10, -0.3);
+  cage(goal);
+  const PlanningResult result =
+      planner->plan(problem(ikNear(test::kSpawnX, test::kSpawnY, -M_PI / 2), {goal}, true));
+  EXPECT_EQ(result.status, PlanStatus::iteration_limit) << result.message;
+  EXPECT_THAT(result.message, ::testing::HasSubstr("from which a goal can still be pushed into"));
+  EXPECT_THAT(result.message, ::testing::HasSubstr("never meet"));
+}
+
+// Goals every 5 deg around a square that the bracket reaches only from behind another piece:
+// the path found ends in one of them, obeys the push rule and is collision-free (solveAndCheck
+// re-checks it), for pushes into the square from either side.
+TEST_P(PlaneSearchTest, DeliversPastAPlacedPiece) {
+  addPiece("placed", test::kSquareX[7], test::kSquareY[7]);
+  for (const int square : {4, 8, 5}) {
+    SCOPED_TRACE(square);
+    std::vector<JointVector> goals;
+    for (int k = 0; k < 72; ++k) {
+      IkSolutions solutions;
+      ik->solve({test::kSquareX[square], test::kSquareY[square], -M_PI + k * 5 * M_PI / 180},
+                solutions);
+      for (int s = 0; s < solutions.count; ++s) goals.push_back(solutions.q[s]);
+    }
+    solveAndCheck(problem(ikNear(test::kSpawnX, test::kSpawnY, -M_PI / 2), goals, true));
+  }
+}
+
+// No direct connection first: every path comes from the search.
+INSTANTIATE_TEST_SUITE_P(Planners, PlaneSearchTest,
+                         ::testing::Values(PlannerCase{"rrt_connect", "{direct_attempts: 0}",
+                                                       "native"}),
                          [](const auto& info) { return info.param.label; });
+
+TEST(RrtConnectPlugin, BadCarryingSearchParametersNameTheKey) {
+  const auto arm = test::loadArm();
+  for (const auto& [yaml, why] : std::vector<std::pair<std::string, std::string>>{
+           {"constrained_search: sideways\n", "'constrained_search' must be 'lattice' or 'rrt'"},
+           {"lattice_cell: 0\n", "'lattice_cell' must be positive"},
+           {"lattice_weight: 0.5\n", "'lattice_weight' must be at least 1"},
+           {"lattice_push_offsets: [0, 2.0]\n", "'lattice_push_offsets' must lie within"}}) {
+    try {
+      test::makePlugin<Planner>("rrt_connect", yaml, nullptr, arm.get());
+      ADD_FAILURE() << yaml;
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr(why));
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("test.yaml:1:"));
+    }
+  }
+}
 
 }  // namespace
 }  // namespace manip

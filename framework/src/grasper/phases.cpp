@@ -6,9 +6,22 @@
 #include "tool_lines.hpp"
 
 namespace manip::grasper_detail {
+namespace {
+
+// Iterations of the first, quick try at a way home from a delivery (the budget is for the
+// planner's iteration count; the native planner makes about 300 000 a second here).
+constexpr int kQuickIterations = 20000;
+
+}  // namespace
 
 double Session::remaining() const {
   return std::chrono::duration<double>(deadline_ - Clock::now()).count();
+}
+
+void Session::clearError() {
+  result_.error = ErrorKind::none;
+  result_.failed_step.clear();
+  result_.message.clear();
 }
 
 MotionValidator Session::validator(const MotionConstraint* constraint) const {
@@ -18,7 +31,7 @@ MotionValidator Session::validator(const MotionConstraint* constraint) const {
 std::optional<Phase> Session::planPhase(const std::string& name, const JointVector& start,
                                         const std::vector<JointVector>& goals,
                                         const MotionConstraint* constraint, ErrorKind kind,
-                                        size_t index, double share) {
+                                        size_t index, double share, int max_iterations) {
   const std::string limit = "the request's time limit of " + std::to_string(request_.time_limit);
   if (remaining() <= 0.0) {
     fail(ErrorKind::timeout, name, limit + " s ran out before the " + name + " phase");
@@ -30,6 +43,8 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   problem.world = world_.get();
   problem.constraint = constraint;
   problem.parameters = options_.planning;
+  if (max_iterations > 0)
+    problem.parameters.max_iterations = std::min(max_iterations, problem.parameters.max_iterations);
   problem.parameters.seed = request_.seed + static_cast<unsigned>(index) + 1000u * round_;
   // The request's time is the budget: a phase may use all that is left (or its share).
   problem.parameters.time_limit = remaining() * share;
@@ -38,6 +53,7 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   result_.planning_time += spent;  // every planner call counts, used or not
   if (planned.solved())
     return Phase{name, object_ ? object_->spec.name : "", planned.path, spent, planned.statistics};
+  if (planned.status == PlanStatus::time_limit) timed_out_ = true;
   if (planned.status == PlanStatus::time_limit && remaining() <= 0.0) {
     fail(ErrorKind::timeout, name, limit + " s ran out while planning the " + name + " path");
     return std::nullopt;
@@ -94,11 +110,43 @@ Path Session::retreatFrom(const JointVector& q) const {
                           options_.line_step);
 }
 
-std::optional<Phase> Session::disengagePhase(const Path& retreat, size_t index) {
+std::optional<Phase> Session::disengagePhase(const Path& retreat, const Path& carried,
+                                             size_t index) {
+  // Home from the retreat's end, first with a small budget: the usual way out is open and found
+  // within a few hundred iterations, and where it is not (the carry wound the arm round the
+  // base, say) a search of the whole budget rarely finds the one narrow way back.
   std::optional<Phase> phase = planPhase("disengage", retreat.back(), {restState()}, nullptr,
-                                         ErrorKind::no_rest_path, index);
-  if (phase) phase->path.insert(phase->path.begin(), retreat.begin(), retreat.end() - 1);
+                                         ErrorKind::no_rest_path, index, 1.0, kQuickIterations);
+  if (!phase && result_.error != ErrorKind::timeout) phase = retracePhase(retreat, carried, index);
+  if (!phase && result_.error != ErrorKind::timeout)
+    phase = planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path,
+                      index);
+  if (!phase) return std::nullopt;
+  phase->path.insert(phase->path.begin(), retreat.begin(), retreat.end() - 1);
+  clearError();
   return phase;
+}
+
+std::optional<Phase> Session::retracePhase(const Path& retreat, const Path& carried, size_t index) {
+  // The arm came in along `carried` with the piece in the bracket; with the piece left at the
+  // target only the last stretch of that way, around the piece, is blocked. Back along it from
+  // the latest configuration that the retreat's end reaches by a straight valid motion, then
+  // planned home from where the carry began.
+  const MotionValidator check = validator();
+  size_t open = 1;  // carried[0 .. open - 1] is a valid way back to carried[0]
+  while (open < carried.size() && check.motionValid(carried[open], carried[open - 1])) ++open;
+  for (size_t k = open; k-- > 0;) {
+    if (!check.motionValid(retreat.back(), carried[k])) continue;
+    std::optional<Phase> home = planPhase("disengage", carried.front(), {restState()}, nullptr,
+                                          ErrorKind::no_rest_path, index);
+    if (!home) return std::nullopt;
+    Path path{retreat.back()};
+    for (size_t j = k + 1; j-- > 1;) path.push_back(carried[j]);
+    path.insert(path.end(), home->path.begin(), home->path.end());
+    home->path = std::move(path);
+    return home;
+  }
+  return std::nullopt;
 }
 
 }  // namespace manip::grasper_detail

@@ -7,6 +7,16 @@
 #include "session.hpp"
 
 namespace manip::grasper_detail {
+namespace {
+
+// How far through a move a failure got: holding the piece, carrying it, leaving it.
+int stage(const std::string& failed_step) {
+  if (failed_step.empty()) return -1;
+  if (failed_step == "disengage") return 2;
+  return failed_step.starts_with("deliver") ? 1 : 0;
+}
+
+}  // namespace
 
 Session::Session(Robot& robot, const GrasperOptions& options, const Scene& scene,
                  const Request& request)
@@ -76,19 +86,30 @@ void Session::moveTo() {
     if (std::find(branches.begin(), branches.end(), c.hold.branch) == branches.end())
       branches.push_back(c.hold.branch);
   // A first round gives each branch a tenth of the time, so a branch where the piece cannot
-  // be pushed through does not hold up one where it can; a second round shares what is left.
+  // be pushed through does not hold up one where it can; a second round shares what is left
+  // among the branches that ran out of their time. A branch whose planner gave a definite
+  // answer (a spent search, an iteration limit) is not planned again: it would answer the same.
+  std::vector<char> again(branches.size(), 1);
+  GraspResult deepest;  // the failure that got furthest through the move, to report
   for (const double first_share : {0.1, 0.0}) {
     for (size_t b = 0; b < branches.size(); ++b) {
+      if (!again[b]) continue;
       const double share =
-          first_share > 0.0 ? first_share : 1.0 / static_cast<double>(branches.size() - b);
+          first_share > 0.0
+              ? first_share
+              : 1.0 / static_cast<double>(std::count(again.begin() + b, again.end(), 1));
+      timed_out_ = false;
       if (auto phases = tryBranch(branches[b], candidates, goals, share)) {
         result_.phases = std::move(*phases);
         return;
       }
-      if (result_.error == ErrorKind::timeout || result_.failed_step == "disengage") return;
+      if (result_.error == ErrorKind::timeout) return;
+      again[b] = timed_out_;
+      if (stage(result_.failed_step) >= stage(deepest.failed_step)) deepest = result_;
     }
     ++round_;
   }
+  if (deepest.error != ErrorKind::none) fail(deepest.error, deepest.failed_step, deepest.message);
   if (result_.error == ErrorKind::none)
     fail(ErrorKind::no_deliver_state, "deliver configurations",
          "no way to hold '" + object_->spec.name +
@@ -122,8 +143,9 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
                       std::vector<Phase>& phases) {
   const std::string& name = object_->spec.name;
   world_->setObjectMode(name, ObjectMode::attached, grasped);
-  // A goal whose straight retreat turns out blocked is dropped, with every other goal whose
-  // retreat is blocked too, and the delivery planned again.
+  // A delivery the arm cannot leave (the straight retreat along the fingers blocked, or no way
+  // home from its end) is dropped and the delivery planned again to the other goals; with a
+  // blocked retreat, every goal whose retreat is blocked goes too.
   for (int attempt = 0; attempt < 3; ++attempt) {
     std::optional<Phase> carry = planPhase("deliver", grasped, goals, robot_.constraint(),
                                            ErrorKind::no_deliver_path, phases.size(), share);
@@ -134,18 +156,25 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
       phases.push_back(std::move(*carry));
       return true;
     }
-    if (const Path retreat = retreatFrom(delivered); !retreat.empty()) {
-      phases.push_back(std::move(*carry));
-      std::optional<Phase> away = disengagePhase(retreat, phases.size());
-      if (away) phases.push_back(std::move(*away));
-      return away.has_value();
+    const Path retreat = retreatFrom(delivered);
+    if (!retreat.empty()) {
+      if (std::optional<Phase> away = disengagePhase(retreat, carry->path, phases.size() + 1)) {
+        phases.push_back(std::move(*carry));
+        phases.push_back(std::move(*away));
+        return true;
+      }
+      if (result_.error == ErrorKind::timeout) return false;
+    } else {
+      fail(ErrorKind::no_rest_path, "disengage",
+           "the fingers cannot back off the piece along their axis at any reachable delivery");
     }
     std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
-    dropBlockedRetreats(grasped, goals);
-    if (goals.empty()) break;
+    if (retreat.empty()) dropBlockedRetreats(grasped, goals);
+    world_->moveObject(name, object_->spec.pose);
+    world_->setObjectMode(name, ObjectMode::attached, grasped);
+    if (goals.empty()) return false;
   }
-  return fail(ErrorKind::no_rest_path, "disengage",
-              "the fingers cannot back off the piece along their axis at any reachable delivery");
+  return false;
 }
 
 void Session::dropBlockedRetreats(const JointVector& grasped, std::vector<JointVector>& goals) {
@@ -158,8 +187,6 @@ void Session::dropBlockedRetreats(const JointVector& grasped, std::vector<JointV
     world_->setObjectMode(name, ObjectMode::obstacle, goal);  // left where `goal` holds it
     return retreatFrom(goal).empty();
   });
-  world_->moveObject(name, object_->spec.pose);
-  world_->setObjectMode(name, ObjectMode::attached, grasped);
 }
 
 JointVector Session::restState() const {

@@ -58,6 +58,8 @@ class Session {
  private:
   // --- request checks (request_checks.cpp)
   bool fail(ErrorKind kind, const std::string& step, const std::string& message);
+  // Forgets a failure that a later attempt made good.
+  void clearError();
   bool validate();
   bool validateObject(const std::string& step);
   bool validateTarget(const std::string& step);
@@ -86,15 +88,19 @@ class Session {
   // --- phases (phases.cpp)
   // The planner's path for one phase, or nullopt (with the error set to `kind`). `index` is the
   // phase's place in the plan, for its seed; `share` the part of the remaining time it may use.
+  // `max_iterations` (> 0) caps the planner's iterations below the options'.
   std::optional<Phase> planPhase(const std::string& name, const JointVector& start,
                                  const std::vector<JointVector>& goals,
                                  const MotionConstraint* constraint, ErrorKind kind, size_t index,
-                                 double share = 1.0);
+                                 double share = 1.0, int max_iterations = 0);
   // Steps 1 and 2: the planner's path to a pre-grasp followed by the straight approach.
   std::optional<Phase> graspPhase(const std::vector<GraspCandidate>& candidates, size_t index,
                                   double share = 1.0);
-  // Step 5: back off along the fingers (leaving the piece), then to the rest state.
-  std::optional<Phase> disengagePhase(const Path& retreat, size_t index);
+  // Step 5: back off along the fingers (leaving the piece), then to the rest state; `carried`
+  // is the deliver path that brought the arm there.
+  std::optional<Phase> disengagePhase(const Path& retreat, const Path& carried, size_t index);
+  // The way home back along `carried`, for when planning from the retreat finds none.
+  std::optional<Phase> retracePhase(const Path& retreat, const Path& carried, size_t index);
   Path retreatFrom(const JointVector& q) const;
   MotionValidator validator(const MotionConstraint* constraint = nullptr) const;
   double remaining() const;
@@ -112,8 +118,8 @@ class Session {
   // Steps 4 and 5 from `grasped`; the piece is attached while the delivery is planned.
   bool deliver(const JointVector& grasped, std::vector<JointVector> goals, double share,
                std::vector<Phase>& phases);
-  // Drops the goals from which the fingers cannot back off the piece left there; the piece is
-  // attached at `grasped` again afterwards.
+  // Drops the goals from which the fingers cannot back off the piece left there (which is
+  // moved about to check them).
   void dropBlockedRetreats(const JointVector& grasped, std::vector<JointVector>& goals);
   JointVector restState() const;
   void rest();
@@ -133,7 +139,8 @@ class Session {
   Clock::time_point deadline_;
   JointVector start_;
   GraspResult result_;
-  unsigned round_ = 0;  // attempts at the whole move so far: each plans with other seeds
+  unsigned round_ = 0;      // attempts at the whole move so far: each plans with other seeds
+  bool timed_out_ = false;  // a planner call ran out of its share of the time
   std::vector<std::string> blockers_;
 };
 
