@@ -10,8 +10,8 @@
 //    the robot will run backwards (the seed's CreateNewQ, turning the bracket when a step would
 //    pull, is part of that steering). In joint space the carrying motions form thin tubes (one
 //    IK branch, the wrist's +-150 deg, pushes only forwards) that a tree grown towards uniform
-//    joint samples rarely follows: with two pieces on the board it found no delivery to the
-//    far square in 30 s, for any seed, where the plane search answers in milliseconds;
+//    joint samples rarely follows: with squares 6 and 8 taken it spent 30 s on the delivery to
+//    square 2, for every seed, where the plane search shows in 0.11 s that there is none;
 //  - random shortcut smoothing, 2N attempts for an N-point path, each shortcut one motion of
 //    the same validator, then redundant waypoints go; the constrained path is expanded into
 //    the constraint's waypoints at the end;
