@@ -14,17 +14,26 @@ foreach(kind ARM IK WORLD PLANNER OLD_API NOT_A_PLUGIN)
 endforeach()
 
 
+# What every test shares, built once: the command runner, and a precompiled header of
+# GoogleTest, GoogleMock, Eigen and the standard library (the bulk of each test's compile).
+add_library(manip_test_support STATIC support/run_command.cpp)
+target_include_directories(manip_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(manip_test_support PUBLIC MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The tests themselves build at -O1, in half the time: the code they exercise is the
+# framework's and the plugins', optimised as users get it.
+target_compile_options(manip_test_support PUBLIC $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+target_link_libraries(manip_test_support PUBLIC manip GTest::gtest_main GTest::gmock)
+add_executable(manip_test_pch support/pch_anchor.cpp)
+target_link_libraries(manip_test_pch PRIVATE manip_test_support)
+target_precompile_headers(manip_test_pch PRIVATE support/test_pch.hpp)
+
 # manip_add_test(<name> SOURCES ... [LIBRARIES ...])
 function(manip_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp)
-  # The tests themselves build at -O1, in half the time: the code they exercise is the
-  # framework's and the plugins', optimised as users get it.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
-  target_link_libraries(${name} PRIVATE manip GTest::gtest_main GTest::gmock ${ARG_LIBRARIES})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(${name} PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE manip_test_support ${ARG_LIBRARIES})
+  target_precompile_headers(${name} REUSE_FROM manip_test_pch)
   add_dependencies(${name} ${MANIP_TEST_PLUGINS})
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "MANIP_PLUGIN_PATH=${MANIP_TEST_PLUGIN_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
