@@ -71,6 +71,8 @@ manip_add_test(test_scene SOURCES test_scene.cpp)
 manip_add_test(test_docs SOURCES test_docs.cpp)
 manip_add_test(test_readme_snippet SOURCES test_readme_snippet.cpp)
 manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_core)
+manip_add_test(test_tictactoe_cli SOURCES test_tictactoe_cli.cpp LIBRARIES tictactoe_core)
+add_dependencies(test_tictactoe_cli tictactoe)
 add_test(NAME tictactoe_cli_game COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 2 --seed 1 --json)
 set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"completed\": 2")
 # The default config has a camera: the games above read the board from it; these two read it

@@ -6,11 +6,13 @@
 #include <map>
 
 #include "cli.hpp"
+#include "manip/config.hpp"
 #include "match.hpp"
+#include "tally.hpp"
+#include "workers.hpp"
 
 namespace po = boost::program_options;
 using namespace tictactoe;
-using manip::cli::percentile;
 
 namespace {
 
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
       "read the board from: camera (the default when the config has a camera) | world")(
       "record", po::value<std::string>(),
       "write a replay for apps/viewer (and, reading from the camera, FILE.readN.png per read)")(
+      "jobs", po::value<int>()->default_value(1),
+      "play the games in this many processes (same figures as one; for long runs)")(
       "json", "print a JSON summary on stdout");
   try {
     po::variables_map vm;
@@ -52,120 +56,94 @@ int main(int argc, char** argv) {
       throw manip::Error("--first must be blue, green or ask");
     if (supply != "spawn" && supply != "laid-out")
       throw manip::Error("--supply must be spawn or laid-out");
-    const int games = vm["games"].as<int>();
+    const int games = vm["games"].as<int>(), jobs = vm["jobs"].as<int>();
     if (games < 1) throw manip::Error("--games must be at least 1");
+    if (jobs < 1) throw manip::Error("--jobs must be at least 1");
     const bool json = vm.count("json") > 0;
-    const auto robot = manip::Robot::load(vm["config"].as<std::string>());
-    if (!robot->actuator())
-      throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
-    const Layout layout =
-        vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
-    std::mt19937 rng(vm["seed"].as<unsigned>());
-    Player blue = makePlayer(vm["blue"].as<std::string>(), rng),
-           green = makePlayer(vm["green"].as<std::string>(), rng);
-    manip::Replay replay(robot->arm(), manip::Scene{});
-    manip::Replay* recording = vm.count("record") ? &replay : nullptr;
-    // The board as the layout places it: centre of the middle square, pitch from its neighbours.
-    replay.setBoard({layout.x[4], layout.y[4]},
-                    std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
-                    std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
-    if (manip::Simulation* simulation = robot->actuator()->simulation(); recording && simulation)
-      simulation->setFrameCallback(
-          [&](double t, const manip::JointVector& q, const std::vector<manip::ObjectState>& seen) {
-            replay.addFrame(t, q, seen);
-          });
-    std::ostream& say = json ? std::cerr : std::cout;
-    const std::string board_from = vm.count("board") ? vm["board"].as<std::string>()
-                                   : robot->camera() ? "camera"
-                                                     : "world";
-    if (board_from != "camera" && board_from != "world")
+    if (jobs > 1 && vm.count("record"))
+      throw manip::Error("--record needs --jobs 1: one replay is written by one process");
+    if (jobs > 1 && (vm["blue"].as<std::string>() == "human" ||
+                     vm["green"].as<std::string>() == "human" || first == "ask"))
+      throw manip::Error("a person plays (human or --first ask): that needs --jobs 1");
+    const unsigned seed = vm["seed"].as<unsigned>();
+    // Several workers each tell their own games; only the summary is printed then.
+    std::ostream silent(nullptr);
+    std::ostream& say = jobs > 1 ? silent : json ? std::cerr : std::cout;
+    std::string board_from = vm.count("board") ? vm["board"].as<std::string>() : "";
+    if (!board_from.empty() && board_from != "camera" && board_from != "world")
       throw manip::Error("--board must be camera or world");
-    std::unique_ptr<BoardSource> board;
-    if (board_from == "camera") {
-      if (!robot->camera())
-        throw manip::Error(vm["config"].as<std::string>() +
-                           ": --board camera needs a camera in the config (plugins: camera)");
-      const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
-      board = cameraBoard(
-          *robot->camera(), layout,
-          record.substr(0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5
-                                                                           : record.size()),
-          std::cerr);
-    }
+    if (board_from.empty())  // the config's camera decides; look before any worker starts
+      board_from = manip::RobotConfig::load(vm["config"].as<std::string>()).roles.count("camera")
+                       ? "camera"
+                       : "world";
 
-    int completed = 0, placed = 0, cleared = 0, refused = 0, relocated = 0;
-    std::map<std::string, int> failures, winners;
-    nlohmann::json stopped = nlohmann::json::array();  // why each uncompleted game ended
-    std::vector<double> planning, placement;
-    for (int g = 0; g < games; ++g) {
-      std::cerr << "game " << g + 1 << " of " << games << "\n";
-      MatchOptions match_options;
-      match_options.supply = supply == "spawn" ? Supply::spawn : Supply::laid_out;
-      match_options.first = first;
-      match_options.seed = vm["seed"].as<unsigned>() + 1000u * g;
-      match_options.board = board.get();
-      Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
-      const GameReport report = match.play(std::cin);
-      completed += report.completed;
-      cleared += report.board_cleared;
-      if (report.completed) ++winners[toString(report.winner)];
-      for (const auto& move : report.moves) {
-        planning.push_back(move.planning_time);
-        relocated += move.relocations;
-        if (move.ok) {
-          ++placed;
-          placement.push_back(move.placement_error);
-        } else {
-          ++failures[move.error];
+    // Plays games first, first + stride, ...: the whole session in one process, or a
+    // worker's share of it.
+    const GamePlayer play = [&](int first_game, int stride, const GameSink& sink) {
+      const auto robot = manip::Robot::load(vm["config"].as<std::string>());
+      if (!robot->actuator())
+        throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+      const Layout layout =
+          vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
+      std::mt19937 rng(seed);
+      Player blue = makePlayer(vm["blue"].as<std::string>(), rng),
+             green = makePlayer(vm["green"].as<std::string>(), rng);
+      manip::Replay replay(robot->arm(), manip::Scene{});
+      manip::Replay* recording = vm.count("record") ? &replay : nullptr;
+      // The board as the layout places it: centre of the middle square, pitch from its
+      // neighbours.
+      replay.setBoard({layout.x[4], layout.y[4]},
+                      std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
+                      std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
+      if (manip::Simulation* simulation = robot->actuator()->simulation(); recording && simulation)
+        simulation->setFrameCallback(
+            [&](double t, const manip::JointVector& q,
+                const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+      std::unique_ptr<BoardSource> board;
+      if (board_from == "camera") {
+        if (!robot->camera())
+          throw manip::Error(vm["config"].as<std::string>() +
+                             ": --board camera needs a camera in the config (plugins: camera)");
+        const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
+        board = cameraBoard(
+            *robot->camera(), layout,
+            record.substr(0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5
+                                                                             : record.size()),
+            std::cerr);
+      }
+      for (int g = first_game; g < games; g += stride) {
+        std::cerr << "game " << g + 1 << " of " << games << "\n";
+        // Every game from its own number, whichever process plays it.
+        rng.seed(seed + 1000u * static_cast<unsigned>(g));
+        MatchOptions match_options;
+        match_options.supply = supply == "spawn" ? Supply::spawn : Supply::laid_out;
+        match_options.first = first;
+        match_options.seed = seed + 1000u * static_cast<unsigned>(g);
+        match_options.board = board.get();
+        Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
+        const GameReport report = match.play(std::cin);
+        sink(g, report);
+        if (report.arm_fault) {  // every further move would meet the same fault
+          std::cerr << "stopping: the arm has a fault\n";
+          break;
         }
       }
-      if (!report.completed && report.failure.rfind("sweep", 0) == 0) ++failures["sweep"];
-      refused += report.squares_refused;
-      if (!report.completed && !report.failure.empty())
-        stopped.push_back({{"game", g + 1}, {"reason", report.failure}});
-      if (report.arm_fault) {  // every further move would meet the same fault
-        std::cerr << "stopping: the arm has a fault\n";
-        break;
-      }
-    }
-    if (recording) replay.write(vm["record"].as<std::string>());
-    if (json) {
-      nlohmann::json out = {
-          {"games", games},
-          {"board_from", board_from},
-          {"completed", completed},
-          {"boards_cleared", cleared},
-          {"pieces_placed", placed},
-          {"failures", failures},
-          {"stopped", stopped},
-          {"results", winners},
-          {"squares_refused", refused},
-          {"relocations", relocated},
-          {"planning_time_s",
-           {{"p50", percentile(planning, 0.5)},
-            {"p95", percentile(planning, 0.95)},
-            {"max", percentile(planning, 1.0)}}},
-          {"placement_error_m",
-           {{"p50", percentile(placement, 0.5)}, {"max", percentile(placement, 1.0)}}}};
-      std::cout << out.dump(2) << "\n";
+      if (recording) replay.write(vm["record"].as<std::string>());
+    };
+
+    Tally tally;
+    if (jobs == 1) {
+      play(0, 1, [&](int game, const GameReport& report) { tally.add(game + 1, report); });
     } else {
-      std::cout << "\nsummary: " << completed << " of " << games << " games completed, " << placed
-                << " pieces placed, " << cleared << " boards swept clean, " << refused
-                << " squares refused as unreachable\n";
-      for (const auto& [who, count] : winners)
-        std::cout << "  " << (who == "none" ? "draws" : who + " won") << ": " << count << "\n";
-      for (const auto& [kind, count] : failures)
-        std::cout << "  failed: " << kind << " x" << count << "\n";
-      for (const auto& stop : stopped)
-        std::cout << "  game " << stop["game"] << " ended: " << stop["reason"].get<std::string>()
-                  << "\n";
-      std::printf("  planning time per move: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n",
-                  percentile(planning, 0.5) * 1e3, percentile(planning, 0.95) * 1e3,
-                  percentile(planning, 1.0) * 1e3);
-      std::printf("  placement error: p50 %.1f mm, max %.1f mm\n", percentile(placement, 0.5) * 1e3,
-                  percentile(placement, 1.0) * 1e3);
+      const auto reports = playInWorkers(games, jobs, play);
+      for (int g = 0; g < games; ++g)
+        if (reports[g]) tally.add(g + 1, *reports[g]);
     }
-    return completed == games ? 0 : 1;
+    if (json)
+      std::cout << tally.summary(games, board_from).dump(2) << "\n";
+    else
+      tally.print(std::cout, games);
+    return tally.completed() == games ? 0 : 1;
   } catch (const po::error& e) {
     std::cerr << "tictactoe: " << e.what() << "\n" << options << "\n";
     return 2;

@@ -1,0 +1,90 @@
+#include "workers.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "manip/types.hpp"
+#include "tally.hpp"
+
+namespace tictactoe {
+namespace {
+
+// A worker's whole life: play, write one JSON line per game, exit without returning.
+[[noreturn]] void runWorker(int worker, int jobs, const GamePlayer& play, int fd) {
+  FILE* out = fdopen(fd, "w");
+  int status = 0;
+  try {
+    play(worker, jobs, [&](int game, const GameReport& report) {
+      const std::string line = nlohmann::json{{"game", game}, {"report", toJson(report)}}.dump();
+      std::fprintf(out, "%s\n", line.c_str());
+      std::fflush(out);
+    });
+  } catch (const std::exception& e) {
+    std::fprintf(out, "%s\n", nlohmann::json{{"error", e.what()}}.dump().c_str());
+    status = 2;
+  }
+  std::fclose(out);
+  std::cout.flush();
+  std::cerr.flush();
+  // Not exit(): the worker's copy of the parent's state is not its to tear down.
+  _exit(status);
+}
+
+}  // namespace
+
+std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const GamePlayer& play) {
+  std::vector<pid_t> pids;
+  std::vector<FILE*> pipes;
+  for (int worker = 0; worker < jobs; ++worker) {
+    int fds[2];
+    if (pipe(fds) != 0)
+      throw manip::Error("cannot create a pipe for game worker " + std::to_string(worker + 1));
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t pid = fork();
+    if (pid < 0) throw manip::Error("cannot start game worker " + std::to_string(worker + 1));
+    if (pid == 0) {
+      close(fds[0]);
+      for (FILE* other : pipes) std::fclose(other);
+      runWorker(worker, jobs, play, fds[1]);
+    }
+    close(fds[1]);
+    pids.push_back(pid);
+    pipes.push_back(fdopen(fds[0], "r"));
+  }
+
+  std::vector<std::optional<GameReport>> reports(games);
+  std::string failure;
+  for (int worker = 0; worker < jobs; ++worker) {
+    char* line = nullptr;
+    size_t capacity = 0;
+    while (getline(&line, &capacity, pipes[worker]) > 0) {
+      const auto message = nlohmann::json::parse(line, nullptr, false);
+      if (!failure.empty()) continue;  // the first failure is the one reported
+      if (message.is_discarded() || !message.is_object()) {
+        failure = "game worker " + std::to_string(worker + 1) + " wrote something unreadable";
+      } else if (message.contains("error")) {
+        failure = "game worker " + std::to_string(worker + 1) + ": " +
+                  message["error"].get<std::string>();
+      } else {
+        const int game = message.at("game").get<int>();
+        if (game >= 0 && game < games) reports[game] = gameReportFromJson(message.at("report"));
+      }
+    }
+    std::free(line);
+    std::fclose(pipes[worker]);
+    int status = 0;
+    waitpid(pids[worker], &status, 0);
+    if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+      failure = "game worker " + std::to_string(worker + 1) + " stopped abnormally (status " +
+                std::to_string(status) + ")";
+  }
+  if (!failure.empty()) throw manip::Error(failure);
+  return reports;
+}
+
+}  // namespace tictactoe

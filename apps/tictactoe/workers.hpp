@@ -1,0 +1,25 @@
+// Plays a session's games in several processes, for long benchmark runs on a multi-core
+// machine. Each worker is a fork made before anything is loaded: it loads its own robot and
+// plays games worker, worker + jobs, ...; every game's report comes back over a pipe as JSON.
+// Each game is seeded from its number alone, so the figures are those of a single process.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "match.hpp"
+
+namespace tictactoe {
+
+// Hands a played game (numbered from 0) to the session.
+using GameSink = std::function<void(int game, const GameReport& report)>;
+// Plays games first, first + stride, ... below the session's count, handing each to the sink.
+using GamePlayer = std::function<void(int first, int stride, const GameSink& sink)>;
+
+// The report of each of `games` games, played by `jobs` worker processes; a game a worker
+// did not reach (it stopped on an arm fault) has none. Throws manip::Error when a worker
+// fails, with what it said.
+std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const GamePlayer& play);
+
+}  // namespace tictactoe

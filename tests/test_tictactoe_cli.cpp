@@ -1,0 +1,106 @@
+// The `tictactoe` program's session figures: a session played by several worker processes
+// gives the figures one process gives (each game is seeded from its number), a failing worker
+// stops the session with what it said, and a game's report survives the pipe's JSON.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tally.hpp"
+#include "test_support.hpp"
+
+namespace tictactoe {
+namespace {
+
+using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+
+std::string game(const std::string& arguments) {
+  return (manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
+         (manip::test::sourceDir() / "config/handeye_sim.yaml").string() + " " + arguments;
+}
+
+nlohmann::json summaryOf(const manip::test::CommandResult& run) {
+  // Only the JSON summary is on stdout (the progress went to /dev/null).
+  const auto summary = nlohmann::json::parse(run.output, nullptr, false);
+  EXPECT_FALSE(summary.is_discarded()) << run.output;
+  return summary;
+}
+
+TEST(TicTacToeCli, WorkersGiveTheFiguresOfOneProcess) {
+  const auto one = game("--games 2 --seed 1 --board world --json 2>/dev/null");
+  const auto run_one = manip::test::runCommand(one);
+  const auto run_two =
+      manip::test::runCommand(game("--games 2 --seed 1 --board world --jobs 2 --json 2>/dev/null"));
+  const auto a = summaryOf(run_one), b = summaryOf(run_two);
+  ASSERT_EQ(a["games"], 2);
+  EXPECT_GT(a["pieces_placed"].get<int>(), 8);  // both games were played, not none
+  for (const char* key : {"games", "completed", "pieces_placed", "boards_cleared", "failures",
+                          "stopped", "results", "squares_refused", "relocations"})
+    EXPECT_EQ(a[key], b[key]) << key << ": " << a.dump() << "\n" << b.dump();
+  EXPECT_NEAR(a["placement_error_m"]["max"].get<double>(),
+              b["placement_error_m"]["max"].get<double>(), 1e-9);
+  EXPECT_EQ(run_one.status, run_two.status);
+}
+
+TEST(TicTacToeCli, AFailingWorkerStopsTheSessionWithItsMessage) {
+  const auto run = manip::test::runCommand(
+      (manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
+      (manip::test::sourceDir() / "config/handeye_bullet_ompl.yaml").string() +
+      " --games 2 --jobs 2 --board camera --json");
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, ContainsRegex("game worker [12]: "));
+  EXPECT_THAT(run.output, HasSubstr("--board camera needs a camera in the config"));
+}
+
+TEST(TicTacToeCli, RefusesWorkersWhereOneProcessIsNeeded) {
+  const auto zero = manip::test::runCommand(game("--jobs 0"));
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_THAT(zero.output, HasSubstr("--jobs must be at least 1"));
+  const auto record = manip::test::runCommand(game("--jobs 2 --record /dev/null"));
+  EXPECT_EQ(record.status, 2);
+  EXPECT_THAT(record.output, HasSubstr("--record needs --jobs 1"));
+  const auto human = manip::test::runCommand(game("--jobs 2 --blue human"));
+  EXPECT_EQ(human.status, 2);
+  EXPECT_THAT(human.output, HasSubstr("needs --jobs 1"));
+}
+
+TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
+  GameReport report;
+  report.completed = false;
+  report.winner = Colour::green;
+  report.board_cleared = true;
+  report.squares_refused = 3;
+  report.failure = "no_reachable_square";
+  report.arm_fault = true;
+  MoveRecord move;
+  move.ok = false;
+  move.error = "timeout";
+  move.planning_time = 1.25;
+  move.placement_error = 0.004;
+  move.relocations = 2;
+  report.moves = {move, MoveRecord{}};
+  const GameReport back = gameReportFromJson(toJson(report));
+  EXPECT_EQ(back.completed, report.completed);
+  EXPECT_EQ(back.winner, Colour::green);
+  EXPECT_EQ(back.board_cleared, true);
+  EXPECT_EQ(back.squares_refused, 3);
+  EXPECT_EQ(back.failure, report.failure);
+  EXPECT_EQ(back.arm_fault, true);
+  ASSERT_EQ(back.moves.size(), 2u);
+  EXPECT_EQ(back.moves[0].error, "timeout");
+  EXPECT_DOUBLE_EQ(back.moves[0].planning_time, 1.25);
+  EXPECT_DOUBLE_EQ(back.moves[0].placement_error, 0.004);
+  EXPECT_EQ(back.moves[0].relocations, 2);
+
+  Tally tally;
+  tally.add(7, report);
+  const auto summary = tally.summary(1, "world");
+  EXPECT_EQ(summary["failures"]["timeout"], 1);
+  EXPECT_EQ(summary["stopped"][0]["game"], 7);
+  EXPECT_EQ(summary["squares_refused"], 3);
+  EXPECT_EQ(summary["relocations"], 2);
+}
+
+}  // namespace
+}  // namespace tictactoe
