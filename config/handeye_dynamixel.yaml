@@ -19,3 +19,10 @@ plugins:
       - { id: 1, offset: 0.0, direction: 1 }
       - { id: 2, offset: 0.0, direction: 1 }
       - { id: 3, offset: 0.0, direction: 1 }
+# A joint-space search (grasp, way home) that has not connected in 30,000 iterations, about
+# 0.1 s, is in a pocket it will not leave. Without this cap such a search spends its whole time
+# budget, and a move that pushes pieces aside tries many: three games of
+# `tictactoe --seed 11 --board world` took 80 s with the default cap (1,000,000) and 12 s with
+# this one, with the same moves and results.
+grasper:
+  planning: { max_iterations: 30000 }
