@@ -5,11 +5,24 @@
 #include <istream>
 
 namespace tictactoe {
+namespace {
+
+// The sweep's way to its start pose is one search whose failure ends the game, among the
+// pieces left in a laid-out supply: it may use the planner's whole budget, not the cap the
+// config may set for the many searches of relocation (laid out, 30,000 iterations failed where
+// 1,000,000 found it).
+manip::GrasperOptions sweepOptions(manip::GrasperOptions options) {
+  options.planning.max_iterations = std::max(options.planning.max_iterations, 1000000);
+  return options;
+}
+
+}  // namespace
 
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
              std::ostream& say, std::ostream& progress, manip::Replay* replay)
     : robot_(robot),
       grasper_(robot),
+      sweeper_(robot, sweepOptions(grasper_.options())),
       layout_(layout),
       blue_(std::move(blue)),
       green_(std::move(green)),
@@ -33,14 +46,25 @@ manip::SceneObject makePiece(const Layout& layout, const std::string& name, doub
       true};
 }
 
-// Laid out: every piece of the game within reach at the start, on an arc away from the board
-// (the seed found the Grasper "would rarely find a path" among them).
+// Laid out: every piece of the game within reach at the start, in two rows between the board
+// and the +y axis (the seed found the Grasper "would rarely find a path" among them). The rows
+// keep clear of the arm's rest pose along +x (at least 14 deg off it) and of the sweep's start
+// pose along +y (at most 76 deg), so neither starts in collision; pieces beyond +y were carried
+// to the board only rarely (a carry half-way around the base).
 void Match::layOutPieces(Colour first) {
+  struct Spot {
+    double radius, degrees;
+  };
+  // First player's five, then the other's four: each colour has pieces in both rows and near
+  // the board.
+  static constexpr Spot kSpots[9] = {{0.25, 16}, {0.36, 29}, {0.25, 56}, {0.36, 59}, {0.36, 74},
+                                     {0.36, 14}, {0.25, 36}, {0.36, 44}, {0.25, 76}};
   for (int k = 0; k < 9; ++k) {
-    const Colour colour = k % 2 == 0 ? first : other(first);
-    const double angle = (25.0 + k * 16.0) * M_PI / 180.0, radius = k % 2 == 0 ? 0.30 : 0.36;
-    scene_.objects.push_back(makePiece(layout_, nextPieceName(colour), radius * std::cos(angle),
-                                       radius * std::sin(angle)));
+    const Colour colour = k < 5 ? first : other(first);
+    const double angle = kSpots[k].degrees * M_PI / 180.0;
+    scene_.objects.push_back(makePiece(layout_, nextPieceName(colour),
+                                       kSpots[k].radius * std::cos(angle),
+                                       kSpots[k].radius * std::sin(angle)));
     ++pieces_made_;
   }
 }
@@ -283,7 +307,15 @@ Match::State Match::sweep(GameReport& report) {
   manip::Request sweep = manip::Request::sweep(M_PI / 2, -M_PI);
   sweep.time_limit = 30.0;
   manip::resetSimulation(robot_, scene_);
-  const manip::GraspResult result = grasper_.run(scene_, sweep);
+  // Laid out, the pieces left in the supply stand where the swing goes and are swept with the
+  // board. Planned around, they can leave the arm no way to the start pose (in 3 of 10 games
+  // even with 1,000,000 iterations), so the way there may push them too.
+  manip::Scene planned = scene_;
+  for (const Colour colour : {Colour::blue, Colour::green})
+    for (const std::string& name : candidatesFor(colour, 4))
+      std::erase_if(planned.objects,
+                    [&](const manip::SceneObject& o) { return o.spec.name == name; });
+  const manip::GraspResult result = sweeper_.run(planned, sweep);
   if (replay_) replay_->addResult(result);
   report.completed = result.ok && !report.stuck;
   if (!result.ok) {

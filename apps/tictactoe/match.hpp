@@ -90,6 +90,7 @@ class Match {
 
   manip::Robot& robot_;
   manip::Grasper grasper_;
+  manip::Grasper sweeper_;  // the grasper_'s options, with the sweep's own search budget
   Layout layout_;
   Player blue_, green_;
   MatchOptions options_;
