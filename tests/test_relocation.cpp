@@ -124,5 +124,23 @@ TEST_F(Relocating, AMissingTargetIsAnInvalidRequest) {
   EXPECT_THAT(planned.message, HasSubstr("needs 'target'"));
 }
 
+// config/scenes/last_corner.yaml: every square taken but the far corner. No push sequence the
+// Grasper can find puts a piece there, and it says so precisely; the centre piece can be
+// pushed in, which is how the game fills the corner (test_tictactoe).
+TEST_F(Relocating, TheLastCornerIsReportedUnreachableButTheCentrePieceGoesIn) {
+  const Scene corner = Scene::load((test::sourceDir() / "config/scenes/last_corner.yaml").string());
+  const GraspResult next = Grasper(*robot).plan(corner, *corner.request);
+  ASSERT_FALSE(next.ok);
+  EXPECT_EQ(next.error, ErrorKind::no_deliver_path) << next.message;
+  EXPECT_THAT(next.message, HasSubstr("cannot be carried there"));
+  EXPECT_THAT(next.message, HasSubstr("pushing objects aside did not help (tried "));
+
+  Request centre_in = *corner.request;
+  centre_in.object = "blue4";
+  const GraspResult in = Grasper(*robot).plan(corner, centre_in);
+  ASSERT_TRUE(in.ok) << in.message;
+  test::recheckResult(*robot, corner, centre_in, in);
+}
+
 }  // namespace
 }  // namespace manip

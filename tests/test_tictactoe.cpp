@@ -1,6 +1,7 @@
 // The tic-tac-toe app: rules, board parsing, minimax, and seeded games in the simulator.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <memory>
 #include <sstream>
 
 #include "match.hpp"
@@ -91,8 +92,9 @@ struct SimulatedGame : ::testing::Test {
   std::istringstream no_input;
   int moves_rechecked = 0;
 
+  // Random players unless `blue` and `green` are given.
   GameReport play(Supply supply, unsigned seed, double move_time_limit = 30.0,
-                  BoardSource* board = nullptr) {
+                  BoardSource* board = nullptr, Player blue = {}, Player green = {}) {
     MatchOptions options;
     options.supply = supply;
     options.seed = seed;
@@ -107,8 +109,8 @@ struct SimulatedGame : ::testing::Test {
       manip::test::recheckResult(*robot, before, request, result);
     };
     options.board = board;
-    Match match(*robot, Layout{}, randomPlayer(rng), randomPlayer(rng), options, said, progress,
-                nullptr);
+    Match match(*robot, Layout{}, blue ? blue : randomPlayer(rng),
+                green ? green : randomPlayer(rng), options, said, progress, nullptr);
     return match.play(no_input);
   }
 };
@@ -131,6 +133,34 @@ TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
   EXPECT_TRUE(said.str().find(" wins.") != std::string::npos ||
               said.str().find("It's a draw.") != std::string::npos);
   EXPECT_NE(said.str().find("Sweeping the board."), std::string::npos);
+}
+
+// A player that plays `squares` in order.
+Player scripted(std::vector<int> squares) {
+  auto next = std::make_shared<size_t>(0);
+  return [squares, next](const Board&, Colour) { return squares[(*next)++ % squares.size()]; };
+}
+
+// The game's last move goes to square 2, the far corner, with every other square taken: no push
+// reaches it, not even with a neighbour pushed aside (config/scenes/last_corner.yaml shows
+// why). The centre piece has the mover's colour, so it is pushed into square 2 and the new
+// piece put in the centre: the board is the one the player chose.
+TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
+  const GameReport report =
+      play(Supply::spawn, 1, 30.0, nullptr, scripted({4, 1, 3, 8, 2}), scripted({0, 5, 6, 7}));
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_EQ(report.squares_refused, 0) << progress.str();
+  ASSERT_EQ(report.moves.size(), 9u);
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010) << "square " << move.square;
+    EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+  }
+  EXPECT_EQ(report.moves.back().square, 2);
+  EXPECT_EQ(report.board[2], Colour::blue);
+  EXPECT_EQ(report.board[4], Colour::blue);
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("from square 4 into square 2"));
+  EXPECT_GE(moves_rechecked, 10);  // the shift's two requests, each re-checked
 }
 
 // With every piece laid out on the table, a crowded supply often leaves no piece that can be

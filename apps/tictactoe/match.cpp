@@ -7,6 +7,10 @@
 namespace tictactoe {
 namespace {
 
+// Squares this close are next to each other: along the board's rows and diagonally (75 mm and
+// 106 mm apart on the data sheet's board).
+constexpr double kNeighbourDistance = 0.115;
+
 // The sweep's way to its start pose is one search whose failure ends the game, among the
 // pieces left in a laid-out supply: it may use the planner's whole budget, not the cap the
 // config may set for the many searches of relocation (laid out, 30,000 iterations failed where
@@ -95,12 +99,12 @@ std::vector<std::string> Match::candidatesFor(Colour colour, int square) const {
   return names;
 }
 
-manip::Request Match::moveRequest(const std::string& object, int square) const {
+manip::Request Match::moveRequest(const std::string& object, int square, unsigned part) const {
   manip::Request request = manip::Request::moveTo(object, {layout_.x[square], layout_.y[square]});
   request.type = manip::RequestType::check_movable;
   // A square walled in by placed pieces is reached by pushing one aside and back.
   request.relocate = manip::Relocate::restore;
-  request.seed = options_.seed + move_number_;
+  request.seed = options_.seed + move_number_ + 7919u * part;
   request.time_limit = options_.move_time_limit;
   return request;
 }
@@ -123,6 +127,7 @@ bool Match::feasible(Colour colour, int square) {
     if (static_cast<int>(pieces.size()) > options_.supply_pieces_tried)
       pieces.resize(static_cast<size_t>(std::max(0, options_.supply_pieces_tried)));
   }
+  shift_.reset();
   for (const auto& name : pieces) {
     const manip::GraspResult planned = grasper_.plan(trial, moveRequest(name, square));
     feasibility_time_ += planned.planning_time;
@@ -133,7 +138,50 @@ bool Match::feasible(Colour colour, int square) {
     progress_ << "  square " << square << ", " << name << ": " << manip::toString(planned.error)
               << ": " << planned.message << "\n";
   }
+  // Walled in, the square may still be filled from a neighbour: a piece of the same colour is
+  // pushed in from a square next to it, and the new piece put where that one stood. The board
+  // is the same as if the new piece had gone to the square (pieces of a colour are alike).
+  for (const auto& [from, neighbour] : sameColourNeighbours(colour, square)) {
+    const manip::GraspResult in = grasper_.plan(trial, moveRequest(neighbour, square, 1));
+    feasibility_time_ += in.planning_time;
+    if (!in.ok) continue;
+    manip::Scene after = trial;
+    for (auto& object : after.objects)
+      if (object.spec.name == neighbour)
+        object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
+    after.arm = in.phases.back().path.back();
+    for (const auto& name : pieces) {
+      const manip::GraspResult planned = grasper_.plan(after, moveRequest(name, from, 2));
+      feasibility_time_ += planned.planning_time;
+      if (planned.ok) {
+        piece_ = name;
+        shift_ = Shift{neighbour, from};
+        progress_ << "  square " << square << ": " << neighbour << " from square " << from
+                  << " into it, " << name << " to square " << from << "\n";
+        return true;
+      }
+    }
+  }
   return false;
+}
+
+std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(Colour colour,
+                                                                     int square) const {
+  std::vector<std::pair<double, std::pair<int, std::string>>> found;
+  for (int from = 0; from < 9; ++from) {
+    const double apart =
+        std::hypot(layout_.x[from] - layout_.x[square], layout_.y[from] - layout_.y[square]);
+    if (from == square || apart > kNeighbourDistance) continue;
+    for (const auto& object : scene_.objects)
+      if (colourOf(object.spec.name) == colour &&
+          std::hypot(object.spec.pose.x - layout_.x[from], object.spec.pose.y - layout_.y[from]) <=
+              layout_.square_tolerance)
+        found.push_back({apart, {from, object.spec.name}});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::pair<int, std::string>> neighbours;
+  for (auto& entry : found) neighbours.push_back(entry.second);
+  return neighbours;
 }
 
 void Match::stopFor(GameReport& report, const manip::GraspResult& result,
@@ -255,51 +303,67 @@ Match::State Match::movePiece(GameReport& report) {
   move.square = square_;
   move.planning_time = feasibility_time_;
   feasibility_time_ = 0.0;
+  if (shift_) {  // the neighbour into the chosen square first, as feasibility planned it
+    if (!runMove(shift_->piece, square_, 1, move, report)) return State::done;
+    announce("I pushed " + shift_->piece + " from square " + std::to_string(shift_->from) +
+             " into square " + std::to_string(square_) + "; the new piece goes to square " +
+             std::to_string(shift_->from) + ".");
+  }
+  if (!runMove(piece_, shift_ ? shift_->from : square_, shift_ ? 2 : 0, move, report))
+    return State::done;
+  ++move_number_;
+  report.moves.push_back(move);
+  turn_ = other(turn_);
+  return State::read_board;
+}
+
+bool Match::runMove(const std::string& piece, int square, unsigned part, MoveRecord& move,
+                    GameReport& report) {
   // The move as feasibility planned it: the same request, so the same plan.
-  manip::Request request = moveRequest(piece_, square_);
+  manip::Request request = moveRequest(piece, square, part);
   request.type = manip::RequestType::move_to;
   // The table as the game knows it (with a newly put-down piece) is the simulator's.
   manip::resetSimulation(robot_, scene_);
   const manip::GraspResult result = grasper_.run(scene_, request);
   if (options_.on_move) options_.on_move(scene_, request, result);
   move.planning_time += result.planning_time;
-  ++move_number_;
   if (replay_) replay_->addResult(result);
   move.ok = result.ok;
   if (!result.ok) {
+    ++move_number_;
     move.error = manip::toString(result.error);
     report.moves.push_back(move);
     report.failure = move.error + ": " + result.message;
     stopFor(report, result, std::string("Sorry! I cannot move the ") + toString(turn_) + " piece.");
-    return State::done;
+    return false;
   }
   if (board_->seesTable()) {  // where the piece went, as the board source sees it
     const BoardRead seen = board_->read(scene_, &result);
     if (!seen.ok) {
+      ++move_number_;
       report.moves.push_back(move);
       report.failure = seen.failure;
       announce("Sorry! I cannot read the board (" + seen.failure + ").");
-      return State::done;
+      return false;
     }
     for (const auto& object : scene_.objects)
-      if (object.spec.name == piece_)
-        move.placement_error = std::hypot(object.spec.pose.x - layout_.x[square_],
-                                          object.spec.pose.y - layout_.y[square_]);
+      if (object.spec.name == piece)
+        move.placement_error =
+            std::max(move.placement_error, std::hypot(object.spec.pose.x - layout_.x[square],
+                                                      object.spec.pose.y - layout_.y[square]));
   } else {
     // An actuator that cannot see the table (servos without a camera): the piece is taken to
     // be where it was delivered.
     for (auto& object : scene_.objects)
-      if (object.spec.name == piece_)
-        object.spec.pose = {layout_.x[square_], layout_.y[square_], object.spec.pose.heading};
+      if (object.spec.name == piece)
+        object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
   }
   scene_.arm = robot_.actuator()->jointState();
-  move.relocations = static_cast<int>(result.relocations.size());
+  move.relocations += static_cast<int>(result.relocations.size());
   for (const manip::Relocation& pushed : result.relocations)
     announce("I pushed " + pushed.object + " out of the way" +
              (pushed.restored ? " and back." : "."));
-  report.moves.push_back(move);
-  turn_ = other(turn_);
-  return State::read_board;
+  return true;
 }
 
 Match::State Match::sweep(GameReport& report) {

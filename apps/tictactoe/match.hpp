@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <random>
 
@@ -81,9 +82,17 @@ class Match {
   void stopFor(GameReport& report, const manip::GraspResult& result, const std::string& apology);
   // The request that moves `object` to `square`, checking only: feasibility and the move make
   // the same request, so a square found reachable is planned the same way when it is played.
-  manip::Request moveRequest(const std::string& object, int square) const;
+  // `part` tells a move's requests apart (their seeds): 0 a piece to its square; with a shift,
+  // 1 the neighbour into the square and 2 the new piece where the neighbour stood.
+  manip::Request moveRequest(const std::string& object, int square, unsigned part = 0) const;
   std::string nextPieceName(Colour colour) const;
   bool feasible(Colour colour, int square);
+  // Pieces of `colour` on squares next to `square`, the nearest first: (square, piece).
+  std::vector<std::pair<int, std::string>> sameColourNeighbours(Colour colour, int square) const;
+  // Runs one planned request of the move (see moveRequest), updating the scene from what is
+  // seen; false, with the report filled, when the game must stop.
+  bool runMove(const std::string& piece, int square, unsigned part, MoveRecord& move,
+               GameReport& report);
   void layOutPieces(Colour first);
   // Pieces of `colour` in the laid-out supply, in the order they are tried for `square`.
   std::vector<std::string> candidatesFor(Colour colour, int square) const;
@@ -106,6 +115,12 @@ class Match {
   Colour turn_ = Colour::blue;
   int square_ = -1;
   std::string piece_;
+  // A square filled from a neighbour: `piece` pushed in from square `from`, where piece_ goes.
+  struct Shift {
+    std::string piece;
+    int from = -1;
+  };
+  std::optional<Shift> shift_;
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };
 
