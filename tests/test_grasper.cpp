@@ -180,15 +180,24 @@ TEST(SecondArm, PlansAndPushesThroughItsConfigAlone) {
   }
 }
 
+// p from the spawn point to the centre, q on square 0, with the default config.
+class GrasperSimulation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
+    scene.objects.push_back(piece("p", test::kSpawnX, test::kSpawnY));
+    scene.objects.push_back(piece("q", test::kSquareX[0], test::kSquareY[0]));
+    request = Request::moveTo("p", {test::kSquareX[4], test::kSquareY[4]});
+    request.time_limit = 120.0;
+  }
+  std::unique_ptr<Robot> robot;
+  Scene scene;
+  Request request;
+};
+
 // The native planner is seeded end to end, so the whole run repeats exactly. (OMPL's path
 // simplifier draws from a generator OMPL seeds once per process: see test_planners.cpp.)
-TEST(GrasperSimulation, RunsAreDeterministic) {
-  const auto robot = Robot::load((test::sourceDir() / "config/handeye_sim.yaml").string());
-  Scene scene;
-  scene.objects.push_back(piece("p", test::kSpawnX, test::kSpawnY));
-  scene.objects.push_back(piece("q", test::kSquareX[0], test::kSquareY[0]));
-  Request request = Request::moveTo("p", {test::kSquareX[4], test::kSquareY[4]});
-  request.time_limit = 120.0;
+TEST_F(GrasperSimulation, RunsAreDeterministic) {
   Grasper grasper(*robot);
   resetSimulation(*robot, scene);
   const GraspResult first = grasper.run(scene, request);
@@ -200,6 +209,83 @@ TEST(GrasperSimulation, RunsAreDeterministic) {
     EXPECT_EQ(first.objects[i].pose.x, second.objects[i].pose.x);
     EXPECT_EQ(first.objects[i].pose.y, second.objects[i].pose.y);
     EXPECT_EQ(first.objects[i].pose.heading, second.objects[i].pose.heading);
+  }
+}
+
+// A caller that planned a move to decide something (the game, choosing a square) executes that
+// plan instead of planning again: the phases run are the ones planned, nothing is re-planned,
+// and the piece lands. A failed plan is handed back as it is, the arm left where it was.
+TEST_F(GrasperSimulation, ExecutesAPlanMadeEarlier) {
+  Request check = request;
+  check.type = RequestType::check_movable;
+  Grasper grasper(*robot);
+  resetSimulation(*robot, scene);
+  const GraspResult planned = grasper.plan(scene, check);
+  ASSERT_TRUE(planned.ok) << planned.message;
+  EXPECT_LT(robot->actuator()->jointState().norm(), 1e-12) << "planning moved the arm";
+
+  const GraspResult ran = grasper.execute(scene, request, planned);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  EXPECT_EQ(ran.request, RequestType::move_to);
+  EXPECT_EQ(ran.replans, 0);
+  EXPECT_EQ(ran.planning_time, planned.planning_time);
+  ASSERT_EQ(ran.phases.size(), planned.phases.size());
+  for (size_t i = 0; i < ran.phases.size(); ++i) {
+    ASSERT_EQ(ran.phases[i].path.size(), planned.phases[i].path.size()) << ran.phases[i].name;
+    for (size_t k = 0; k < ran.phases[i].path.size(); ++k)
+      EXPECT_EQ(ran.phases[i].path[k], planned.phases[i].path[k]) << ran.phases[i].name << " " << k;
+  }
+  EXPECT_THAT(ran.message, HasSubstr("moved p to"));
+  bool seen = false;
+  for (const auto& object : ran.objects)
+    if (object.name == "p") {
+      seen = true;
+      EXPECT_LT(std::hypot(object.pose.x - test::kSquareX[4], object.pose.y - test::kSquareY[4]),
+                0.010);
+    }
+  EXPECT_TRUE(seen) << "the simulator reports no p";
+
+  // A plan that failed (the target under q) is handed back; the arm does not move.
+  resetSimulation(*robot, scene);
+  Request onto_q = request;
+  onto_q.target = Eigen::Vector2d(test::kSquareX[0], test::kSquareY[0]);
+  onto_q.type = RequestType::check_movable;
+  const GraspResult failed = grasper.plan(scene, onto_q);
+  ASSERT_FALSE(failed.ok);
+  onto_q.type = RequestType::move_to;
+  const GraspResult not_run = grasper.execute(scene, onto_q, failed);
+  EXPECT_FALSE(not_run.ok);
+  EXPECT_EQ(not_run.error, failed.error);
+  EXPECT_EQ(not_run.message, failed.message);
+  EXPECT_LT(robot->actuator()->jointState().norm(), 1e-12);
+}
+
+// Without an actuator there is nothing to execute on: a clear error, from run() and execute().
+TEST(GrasperWithoutActuator, RunAndExecuteSaySo) {
+  test::TempDir dir;
+  std::string text = test::readFile(test::sourceDir() / "config/handeye_sim.yaml");
+  for (const char* line : {"  actuator:", "  camera:"}) {  // the camera needs the simulator
+    const auto at = text.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    text.erase(at, text.find('\n', at) - at + 1);
+  }
+  const auto urdf = text.find("../robots");
+  ASSERT_NE(urdf, std::string::npos);
+  text.replace(urdf, 2, (test::sourceDir() / "config" / "..").lexically_normal().string());
+  const auto robot = Robot::load(dir.write("no_actuator.yaml", text));
+  ASSERT_EQ(robot->actuator(), nullptr);
+  Scene scene;
+  scene.objects.push_back(piece("p", test::kSpawnX, test::kSpawnY));
+  Request request = Request::moveTo("p", {test::kSquareX[4], test::kSquareY[4]});
+  Grasper grasper(*robot);
+  GraspResult planned;
+  planned.ok = true;
+  for (const GraspResult& result :
+       {grasper.run(scene, request), grasper.execute(scene, request, planned)}) {
+    EXPECT_FALSE(result.ok);
+    EXPECT_EQ(result.error, ErrorKind::invalid_request);
+    EXPECT_EQ(result.failed_step, "execute");
+    EXPECT_THAT(result.message, HasSubstr("no actuator"));
   }
 }
 

@@ -1,9 +1,7 @@
 // `tictactoe`: the robot plays tic-tac-toe against itself or a person, on any actuator config
 // (the simulator by default), and sweeps the board after each game.
-#include <algorithm>
 #include <boost/program_options.hpp>
 #include <iostream>
-#include <map>
 
 #include "cli.hpp"
 #include "manip/config.hpp"

@@ -20,6 +20,22 @@ manip::GrasperOptions sweepOptions(manip::GrasperOptions options) {
   return options;
 }
 
+// Whether two tables hold the same objects at the same poses, the arm at the same joints.
+bool sameTable(const manip::Scene& a, const manip::Scene& b) {
+  constexpr double kSame = 1e-9;
+  if (a.objects.size() != b.objects.size() || a.arm.has_value() != b.arm.has_value()) return false;
+  if (a.arm && (a.arm->size() != b.arm->size() || (*a.arm - *b.arm).cwiseAbs().maxCoeff() > kSame))
+    return false;
+  for (size_t i = 0; i < a.objects.size(); ++i) {
+    const manip::PlanarPose& p = a.objects[i].spec.pose;
+    const manip::PlanarPose& q = b.objects[i].spec.pose;
+    if (a.objects[i].spec.name != b.objects[i].spec.name || std::abs(p.x - q.x) > kSame ||
+        std::abs(p.y - q.y) > kSame || std::abs(p.heading - q.heading) > kSame)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
@@ -133,6 +149,7 @@ bool Match::feasible(Colour colour, int square) {
     feasibility_time_ += planned.planning_time;
     if (planned.ok) {
       piece_ = name;
+      planned_ = {trial, planned};
       return true;
     }
     progress_ << "  square " << square << ", " << name << ": " << manip::toString(planned.error)
@@ -155,7 +172,8 @@ bool Match::feasible(Colour colour, int square) {
       feasibility_time_ += planned.planning_time;
       if (planned.ok) {
         piece_ = name;
-        shift_ = Shift{neighbour, from};
+        shift_ = Shift{neighbour, from, {trial, in}};
+        planned_ = {after, planned};
         progress_ << "  square " << square << ": " << neighbour << " from square " << from
                   << " into it, " << name << " to square " << from << "\n";
         return true;
@@ -304,12 +322,12 @@ Match::State Match::movePiece(GameReport& report) {
   move.planning_time = feasibility_time_;
   feasibility_time_ = 0.0;
   if (shift_) {  // the neighbour into the chosen square first, as feasibility planned it
-    if (!runMove(shift_->piece, square_, 1, move, report)) return State::done;
+    if (!runMove(shift_->piece, square_, 1, shift_->in, move, report)) return State::done;
     announce("I pushed " + shift_->piece + " from square " + std::to_string(shift_->from) +
              " into square " + std::to_string(square_) + "; the new piece goes to square " +
              std::to_string(shift_->from) + ".");
   }
-  if (!runMove(piece_, shift_ ? shift_->from : square_, shift_ ? 2 : 0, move, report))
+  if (!runMove(piece_, shift_ ? shift_->from : square_, shift_ ? 2 : 0, planned_, move, report))
     return State::done;
   ++move_number_;
   report.moves.push_back(move);
@@ -317,16 +335,20 @@ Match::State Match::movePiece(GameReport& report) {
   return State::read_board;
 }
 
-bool Match::runMove(const std::string& piece, int square, unsigned part, MoveRecord& move,
-                    GameReport& report) {
-  // The move as feasibility planned it: the same request, so the same plan.
+bool Match::runMove(const std::string& piece, int square, unsigned part, const Planned& planned,
+                    MoveRecord& move, GameReport& report) {
+  // The move as feasibility planned it: the same request, and its plan while the table is the
+  // same (after a shift the neighbour stands where it was seen, not where it was planned to).
   manip::Request request = moveRequest(piece, square, part);
   request.type = manip::RequestType::move_to;
   // The table as the game knows it (with a newly put-down piece) is the simulator's.
   manip::resetSimulation(robot_, scene_);
-  const manip::GraspResult result = grasper_.run(scene_, request);
+  const bool unchanged = sameTable(planned.table, scene_);
+  const manip::GraspResult result =
+      unchanged ? grasper_.execute(scene_, request, planned.result) : grasper_.run(scene_, request);
   if (options_.on_move) options_.on_move(scene_, request, result);
-  move.planning_time += result.planning_time;
+  // A plan executed as made was counted at feasibility; re-plans after a slip were not.
+  move.planning_time += result.planning_time - (unchanged ? planned.result.planning_time : 0.0);
   if (replay_) replay_->addResult(result);
   move.ok = result.ok;
   if (!result.ok) {

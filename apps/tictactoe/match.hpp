@@ -89,10 +89,16 @@ class Match {
   bool feasible(Colour colour, int square);
   // Pieces of `colour` on squares next to `square`, the nearest first: (square, piece).
   std::vector<std::pair<int, std::string>> sameColourNeighbours(Colour colour, int square) const;
-  // Runs one planned request of the move (see moveRequest), updating the scene from what is
-  // seen; false, with the report filled, when the game must stop.
-  bool runMove(const std::string& piece, int square, unsigned part, MoveRecord& move,
-               GameReport& report);
+  // A request of the move as feasibility planned it, and the table it was planned on.
+  struct Planned {
+    manip::Scene table;
+    manip::GraspResult result;
+  };
+  // Runs one request of the move (see moveRequest), executing `planned` when the table is still
+  // the one it was planned on and planning again otherwise; updates the scene from what is
+  // seen. False, with the report filled, when the game must stop.
+  bool runMove(const std::string& piece, int square, unsigned part, const Planned& planned,
+               MoveRecord& move, GameReport& report);
   void layOutPieces(Colour first);
   // Pieces of `colour` in the laid-out supply, in the order they are tried for `square`.
   std::vector<std::string> candidatesFor(Colour colour, int square) const;
@@ -119,8 +125,10 @@ class Match {
   struct Shift {
     std::string piece;
     int from = -1;
+    Planned in;  // the neighbour into the square
   };
   std::optional<Shift> shift_;
+  Planned planned_;                // piece_ to its square (or, with a shift, to shift_->from)
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };
 

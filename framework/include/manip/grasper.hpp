@@ -114,11 +114,16 @@ class MANIP_API Grasper {
   // the result and re-plans from what it sees. `scene` is what is on the table now: a
   // simulator must have been set to it (resetSimulation) by the caller.
   GraspResult run(const Scene& scene, const Request& request);
+  // The execution half of run(): executes `planned`, what plan() returned for `request` (or
+  // for the same request as check_movable) in `scene`, and verifies it as run() does. The table
+  // must not have changed since: a caller that planned to decide something (a game choosing a
+  // square) need not plan the same move twice.
+  GraspResult execute(const Scene& scene, const Request& request, GraspResult planned);
 
   const GrasperOptions& options() const { return options_; }
 
  private:
-  bool execute(GraspResult& result);  // false with result.fault and fault_phase set
+  bool executePhases(GraspResult& result);  // false with result.fault and fault_phase set
   // Executes `planned` and verifies it, re-planning from what is seen when the piece slipped;
   // `current` becomes what is on the table afterwards.
   GraspResult follow(Scene& current, const Request& request, GraspResult planned);

@@ -36,6 +36,11 @@ class MANIP_API IkSolver : public Plugin {
   // Returns the heading used, or leaves out.count == 0 with the reason of the exact heading.
   double solveRelaxedHeading(const PlanarPose& tool, double step, double max_offset,
                              IkSolutions& out) const;
+
+  // The solution for `tool` nearest to `q` (largest joint change), if that change is at most
+  // `max_jump`: `q` becomes it. Following a tool path in small steps this way keeps the arm on
+  // one branch and stops where the path would make it jump.
+  bool nearestSolution(const PlanarPose& tool, double max_jump, JointVector& q) const;
 };
 
 }  // namespace manip

@@ -73,4 +73,21 @@ double IkSolver::solveRelaxedHeading(const PlanarPose& tool, double step, double
   return tool.heading;
 }
 
+bool IkSolver::nearestSolution(const PlanarPose& tool, double max_jump, JointVector& q) const {
+  IkSolutions solutions;
+  solve(tool, solutions);
+  int best = -1;
+  double best_jump = max_jump;
+  for (int s = 0; s < solutions.count; ++s) {
+    const double jump = (solutions.q[s] - q).cwiseAbs().maxCoeff();
+    if (jump <= best_jump) {
+      best_jump = jump;
+      best = s;
+    }
+  }
+  if (best < 0) return false;
+  q = solutions.q[best];
+  return true;
+}
+
 }  // namespace manip

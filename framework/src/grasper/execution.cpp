@@ -20,7 +20,7 @@ void resetSimulation(Robot& robot, const Scene& scene) {
   simulation->reset(scene.arm ? *scene.arm : JointVector::Zero(robot.arm().dof()), objects);
 }
 
-bool Grasper::execute(GraspResult& result) {
+bool Grasper::executePhases(GraspResult& result) {
   Actuator* actuator = robot_.actuator();
   for (const Phase& phase : result.phases) {
     ExecutionResult done;
@@ -48,19 +48,32 @@ bool Grasper::execute(GraspResult& result) {
   return true;
 }
 
+namespace {
+
+GraspResult noActuator(RequestType type) {
+  GraspResult result;
+  result.request = type;
+  result.error = ErrorKind::invalid_request;
+  result.failed_step = "execute";
+  result.message = "the robot config names no actuator to run on";
+  return result;
+}
+
+}  // namespace
+
 GraspResult Grasper::run(const Scene& scene, const Request& request) {
-  if (!robot_.actuator()) {
-    GraspResult result;
-    result.request = request.type;
-    result.error = ErrorKind::invalid_request;
-    result.failed_step = "execute";
-    result.message = "the robot config names no actuator to run on";
-    return result;
-  }
+  if (!robot_.actuator()) return noActuator(request.type);
   GraspResult planned = plan(scene, request);
   const bool plan_only =
       request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
   if (!planned.ok || plan_only) return planned;
+  return execute(scene, request, std::move(planned));
+}
+
+GraspResult Grasper::execute(const Scene& scene, const Request& request, GraspResult planned) {
+  if (!robot_.actuator()) return noActuator(request.type);
+  if (!planned.ok) return planned;
+  planned.request = request.type;
   Scene current = scene;
   if (planned.relocations.empty()) return follow(current, request, std::move(planned));
   return followSteps(current, request, std::move(planned));
@@ -83,7 +96,7 @@ GraspResult Grasper::follow(Scene& current, const Request& request, GraspResult 
         return result;
       }
     }
-    if (!execute(result)) return result;
+    if (!executePhases(result)) return result;
     const bool final = verified(current, request, attempt, result);
     // What is on the table now, for a re-plan or the next move: as seen, or else as planned.
     current.arm = robot_.actuator()->jointState();

@@ -235,7 +235,8 @@ class CBracket : public MotionConstraint {
       const int pieces = pieceCount(path, segment, 8.0);
       for (int k = 1; k <= pieces; ++k) {
         const PlanarPose point = path.at(done + length * k / pieces);
-        if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, q, 4.0))
+        if (!ik_->nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)},
+                                  4.0 * max_joint_jump_, q))
           return false;
       }
       done += length;
@@ -250,7 +251,9 @@ class CBracket : public MotionConstraint {
               Motion motion, JointVector& previous, Path& waypoints, int depth) const {
     const PlanarPose point = path.at(to_distance);
     JointVector next = previous;
-    if (!nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, next)) return false;
+    if (!ik_->nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, max_joint_jump_,
+                              next))
+      return false;
     const bool ok =
         motion == Motion::forward ? admissible(previous, next) : admissible(next, previous);
     if (!ok) {
@@ -290,25 +293,6 @@ class CBracket : public MotionConstraint {
     const Eigen::Isometry3d t = arm_->toolFrame(q);
     return {t.translation().head<2>(),
             Eigen::Vector2d(t.linear()(0, 0), t.linear()(1, 0)).normalized()};
-  }
-
-  // The IK solution for `pose` nearest to `q` (replaced by it), if within `scale` times
-  // max_joint_jump.
-  bool nearestSolution(const PlanarPose& pose, JointVector& q, double scale = 1.0) const {
-    IkSolutions solutions;
-    ik_->solve(pose, solutions);
-    int best = -1;
-    double best_jump = max_joint_jump_ * scale;
-    for (int s = 0; s < solutions.count; ++s) {
-      const double jump = (solutions.q[s] - q).cwiseAbs().maxCoeff();
-      if (jump <= best_jump) {
-        best_jump = jump;
-        best = s;
-      }
-    }
-    if (best < 0) return false;
-    q = solutions.q[best];
-    return true;
   }
 
   const ArmModel* arm_;

@@ -67,7 +67,9 @@ bool PlaneMoves::followPiece(const PlanarPose& from, const PlaneMove& move, Moti
                              Path& waypoints, int depth) const {
   const bool forward = motion == Motion::forward;
   JointVector next = previous;
-  if (!nearestSolution(along(from, move, forward ? to_distance : -to_distance), next)) return false;
+  if (!ik_.nearestSolution(along(from, move, forward ? to_distance : -to_distance),
+                           parameters_.max_joint_jump, next))
+    return false;
   if (!(forward ? constraint_.admissible(previous, next)
                 : constraint_.admissible(next, previous))) {
     if (depth >= kMaxHalvings) return false;
@@ -77,23 +79,6 @@ bool PlaneMoves::followPiece(const PlanarPose& from, const PlaneMove& move, Moti
   }
   waypoints.push_back(next);
   previous = next;
-  return true;
-}
-
-bool PlaneMoves::nearestSolution(const PlanarPose& pose, JointVector& q) const {
-  IkSolutions solutions;
-  ik_.solve(pose, solutions);
-  int best = -1;
-  double best_jump = parameters_.max_joint_jump;
-  for (int s = 0; s < solutions.count; ++s) {
-    const double jump = (solutions.q[s] - q).cwiseAbs().maxCoeff();
-    if (jump <= best_jump) {
-      best_jump = jump;
-      best = s;
-    }
-  }
-  if (best < 0) return false;
-  q = solutions.q[best];
   return true;
 }
 

@@ -58,7 +58,6 @@ class PlaneMoves {
   bool followPiece(const PlanarPose& from, const PlaneMove& move, Motion motion,
                    double from_distance, double to_distance, JointVector& previous, Path& waypoints,
                    int depth) const;
-  bool nearestSolution(const PlanarPose& pose, JointVector& q) const;
 
   const ArmModel& arm_;
   const IkSolver& ik_;
