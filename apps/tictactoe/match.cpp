@@ -296,7 +296,11 @@ Match::State Match::chooseSquare(GameReport& report) {
     offered[square_] = other(turn_);  // looks taken to the player
   }
   announce("Sorry! I cannot reach any empty square around the pieces on the board.");
-  report.failure = "no_reachable_square";
+  // Which squares were left, for telling the ways games end apart.
+  std::string left;
+  for (const int square : emptySquares(report.board))
+    left += (left.empty() ? "" : ", ") + std::to_string(square);
+  report.failure = "no_reachable_square: square(s) " + left + " left";
   MoveRecord stuck;
   stuck.colour = turn_;
   stuck.error = "no_reachable_square";
@@ -327,12 +331,32 @@ Match::State Match::movePiece(GameReport& report) {
              " into square " + std::to_string(square_) + "; the new piece goes to square " +
              std::to_string(shift_->from) + ".");
   }
+  if (shift_) replanAfterShift(move);
   if (!runMove(piece_, shift_ ? shift_->from : square_, shift_ ? 2 : 0, planned_, move, report))
     return State::done;
   ++move_number_;
   report.moves.push_back(move);
   turn_ = other(turn_);
   return State::read_board;
+}
+
+void Match::replanAfterShift(MoveRecord& move) {
+  if (sameTable(planned_.table, scene_)) return;
+  // The neighbour stands where it was seen, a few millimetres from where the plan had it: plan
+  // the new piece's move on the table as it is, with the other pieces of the supply as well.
+  std::vector<std::string> pieces{piece_};
+  if (options_.supply == Supply::laid_out)
+    for (const std::string& name : candidatesFor(turn_, shift_->from))
+      if (name != piece_ && static_cast<int>(pieces.size()) <= options_.supply_pieces_tried)
+        pieces.push_back(name);
+  for (const std::string& name : pieces) {
+    const manip::GraspResult planned = grasper_.plan(scene_, moveRequest(name, shift_->from, 2));
+    move.planning_time += planned.planning_time;
+    if (!planned.ok) continue;
+    piece_ = name;
+    planned_ = {scene_, planned};
+    return;
+  }
 }
 
 bool Match::runMove(const std::string& piece, int square, unsigned part, const Planned& planned,

@@ -97,6 +97,10 @@ class Match {
   // Runs one request of the move (see moveRequest), executing `planned` when the table is still
   // the one it was planned on and planning again otherwise; updates the scene from what is
   // seen. False, with the report filled, when the game must stop.
+  // After a shift, plans the new piece's move again when the table is not the one feasibility
+  // planned it on (trying the supply's other pieces too); leaves the plan as it was otherwise
+  // or when nothing plans, and runMove then plans (and fails) as before.
+  void replanAfterShift(MoveRecord& move);
   bool runMove(const std::string& piece, int square, unsigned part, const Planned& planned,
                MoveRecord& move, GameReport& report);
   void layOutPieces(Colour first);
