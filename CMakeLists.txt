@@ -23,9 +23,10 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 at -O3 warns about std::string concatenation and short vector inserts inside
-# libstdc++ itself (GCC bugs 105651 and 107138).
+# libstdc++ itself (GCC bugs 105651 and 107138; the string copies of a precompiled header's
+# code get -Wstringop-overread the same way).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict -Wno-array-bounds)
+  add_compile_options(-Wno-restrict -Wno-array-bounds -Wno-stringop-overread)
 endif()
 if(MANIP_WERROR)
   add_compile_options(-Werror)

@@ -28,6 +28,7 @@ target_include_directories(manip PUBLIC
 target_link_libraries(manip PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
 # Private headers are named from src/, by the stage they belong to ("config/yaml_reader.hpp").
 target_include_directories(manip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_precompile_headers(manip PRIVATE src/framework_pch.hpp)
 target_compile_definitions(manip PRIVATE
   MANIP_BUILD_PLUGIN_DIR="${MANIP_BUILD_PLUGIN_DIR}"
   MANIP_BUILD_LIB_DIR="${CMAKE_CURRENT_BINARY_DIR}")

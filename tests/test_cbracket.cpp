@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "../plugins/cbracket/src/dubins.hpp"
 #include "manip/check/push_rule.hpp"
+#include "manip/dubins.hpp"
 #include "manip/motion_constraint.hpp"
 #include "test_support.hpp"
 
@@ -145,7 +145,7 @@ TEST(Dubins, EndsAtTheGoalPoseAlongAContinuousPath) {
   std::uniform_real_distribution<double> p(-0.3, 0.3), h(-M_PI, M_PI);
   for (int trial = 0; trial < 2000; ++trial) {
     const PlanarPose a{p(rng), p(rng), h(rng)}, b{p(rng), p(rng), h(rng)};
-    const cbracket::DubinsPath path(a, b, 0.004);
+    const DubinsPath path(a, b, 0.004);
     const PlanarPose end = path.at(path.length());
     ASSERT_NEAR(end.x, b.x, 1e-9) << trial;
     ASSERT_NEAR(end.y, b.y, 1e-9) << trial;
@@ -164,7 +164,7 @@ TEST(Dubins, EndsAtTheGoalPoseAlongAContinuousPath) {
     }
   }
   // Aligned and ahead: the straight line.
-  const cbracket::DubinsPath straight({0, 0, 0}, {0.1, 0, 0}, 0.004);
+  const DubinsPath straight({0, 0, 0}, {0.1, 0, 0}, 0.004);
   EXPECT_NEAR(straight.length(), 0.1, 1e-12);
 }
 

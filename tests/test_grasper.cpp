@@ -38,10 +38,7 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
   // Far squares first: the arm reaches the board from the base side, so near pieces placed
   // early would wall off the far squares. Later moves reach between and around placed pieces.
   const int order[9] = {1, 0, 2, 3, 5, 4, 6, 8, 7};
-  // OMPL with Bullet plans about a hundred times slower than the native pair, most of it on
-  // the last, most crowded squares: it places the first six (far squares, then squares
-  // between placed pieces), the native pair all nine.
-  const int moves = GetParam() == std::string("handeye_bullet_ompl.yaml") ? 6 : 9;
+  const int moves = 9;
   int rechecked = 0;
   for (int move = 0; move < moves; ++move) {
     const int square = order[move];
@@ -49,9 +46,9 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
     scene.objects.push_back(piece(name, test::kSpawnX, test::kSpawnY));
     resetSim(scene);
     Request request = Request::moveTo(name, {test::kSquareX[square], test::kSquareY[square]});
-    // Outcomes must not depend on how fast this machine is today: OMPL with Bullet takes from
-    // seconds to over 120 s for the last squares (its deliveries share the request's time, so
-    // a loaded machine changes which branches it tries).
+    // Outcomes must not depend on how fast this machine is today (deliveries share the
+    // request's time, so a loaded machine would change which branches are tried): a limit
+    // far above the second or so the slowest square takes under the sanitizers.
     request.time_limit = 300.0;
     const GraspResult result = grasper.run(scene, request);
     ASSERT_TRUE(result.ok) << "square " << square << ": " << toString(result.error) << " at "

@@ -213,19 +213,29 @@ INSTANTIATE_TEST_SUITE_P(
                       // The native planner's carrying search in joint space, as it was before
                       // the search over the plane pose.
                       PlannerCase{"rrt_connect", "{constrained_search: rrt}", "nativeJointRrt"},
-                      PlannerCase{"ompl", "{planner: RRTConnect}", "OmplRRTConnect"}),
+                      PlannerCase{"ompl", "{planner: RRTConnect}", "OmplRRTConnect"},
+                      // OMPL's carrying in joint space, as it was before its plane search.
+                      PlannerCase{"ompl", "{planner: RRTConnect, carrying: joint_space}",
+                                  "OmplJointSpace"}),
     [](const auto& info) { return info.param.label; });
 
-// The native planner's carrying search over the tool's plane pose (plugins/rrt_connect).
+// The carrying searches over the tool's plane pose: the native planner's (plugins/rrt_connect)
+// and OMPL's (plugins/ompl/src/plane_carry.hpp).
 class PlaneSearchTest : public PlannerTest {};
 
-// A goal caged in by pieces: the states traced back from it are soon spent, and the search
-// says so with a status of its own instead of running out of time.
+// A goal caged in by pieces: the states traced back from it are soon spent, and the native
+// search says so with a status of its own instead of running out of time. OMPL's search only
+// takes goals on the carried piece's IK branch, and this one is on the other.
 TEST_P(PlaneSearchTest, ACagedGoalIsReportedUnreachable) {
   const JointVector goal = ikNear(0.30, -0.10, -0.3);
   cage(goal);
   const PlanningResult result =
       planner->plan(problem(ikNear(test::kSpawnX, test::kSpawnY, -M_PI / 2), {goal}, true));
+  if (GetParam().plugin == "ompl") {
+    EXPECT_EQ(result.status, PlanStatus::goals_invalid) << result.message;
+    EXPECT_THAT(result.message, ::testing::HasSubstr("on the IK branch the piece is carried on"));
+    return;
+  }
   EXPECT_EQ(result.status, PlanStatus::iteration_limit) << result.message;
   EXPECT_THAT(result.message, ::testing::HasSubstr("from which a goal can still be pushed into"));
   EXPECT_THAT(result.message, ::testing::HasSubstr("never meet"));
@@ -252,7 +262,8 @@ TEST_P(PlaneSearchTest, DeliversPastAPlacedPiece) {
 // No direct connection first: every path comes from the search.
 INSTANTIATE_TEST_SUITE_P(Planners, PlaneSearchTest,
                          ::testing::Values(PlannerCase{"rrt_connect", "{direct_attempts: 0}",
-                                                       "native"}),
+                                                       "native"},
+                                           PlannerCase{"ompl", "{}", "ompl"}),
                          [](const auto& info) { return info.param.label; });
 
 TEST(RrtConnectPlugin, BadCarryingSearchParametersNameTheKey) {
@@ -328,6 +339,20 @@ TEST(OmplPlugin, BadParametersNameTheLine) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(),
                 ::testing::HasSubstr("test.yaml:3:3: OMPL RRTConnect has no parameter 'rnage'"));
+  }
+  try {
+    test::makePlugin<Planner>("ompl", "carrying: wheels\n", nullptr, arm.get());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("test.yaml:1:1: ompl: 'carrying' must be plane "
+                                               "or joint_space, not 'wheels'"));
+  }
+  try {
+    test::makePlugin<Planner>("ompl", "carrying_goal_bias: 2\n", nullptr, arm.get());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("test.yaml:1:1: ompl: 'carrying_goal_bias' must "
+                                               "be between 0 and 1"));
   }
 }
 

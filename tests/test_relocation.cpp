@@ -85,6 +85,30 @@ TEST_F(Relocating, RestorePutsTheBlockerBackInTheSimulator) {
   }
 }
 
+// The same blocked centre on the Bullet + OMPL setup, pushing the blocker aside: planned,
+// re-checked and run in the simulator. (Putting it back, restore, is not found there within
+// minutes: the push back into its walled square is a narrow passage that OMPL's one-tree RRT
+// over the plane pose misses, where the native search from both ends finds it in 0.3 s.)
+TEST_F(Relocating, BlockedCentreAsideRunsWithBulletAndOmpl) {
+  robot = Robot::load((test::sourceDir() / "config/handeye_bullet_ompl.yaml").string());
+  request.relocate = Relocate::aside;
+  request.time_limit = 300.0;
+  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 1u);
+  test::recheckResult(*robot, scene, request, planned);
+  resetSimulation(*robot, scene);
+  const GraspResult ran = Grasper(*robot).run(scene, request);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  bool seen = false;
+  for (const ObjectState& object : ran.objects)
+    if (object.name == request.object) {
+      seen = true;
+      EXPECT_LT(distance(object.pose, *request.target), 0.010);
+    }
+  EXPECT_TRUE(seen);
+}
+
 TEST_F(Relocating, NothingMovableKeepsTheDirectMovesError) {
   for (auto& object : scene.objects)
     if (object.spec.name != request.object) object.movable = false;

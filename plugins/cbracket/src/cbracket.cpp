@@ -16,7 +16,7 @@
 // Steering (steer): the two moves a pushing hand has are pushing inside the cone and turning.
 // The shortest forward path of a car that turns no tighter than `turn_radius` (L. E. Dubins,
 // "On curves of minimal length with a constraint on average curvature", American Journal of
-// Mathematics 79, 1957; dubins.hpp) never pulls and reaches any heading at any point. The
+// Mathematics 79, 1957; manip/dubins.hpp) never pulls and reaches any heading at any point. The
 // bracket follows it with its fingers a fixed `push offset` off the direction of motion: 0
 // first, then +-max_push_offset/2 and +-max_push_offset (25 deg). The offsets matter: along
 // much of the board a push straight along the fingers would take the wrist past its +-150 deg
@@ -35,8 +35,8 @@
 #include <memory>
 #include <numbers>
 
-#include "dubins.hpp"
 #include "manip/arm_model.hpp"
+#include "manip/dubins.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_constraint.hpp"
 

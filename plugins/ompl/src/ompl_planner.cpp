@@ -5,11 +5,14 @@
 // GoalStates, and OMPL's path simplifier runs through the same validator, so a simplified path
 // stays constraint-valid; the path returned is expanded into the steered waypoints.
 //
+// Carrying (a problem with a motion constraint) is searched over the tool's plane pose by
+// default (plane_carry.hpp: OMPL's RRT, each motion a forward Dubins path followed by IK).
+// With `carrying: joint_space` it is searched by the named planner in joint space instead:
 // OMPL's planners extend along straight joint-space lines and measure progress by joint
 // distance, and their nearest-neighbour structures need a symmetric metric, so the steering
 // cannot replace OMPL's interpolation (tried: RRTConnect's connect loop then circles, since a
-// steered motion may first swing away in joint space). Each extension is a short joint-space
-// step whose carried motion is the constraint's steered motion between its ends.
+// steered motion may first swing away in joint space). Each extension is then a short
+// joint-space step whose carried motion is the constraint's steered motion between its ends.
 //
 // Used as OMPL's best users do: one SimpleSetup and one planner for the plugin's lifetime,
 // cleared (not rebuilt) between queries, and a plain termination condition instead of
@@ -41,9 +44,11 @@
 #include <mutex>
 #include <optional>
 
+#include "budget.hpp"
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
 #include "manip/planner.hpp"
+#include "plane_carry.hpp"
 
 namespace manip::ompl_planner {
 namespace {
@@ -212,6 +217,14 @@ class OmplPlanner : public Planner {
       }
     }
     setup_->setPlanner(planner_);
+    const std::string carrying = context.params.text("carrying", "plane");
+    if (carrying != "plane" && carrying != "joint_space")
+      context.params.fail("carrying",
+                          "'carrying' must be plane or joint_space, not '" + carrying + "'");
+    plane_carrying_ = carrying == "plane";
+    const PlaneCarryParameters carry_parameters = PlaneCarryParameters::read(context.params);
+    if (plane_carrying_ && context.ik)
+      plane_carry_ = std::make_unique<PlaneCarry>(*arm_, *context.ik, carry_parameters);
   }
 
   PlanningResult plan(const PlanningProblem& problem) override {
@@ -221,6 +234,13 @@ class OmplPlanner : public Planner {
     const PlanningParameters& parameters = problem.parameters;
     current_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
     const MotionValidator& validator = *current_;
+    if (problem.constraint && plane_carrying_ && !plane_carry_)
+      throw Error("ompl: carrying: plane needs an ik_solver (or set carrying: joint_space)");
+    if (problem.constraint && plane_carry_) {
+      result = plane_carry_->plan(problem, validator);
+      current_.reset();
+      return result;
+    }
     seed_ = parameters.seed;
     setup_->clear();
     // RRT-family planners take the native planner's step as their range; EST, KPIECE and
@@ -249,21 +269,13 @@ class OmplPlanner : public Planner {
                     "none of the goals is inside the limits and collision-free");
     setup_->setGoal(goals);
 
-    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(parameters.time_limit));
-    int evaluations = 0;
-    bool out_of_iterations = false;
-    const ob::PlannerTerminationCondition stop([&] {
-      if (++evaluations > parameters.max_iterations) out_of_iterations = true;
-      return out_of_iterations || Clock::now() > deadline ||
-             (problem.cancel && problem.cancel->load());
-    });
-    const ob::PlannerStatus status = setup_->solve(stop);
-    result.statistics.iterations = evaluations;
+    Budget budget(problem, started);
+    const ob::PlannerStatus status = setup_->solve(budget.condition());
+    result.statistics.iterations = budget.evaluations();
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
       if (problem.cancel && problem.cancel->load())
         return finish(result, validator, started, PlanStatus::cancelled, "cancelled");
-      if (out_of_iterations)
+      if (budget.outOfIterations())
         return finish(result, validator, started, PlanStatus::iteration_limit,
                       "OMPL " + name_ + " found no path within the iteration limit");
       return finish(
@@ -273,7 +285,7 @@ class OmplPlanner : public Planner {
     if (parameters.smooth && simplify_) {
       const auto smoothing_started = Clock::now();
       setup_->simplifySolution(
-          ob::PlannerTerminationCondition([&] { return Clock::now() > deadline; }));
+          ob::PlannerTerminationCondition([&] { return Clock::now() > budget.deadline(); }));
       result.statistics.smoothing_time =
           std::chrono::duration<double>(Clock::now() - smoothing_started).count();
     }
@@ -322,6 +334,8 @@ class OmplPlanner : public Planner {
   std::set<std::string> explicit_parameters_;
   std::unique_ptr<og::SimpleSetup> setup_;
   ob::PlannerPtr planner_;
+  bool plane_carrying_ = true;               // carrying: plane (the default)
+  std::unique_ptr<PlaneCarry> plane_carry_;  // its search, given an IK solver
   std::shared_ptr<SharedMotionValidator> motion_validator_;
   std::optional<manip::MotionValidator> current_;  // for the query under way
   unsigned seed_ = 1;

@@ -5,8 +5,10 @@
 // V. Lumelsky, "Classification of the Dubins set", Robotics and Autonomous Systems 34, 2001).
 //
 // Written here rather than taken from OMPL: Debian's OMPL 1.5.2 is built with assertions, and
-// its DubinsStateSpace aborts the process on ordinary inputs (dubinsLSL's consistency check
-// fails for poses hundreds of turn radii apart, as a 4 mm radius across a 0.4 m board is).
+// its DubinsStateSpace aborts the process on ordinary inputs (dubinsLSL's and dubinsLSR's
+// consistency checks fail for poses hundreds of turn radii apart, as a 4 mm radius across a
+// 0.4 m board is). The c-bracket steers along these paths, and the ompl planner's carrying
+// search measures and interpolates its pose space with them.
 #pragma once
 
 #include <algorithm>
@@ -17,7 +19,7 @@
 
 #include "manip/types.hpp"
 
-namespace manip::cbracket {
+namespace manip {
 
 class DubinsPath {
  public:
@@ -171,4 +173,4 @@ class DubinsPath {
   std::array<Turn, 3> turns_{Turn::left, Turn::straight, Turn::left};
 };
 
-}  // namespace manip::cbracket
+}  // namespace manip
