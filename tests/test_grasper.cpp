@@ -38,9 +38,8 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
   // Far squares first: the arm reaches the board from the base side, so near pieces placed
   // early would wall off the far squares. Later moves reach between and around placed pieces.
   const int order[9] = {1, 0, 2, 3, 5, 4, 6, 8, 7};
-  const int moves = 9;
   int rechecked = 0;
-  for (int move = 0; move < moves; ++move) {
+  for (int move = 0; move < static_cast<int>(std::size(order)); ++move) {
     const int square = order[move];
     const std::string name = "piece" + std::to_string(move);
     scene.objects.push_back(piece(name, test::kSpawnX, test::kSpawnY));
@@ -78,7 +77,7 @@ TEST_P(GrasperTest, PlacesAPieceOnEverySquareAroundTheOthers) {
     }
     scene.arm = robot->actuator()->jointState();
   }
-  EXPECT_GE(rechecked, moves / 2) << "most moves run as planned";
+  EXPECT_GE(rechecked, static_cast<int>(std::size(order)) / 2) << "most moves run as planned";
 }
 
 TEST_P(GrasperTest, SweepClearsTheBoard) {
@@ -241,6 +240,14 @@ TEST_F(GrasperSimulation, ExecutesAPlanMadeEarlier) {
                 0.010);
     }
   EXPECT_TRUE(seen) << "the simulator reports no p";
+
+  // A plan-only request has nothing to execute: the plan comes back, the arm stays.
+  resetSimulation(*robot, scene);
+  const GraspResult checked = grasper.execute(scene, check, planned);
+  EXPECT_TRUE(checked.ok);
+  EXPECT_EQ(checked.request, RequestType::check_movable);
+  EXPECT_TRUE(checked.objects.empty());
+  EXPECT_LT(robot->actuator()->jointState().norm(), 1e-12);
 
   // A plan that failed (the target under q) is handed back; the arm does not move.
   resetSimulation(*robot, scene);

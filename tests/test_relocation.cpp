@@ -93,12 +93,14 @@ TEST_F(Relocating, BlockedCentreAsideRunsWithBulletAndOmpl) {
   robot = Robot::load((test::sourceDir() / "config/handeye_bullet_ompl.yaml").string());
   request.relocate = Relocate::aside;
   request.time_limit = 300.0;
-  const GraspResult planned = Grasper(*robot).plan(scene, request);
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(scene, request);
   ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
   ASSERT_EQ(planned.relocations.size(), 1u);
   test::recheckResult(*robot, scene, request, planned);
+  // The plan as made, one object's move at a time.
   resetSimulation(*robot, scene);
-  const GraspResult ran = Grasper(*robot).run(scene, request);
+  const GraspResult ran = grasper.execute(scene, request, planned);
   ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
   bool seen = false;
   for (const ObjectState& object : ran.objects)

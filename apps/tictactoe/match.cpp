@@ -352,9 +352,10 @@ void Match::replanAfterShift(MoveRecord& move) {
   for (const std::string& name : pieces) {
     const manip::GraspResult planned = grasper_.plan(scene_, moveRequest(name, shift_->from, 2));
     move.planning_time += planned.planning_time;
+    // A failure is kept too: runMove then reports it instead of planning it once more.
+    planned_ = {scene_, planned};
     if (!planned.ok) continue;
     piece_ = name;
-    planned_ = {scene_, planned};
     return;
   }
 }

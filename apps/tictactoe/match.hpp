@@ -94,13 +94,13 @@ class Match {
     manip::Scene table;
     manip::GraspResult result;
   };
+  // After a shift, plans the new piece's move again when the table is not the one feasibility
+  // planned it on: the chosen piece and, laid out, up to supply_pieces_tried others. The plan
+  // that works, or else the last failure, becomes the move's plan on the table as it is.
+  void replanAfterShift(MoveRecord& move);
   // Runs one request of the move (see moveRequest), executing `planned` when the table is still
   // the one it was planned on and planning again otherwise; updates the scene from what is
   // seen. False, with the report filled, when the game must stop.
-  // After a shift, plans the new piece's move again when the table is not the one feasibility
-  // planned it on (trying the supply's other pieces too); leaves the plan as it was otherwise
-  // or when nothing plans, and runMove then plans (and fails) as before.
-  void replanAfterShift(MoveRecord& move);
   bool runMove(const std::string& piece, int square, unsigned part, const Planned& planned,
                MoveRecord& move, GameReport& report);
   void layOutPieces(Colour first);

@@ -117,7 +117,8 @@ class MANIP_API Grasper {
   // The execution half of run(): executes `planned`, what plan() returned for `request` (or
   // for the same request as check_movable) in `scene`, and verifies it as run() does. The table
   // must not have changed since: a caller that planned to decide something (a game choosing a
-  // square) need not plan the same move twice.
+  // square) need not plan the same move twice. A failed plan, or a plan-only `request`, is
+  // handed back as it is.
   GraspResult execute(const Scene& scene, const Request& request, GraspResult planned);
 
   const GrasperOptions& options() const { return options_; }

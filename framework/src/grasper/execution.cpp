@@ -62,17 +62,15 @@ GraspResult noActuator(RequestType type) {
 }  // namespace
 
 GraspResult Grasper::run(const Scene& scene, const Request& request) {
-  if (!robot_.actuator()) return noActuator(request.type);
-  GraspResult planned = plan(scene, request);
-  const bool plan_only =
-      request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
-  if (!planned.ok || plan_only) return planned;
-  return execute(scene, request, std::move(planned));
+  if (!robot_.actuator()) return noActuator(request.type);  // before planning for nothing
+  return execute(scene, request, plan(scene, request));
 }
 
 GraspResult Grasper::execute(const Scene& scene, const Request& request, GraspResult planned) {
   if (!robot_.actuator()) return noActuator(request.type);
-  if (!planned.ok) return planned;
+  const bool plan_only =
+      request.type == RequestType::check_graspable || request.type == RequestType::check_movable;
+  if (!planned.ok || plan_only) return planned;  // nothing to execute, as run() does
   planned.request = request.type;
   Scene current = scene;
   if (planned.relocations.empty()) return follow(current, request, std::move(planned));

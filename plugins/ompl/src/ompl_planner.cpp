@@ -232,10 +232,10 @@ class OmplPlanner : public Planner {
     PlanningResult result;
     if (!problem.world) throw Error("ompl: the planning problem has no collision world");
     const PlanningParameters& parameters = problem.parameters;
-    current_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
-    const MotionValidator& validator = *current_;
     if (problem.constraint && plane_carrying_ && !plane_carry_)
       throw Error("ompl: carrying: plane needs an ik_solver (or set carrying: joint_space)");
+    current_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
+    const MotionValidator& validator = *current_;
     if (problem.constraint && plane_carry_) {
       result = plane_carry_->plan(problem, validator);
       current_.reset();

@@ -64,6 +64,16 @@ class PushSpace : public ob::SE2StateSpace {
   double radius_;
 };
 
+// OMPL's RRT with its goal-bias generator seeded per query, so that the same seed gives the
+// same search (OMPL seeds each new generator from one process-wide sequence otherwise; its
+// path simplifier's generator stays so).
+class SeededRrt : public og::RRT {
+ public:
+  SeededRrt(const ob::SpaceInformationPtr& si, unsigned seed) : og::RRT(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
 // Uniform poses in the space's bounds from a generator seeded per query, so that the same seed
 // gives the same samples.
 class SeededPoseSampler : public ob::StateSampler {
@@ -77,6 +87,8 @@ class SeededPoseSampler : public ob::StateSampler {
              rng_.uniformReal(-std::numbers::pi, std::numbers::pi)},
             state);
   }
+  // Required by the interface; RRT draws only uniform samples. Near: a square of half-width
+  // `distance` around the position, any heading.
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     const PlanarPose p = poseOf(near);
     setPose(
@@ -105,7 +117,7 @@ PlaneCarryParameters PlaneCarryParameters::read(PluginParams& params) {
   p.range = positive("carrying_range", p.range);
   p.margin = positive("carrying_margin", p.margin);
   p.goal_bias = params.number("carrying_goal_bias", p.goal_bias);
-  if (p.goal_bias < 0.0 || p.goal_bias > 1.0)
+  if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     params.fail("carrying_goal_bias", "'carrying_goal_bias' must be between 0 and 1");
   return p;
 }
@@ -214,7 +226,9 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
     result.status = status;
     result.message = std::move(message);
     result.statistics.collision_checks = validator.collisionChecks();
-    result.statistics.planning_time = std::chrono::duration<double>(Clock::now() - started).count();
+    result.statistics.planning_time =
+        std::chrono::duration<double>(Clock::now() - started).count() -
+        result.statistics.smoothing_time;
     return result;
   };
   if (!validator.stateValid(problem.start))
@@ -277,7 +291,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
   setup.setStateValidityChecker(
       [query](const ob::State* state) { return query->stateValid(state); });
   si->setMotionValidator(query);
-  auto rrt = std::make_shared<og::RRT>(si);
+  auto rrt = std::make_shared<SeededRrt>(si, seed);
   rrt->setRange(parameters_.range);
   rrt->setGoalBias(parameters_.goal_bias);
   setup.setPlanner(rrt);
@@ -332,12 +346,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
     if ((result.path.back() - goal).cwiseAbs().maxCoeff() < 1e-6 &&
         std::hypot(end.x - goal_poses[g].x, end.y - goal_poses[g].y) < 1e-9) {
       result.path.back() = goal;
-      result.statistics.planning_time =
-          std::chrono::duration<double>(Clock::now() - started).count() -
-          result.statistics.smoothing_time;
-      result.status = PlanStatus::solved;
-      result.statistics.collision_checks = validator.collisionChecks();
-      return result;
+      return finish(PlanStatus::solved, "");
     }
   }
   return finish(PlanStatus::iteration_limit, "the carrying path OMPL found ends off the goals");
