@@ -7,7 +7,9 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 
 #include <chrono>
+#include <string>
 
+#include "manip/motion_validator.hpp"
 #include "manip/planner.hpp"
 
 namespace manip::ompl_planner {
@@ -38,5 +40,19 @@ class Budget {
   bool out_of_iterations_ = false;
   ompl::base::PlannerTerminationCondition condition_;
 };
+
+// Ends a query's result with `status` and `message`: the validator's collision checks and the
+// time since `started`, less the smoothing.
+inline PlanningResult& finishResult(PlanningResult& result, const MotionValidator& validator,
+                                    Budget::Clock::time_point started, PlanStatus status,
+                                    std::string message) {
+  result.status = status;
+  result.message = std::move(message);
+  result.statistics.collision_checks = validator.collisionChecks();
+  result.statistics.planning_time =
+      std::chrono::duration<double>(Budget::Clock::now() - started).count() -
+      result.statistics.smoothing_time;
+  return result;
+}
 
 }  // namespace manip::ompl_planner

@@ -310,12 +310,7 @@ class OmplPlanner : public Planner {
  private:
   PlanningResult& finish(PlanningResult& result, const MotionValidator& validator,
                          Clock::time_point started, PlanStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
-    result.statistics.collision_checks = validator.collisionChecks();
-    result.statistics.planning_time =
-        std::chrono::duration<double>(Clock::now() - started).count() -
-        result.statistics.smoothing_time;
+    finishResult(result, validator, started, status, std::move(message));
     ob::PlannerData data(setup_->getSpaceInformation());
     setup_->getPlannerData(data);
     result.statistics.start_tree_size = static_cast<int>(data.numVertices());

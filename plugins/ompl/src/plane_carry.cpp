@@ -223,13 +223,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
   const auto started = Clock::now();
   PlanningResult result;
   auto finish = [&](PlanStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
-    result.statistics.collision_checks = validator.collisionChecks();
-    result.statistics.planning_time =
-        std::chrono::duration<double>(Clock::now() - started).count() -
-        result.statistics.smoothing_time;
-    return result;
+    return finishResult(result, validator, started, status, std::move(message));
   };
   if (!validator.stateValid(problem.start))
     return finish(PlanStatus::start_invalid,
