@@ -15,6 +15,7 @@ add_library(manip SHARED
   src/grasper/phases.cpp
   src/grasper/relocation.cpp
   src/grasper/request_checks.cpp
+  src/grasper/revalidate.cpp
   src/grasper/sequences.cpp
   src/grasper/trajectory_timing.cpp
   src/motion/motion_validator.cpp

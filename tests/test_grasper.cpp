@@ -264,6 +264,70 @@ TEST_F(GrasperSimulation, ExecutesAPlanMadeEarlier) {
   EXPECT_LT(robot->actuator()->jointState().norm(), 1e-12);
 }
 
+// A plan made on one table, checked on the table as seen a little later: it holds while the
+// pieces stand within the plan's margin and nothing is in its way, and says why not otherwise.
+TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
+  Request check = request;
+  check.type = RequestType::check_movable;
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(scene, check);
+  ASSERT_TRUE(planned.ok) << planned.message;
+  EXPECT_EQ(grasper.revalidate(scene, check, planned), "");
+
+  auto moved = [&](const std::string& name, double dx, double dy) {
+    Scene seen = scene;
+    for (auto& object : seen.objects)
+      if (object.spec.name == name) object.spec.pose.x += dx, object.spec.pose.y += dy;
+    return seen;
+  };
+  // Both pieces 2 mm off: the plan holds, and executed it still puts p on the square.
+  const Scene nudged = moved("p", 0.0015, -0.0014);
+  Scene seen = nudged;
+  for (auto& object : seen.objects)
+    if (object.spec.name == "q") object.spec.pose.x += 0.002;
+  EXPECT_EQ(grasper.revalidate(seen, check, planned), "");
+  resetSimulation(*robot, seen);
+  const GraspResult ran = grasper.execute(seen, request, planned);
+  ASSERT_TRUE(ran.ok) << ran.message;
+  EXPECT_EQ(ran.replans, 0);
+  for (const auto& object : ran.objects) {
+    if (object.name == "p") {
+      EXPECT_LT(std::hypot(object.pose.x - test::kSquareX[4], object.pose.y - test::kSquareY[4]),
+                0.010);
+    }
+  }
+
+  // p 8 mm off: the plan's hold no longer takes it.
+  EXPECT_THAT(grasper.revalidate(moved("p", 0.008, 0.0), check, planned),
+              HasSubstr("'p' stands 8.0"));
+  // A piece where the carry passes, halfway along it.
+  const Phase* deliver = nullptr;
+  for (const Phase& phase : planned.phases)
+    if (phase.name == "deliver") deliver = &phase;
+  ASSERT_NE(deliver, nullptr);
+  const PlanarPose halfway = robot->arm().toolPose(deliver->path[deliver->path.size() / 2]);
+  Scene blocked = scene;
+  blocked.objects.push_back(piece("r", halfway.x, halfway.y));
+  const std::string why = grasper.revalidate(blocked, check, planned);
+  EXPECT_THAT(why, HasSubstr(" p: the motion to waypoint"));  // the grasp may pass there too
+  EXPECT_THAT(why, HasSubstr("is blocked"));
+  EXPECT_THAT(why, HasSubstr("object:r"));
+  // The arm somewhere else than where the plan starts.
+  Scene elsewhere = scene;
+  elsewhere.arm = JointVector::Constant(robot->arm().dof(), 0.2);
+  EXPECT_THAT(grasper.revalidate(elsewhere, check, planned),
+              HasSubstr("starts from another arm configuration"));
+  // A target 7 mm from the one planned for.
+  Request further = check;
+  further.target = *check.target + Eigen::Vector2d(0.007, 0.0);
+  EXPECT_THAT(grasper.revalidate(scene, further, planned), HasSubstr("7.0"));
+  // A plan that failed holds nowhere.
+  GraspResult failed = planned;
+  failed.ok = false;
+  failed.message = "for the test";
+  EXPECT_THAT(grasper.revalidate(scene, check, failed), HasSubstr("the plan failed"));
+}
+
 // Without an actuator there is nothing to execute on: a clear error, from run() and execute().
 TEST(GrasperWithoutActuator, RunAndExecuteSaySo) {
   test::TempDir dir;

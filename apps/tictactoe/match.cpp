@@ -342,8 +342,18 @@ Match::State Match::movePiece(GameReport& report) {
 
 void Match::replanAfterShift(MoveRecord& move) {
   if (sameTable(planned_.table, scene_)) return;
-  // The neighbour stands where it was seen, a few millimetres from where the plan had it: plan
-  // the new piece's move on the table as it is, with the other pieces of the supply as well.
+  // The neighbour stands where it was seen, a few millimetres from where the plan had it. The
+  // plan made then is kept when it holds on the table as it is; else the new piece's move is
+  // planned on this table, with the other pieces of the supply as well.
+  const std::string why =
+      grasper_.revalidate(scene_, moveRequest(piece_, shift_->from, 2), planned_.result);
+  if (why.empty()) {
+    progress_ << "  the plan for " << piece_ << " holds on the table as seen\n";
+    planned_.table = scene_;
+    return;
+  }
+  progress_ << "  the plan for " << piece_ << " does not hold on the table as seen: " << why
+            << "\n";
   std::vector<std::string> pieces{piece_};
   if (options_.supply == Supply::laid_out)
     for (const std::string& name : candidatesFor(turn_, shift_->from))

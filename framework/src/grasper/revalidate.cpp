@@ -1,0 +1,91 @@
+// A plan checked again on a table that differs a little from the one it was made on: a caller
+// that planned ahead (a game deciding whether a square can be filled) and then saw the table
+// move by a few millimetres need not plan the same move again when the plan still holds.
+#include <cmath>
+
+#include "manip/grasper.hpp"
+#include "relocation.hpp"
+#include "session.hpp"
+
+namespace manip {
+namespace {
+
+// How far a piece may be seen from the centre of the hold the plan takes it by: the plan's own
+// margin, half the placement tolerance (5 mm by default). Centred, a piece clears each finger's
+// inner face by 2.75 mm and the back plate by 0.2 mm; off centre, the fingertips meet its
+// curved side and the straight approach slides it to the centre, so it is checked there.
+// Where it lands is verified after execution, as always.
+double holdOffset(const GrasperOptions& options) { return options.placement_tolerance / 2; }
+
+}  // namespace
+
+std::string Grasper::revalidate(const Scene& scene, const Request& request,
+                                const GraspResult& planned) const {
+  if (!planned.ok) return "the plan failed: " + planned.message;
+  if (planned.phases.empty()) return "the plan has no phases";
+  const JointVector start = scene.arm ? *scene.arm : JointVector::Zero(robot_.arm().dof());
+  const Path& first = planned.phases.front().path;
+  if (first.empty() || first.front().size() != start.size() ||
+      (first.front() - start).cwiseAbs().maxCoeff() > 1e-9)
+    return "the plan starts from another arm configuration than the table's";
+
+  std::unique_ptr<CollisionWorld> world =
+      grasper_detail::planningWorld(robot_.world(), scene, options_.padding);
+  // Collisions only: whether a carrying motion obeys the push rule does not depend on where
+  // the other pieces stand, and the planner made every piece of it admissible.
+  const MotionValidator check(robot_.arm(), *world, nullptr, options_.planning.check_resolution);
+  Scene after = scene;  // where each object is once the phases so far have run
+  const Phase* grasp = nullptr;
+  for (const Phase& phase : planned.phases) {
+    if (phase.name == "sweep") return "a sweep is not checked again";
+    const bool carrying = phase.name == "deliver";
+    if (phase.name == "grasp" && !phase.object.empty()) {
+      SceneObject* held = nullptr;
+      for (auto& object : after.objects)
+        if (object.spec.name == phase.object) held = &object;
+      if (!held) return "the table has no object '" + phase.object + "'";
+      const PlanarPose centre = robot_.arm().toolPose(phase.path.back());
+      const double off = std::hypot(held->spec.pose.x - centre.x, held->spec.pose.y - centre.y);
+      if (off > holdOffset(options_))
+        return "'" + phase.object + "' stands " + std::to_string(off * 1000) +
+               " mm from the centre of the plan's hold";
+      held->spec.pose.x = centre.x;
+      held->spec.pose.y = centre.y;
+      world->moveObject(phase.object, held->spec.pose);
+    }
+    if (carrying) world->setObjectMode(phase.object, ObjectMode::attached, phase.path.front());
+    const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
+    if (!check.stateValid(phase.path.front())) {
+      const auto contact = world->explain(phase.path.front());
+      return where + " starts in collision" + (contact ? " (" + contact->describe() + ")" : "");
+    }
+    for (size_t k = 1; k < phase.path.size(); ++k)
+      if (check.checkPieces(phase.path[k - 1], std::span(phase.path).subspan(k, 1)) !=
+          MotionCheck::valid) {
+        const auto contact = world->explain(phase.path[k]);
+        return where + ": the motion to waypoint " + std::to_string(k) + " is blocked" +
+               (contact ? " (" + contact->describe() + ")" : "");
+      }
+    if (phase.name == "grasp") grasp = &phase;
+    if (carrying) {
+      world->setObjectMode(phase.object, ObjectMode::obstacle, phase.path.back());
+      for (auto& object : after.objects)
+        if (object.spec.name == phase.object && grasp && grasp->object == phase.object)
+          object.spec.pose =
+              grasper_detail::movedPose(robot_.arm(), object.spec.pose, {*grasp, phase});
+    }
+  }
+  if (request.target) {
+    const SceneObject* moved = after.find(request.object);
+    if (!moved) return "the table has no object '" + request.object + "'";
+    const double off = std::hypot(moved->spec.pose.x - request.target->x(),
+                                  moved->spec.pose.y - request.target->y());
+    // The plan's own margin, half the placement tolerance.
+    if (off > options_.placement_tolerance / 2)
+      return "the plan leaves '" + request.object + "' " + std::to_string(off * 1000) +
+             " mm from the target";
+  }
+  return "";
+}
+
+}  // namespace manip
