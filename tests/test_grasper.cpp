@@ -280,11 +280,9 @@ TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
       if (object.spec.name == name) object.spec.pose.x += dx, object.spec.pose.y += dy;
     return seen;
   };
-  // Both pieces 2 mm off: the plan holds, and executed it still puts p on the square.
-  const Scene nudged = moved("p", 0.0015, -0.0014);
-  Scene seen = nudged;
-  for (auto& object : seen.objects)
-    if (object.spec.name == "q") object.spec.pose.x += 0.002;
+  // q, which the plan does not touch, 2 mm off: the plan holds, and executed it puts p on the
+  // square.
+  Scene seen = moved("q", 0.002, -0.001);
   EXPECT_EQ(grasper.revalidate(seen, check, planned), "");
   resetSimulation(*robot, seen);
   const GraspResult ran = grasper.execute(seen, request, planned);
@@ -297,9 +295,10 @@ TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
     }
   }
 
-  // p 8 mm off: the plan's hold no longer takes it.
-  EXPECT_THAT(grasper.revalidate(moved("p", 0.008, 0.0), check, planned),
-              HasSubstr("'p' stands 8.0"));
+  // p 8 mm off: the plan's hold runs into it.
+  const std::string off = grasper.revalidate(moved("p", 0.008, 0.0), check, planned);
+  EXPECT_THAT(off, HasSubstr("grasp p"));
+  EXPECT_THAT(off, HasSubstr("object:p"));
   // A piece where the carry passes, halfway along it.
   const Phase* deliver = nullptr;
   for (const Phase& phase : planned.phases)

@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
       "read the board from: camera (the default when the config has a camera) | world")(
       "record", po::value<std::string>(),
       "write a replay for apps/viewer (and, reading from the camera, FILE.readN.png per read)")(
+      "max-shifts", po::value<int>()->default_value(MatchOptions{}.max_shifts),
+      "a walled-in square may be filled by a chain of this many pushes of the mover's pieces, "
+      "each into the square the one before left (0: never)")(
       "jobs", po::value<int>()->default_value(1),
       "play the games in this many processes (same figures as one; for long runs)")(
       "json", "print a JSON summary on stdout");
@@ -57,6 +60,8 @@ int main(int argc, char** argv) {
     const int games = vm["games"].as<int>(), jobs = vm["jobs"].as<int>();
     if (games < 1) throw manip::Error("--games must be at least 1");
     if (jobs < 1) throw manip::Error("--jobs must be at least 1");
+    const int max_shifts = vm["max-shifts"].as<int>();
+    if (max_shifts < 0) throw manip::Error("--max-shifts must not be negative");
     const bool json = vm.count("json") > 0;
     if (jobs > 1 && vm.count("record"))
       throw manip::Error("--record needs --jobs 1: one replay is written by one process");
@@ -118,6 +123,7 @@ int main(int argc, char** argv) {
         match_options.first = first;
         match_options.seed = seed + 1000u * static_cast<unsigned>(g);
         match_options.board = board.get();
+        match_options.max_shifts = max_shifts;
         Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
         const GameReport report = match.play(std::cin);
         sink(g, report);

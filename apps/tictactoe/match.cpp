@@ -7,10 +7,6 @@
 namespace tictactoe {
 namespace {
 
-// Squares this close are next to each other: along the board's rows and diagonally (75 mm and
-// 106 mm apart on the data sheet's board).
-constexpr double kNeighbourDistance = 0.115;
-
 // The sweep's way to its start pose is one search whose failure ends the game, among the
 // pieces left in a laid-out supply: it may use the planner's whole budget, not the cap the
 // config may set for the many searches of relocation (laid out, 30,000 iterations failed where
@@ -143,7 +139,7 @@ bool Match::feasible(Colour colour, int square) {
     if (static_cast<int>(pieces.size()) > options_.supply_pieces_tried)
       pieces.resize(static_cast<size_t>(std::max(0, options_.supply_pieces_tried)));
   }
-  shift_.reset();
+  shifts_.clear();
   for (const auto& name : pieces) {
     const manip::GraspResult planned = grasper_.plan(trial, moveRequest(name, square));
     feasibility_time_ += planned.planning_time;
@@ -158,48 +154,7 @@ bool Match::feasible(Colour colour, int square) {
   // Walled in, the square may still be filled from a neighbour: a piece of the same colour is
   // pushed in from a square next to it, and the new piece put where that one stood. The board
   // is the same as if the new piece had gone to the square (pieces of a colour are alike).
-  for (const auto& [from, neighbour] : sameColourNeighbours(colour, square)) {
-    const manip::GraspResult in = grasper_.plan(trial, moveRequest(neighbour, square, 1));
-    feasibility_time_ += in.planning_time;
-    if (!in.ok) continue;
-    manip::Scene after = trial;
-    for (auto& object : after.objects)
-      if (object.spec.name == neighbour)
-        object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
-    after.arm = in.phases.back().path.back();
-    for (const auto& name : pieces) {
-      const manip::GraspResult planned = grasper_.plan(after, moveRequest(name, from, 2));
-      feasibility_time_ += planned.planning_time;
-      if (planned.ok) {
-        piece_ = name;
-        shift_ = Shift{neighbour, from, {trial, in}};
-        planned_ = {after, planned};
-        progress_ << "  square " << square << ": " << neighbour << " from square " << from
-                  << " into it, " << name << " to square " << from << "\n";
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
-std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(Colour colour,
-                                                                     int square) const {
-  std::vector<std::pair<double, std::pair<int, std::string>>> found;
-  for (int from = 0; from < 9; ++from) {
-    const double apart =
-        std::hypot(layout_.x[from] - layout_.x[square], layout_.y[from] - layout_.y[square]);
-    if (from == square || apart > kNeighbourDistance) continue;
-    for (const auto& object : scene_.objects)
-      if (colourOf(object.spec.name) == colour &&
-          std::hypot(object.spec.pose.x - layout_.x[from], object.spec.pose.y - layout_.y[from]) <=
-              layout_.square_tolerance)
-        found.push_back({apart, {from, object.spec.name}});
-  }
-  std::sort(found.begin(), found.end());
-  std::vector<std::pair<int, std::string>> neighbours;
-  for (auto& entry : found) neighbours.push_back(entry.second);
-  return neighbours;
+  return fillByShifts(trial, colour, square, pieces, options_.max_shifts);
 }
 
 void Match::stopFor(GameReport& report, const manip::GraspResult& result,
@@ -325,14 +280,22 @@ Match::State Match::movePiece(GameReport& report) {
   move.square = square_;
   move.planning_time = feasibility_time_;
   feasibility_time_ = 0.0;
-  if (shift_) {  // the neighbour into the chosen square first, as feasibility planned it
-    if (!runMove(shift_->piece, square_, 1, shift_->in, move, report)) return State::done;
-    announce("I pushed " + shift_->piece + " from square " + std::to_string(shift_->from) +
-             " into square " + std::to_string(square_) + "; the new piece goes to square " +
-             std::to_string(shift_->from) + ".");
+  // The neighbours pushed on first, in turn, as feasibility planned them.
+  for (size_t k = 0; k < shifts_.size(); ++k) {
+    Shift& shift = shifts_[k];
+    const auto part = static_cast<unsigned>(1 + 2 * k);
+    keptOnTableAsSeen(shift.in, moveRequest(shift.piece, shift.into, part));
+    if (!runMove(shift.piece, shift.into, part, shift.in, move, report)) return State::done;
+    announce("I pushed " + shift.piece + " from square " + std::to_string(shift.from) +
+             " into square " + std::to_string(shift.into) +
+             (k + 1 < shifts_.size()
+                  ? "."
+                  : "; the new piece goes to square " + std::to_string(shift.from) + "."));
   }
-  if (shift_) replanAfterShift(move);
-  if (!runMove(piece_, shift_ ? shift_->from : square_, shift_ ? 2 : 0, planned_, move, report))
+  if (!shifts_.empty()) replanAfterShift(move);
+  const bool shifted = !shifts_.empty();
+  if (!runMove(piece_, shifted ? shifts_.back().from : square_, shifted ? 2 : 0, planned_, move,
+               report))
     return State::done;
   ++move_number_;
   report.moves.push_back(move);
@@ -340,34 +303,18 @@ Match::State Match::movePiece(GameReport& report) {
   return State::read_board;
 }
 
-void Match::replanAfterShift(MoveRecord& move) {
-  if (sameTable(planned_.table, scene_)) return;
-  // The neighbour stands where it was seen, a few millimetres from where the plan had it. The
-  // plan made then is kept when it holds on the table as it is; else the new piece's move is
-  // planned on this table, with the other pieces of the supply as well.
-  const std::string why =
-      grasper_.revalidate(scene_, moveRequest(piece_, shift_->from, 2), planned_.result);
-  if (why.empty()) {
-    progress_ << "  the plan for " << piece_ << " holds on the table as seen\n";
-    planned_.table = scene_;
-    return;
+bool Match::keptOnTableAsSeen(Planned& planned, const manip::Request& request) {
+  if (sameTable(planned.table, scene_)) return true;
+  // Pieces stand where they were seen, a few millimetres from where the plan had them.
+  const std::string why = grasper_.revalidate(scene_, request, planned.result);
+  if (!why.empty()) {
+    progress_ << "  the plan for " << request.object
+              << " does not hold on the table as seen: " << why << "\n";
+    return false;
   }
-  progress_ << "  the plan for " << piece_ << " does not hold on the table as seen: " << why
-            << "\n";
-  std::vector<std::string> pieces{piece_};
-  if (options_.supply == Supply::laid_out)
-    for (const std::string& name : candidatesFor(turn_, shift_->from))
-      if (name != piece_ && static_cast<int>(pieces.size()) <= options_.supply_pieces_tried)
-        pieces.push_back(name);
-  for (const std::string& name : pieces) {
-    const manip::GraspResult planned = grasper_.plan(scene_, moveRequest(name, shift_->from, 2));
-    move.planning_time += planned.planning_time;
-    // A failure is kept too: runMove then reports it instead of planning it once more.
-    planned_ = {scene_, planned};
-    if (!planned.ok) continue;
-    piece_ = name;
-    return;
-  }
+  progress_ << "  the plan for " << request.object << " holds on the table as seen\n";
+  planned.table = scene_;
+  return true;
 }
 
 bool Match::runMove(const std::string& piece, int square, unsigned part, const Planned& planned,

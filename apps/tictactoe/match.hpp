@@ -22,7 +22,8 @@ struct MatchOptions {
   unsigned seed = 1;
   double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
-  BoardSource* board = nullptr;   // where the board is read from; null: the world (worldBoard)
+  int max_shifts = 2;  // a walled-in square filled by a chain of this many same-colour pushes
+  BoardSource* board = nullptr;  // where the board is read from; null: the world (worldBoard)
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
       on_move;
@@ -82,21 +83,30 @@ class Match {
   void stopFor(GameReport& report, const manip::GraspResult& result, const std::string& apology);
   // The request that moves `object` to `square`, checking only: feasibility and the move make
   // the same request, so a square found reachable is planned the same way when it is played.
-  // `part` tells a move's requests apart (their seeds): 0 a piece to its square; with a shift,
-  // 1 the neighbour into the square and 2 the new piece where the neighbour stood.
+  // `part` tells a move's requests apart (their seeds): 0 a piece to its square; with shifts,
+  // 1, 3, 5... the neighbours pushed on, in turn, and 2 the new piece where the last stood.
   manip::Request moveRequest(const std::string& object, int square, unsigned part = 0) const;
   std::string nextPieceName(Colour colour) const;
   bool feasible(Colour colour, int square);
   // Pieces of `colour` on squares next to `square`, the nearest first: (square, piece).
   std::vector<std::pair<int, std::string>> sameColourNeighbours(Colour colour, int square) const;
+  struct Shift;
+  // Fills `square` on `table` from a neighbour of `colour` pushed into it, and the neighbour's
+  // square by one of `pieces` or, up to `depth` pushes in all, from a neighbour of its own.
+  // True with shifts_, piece_ and planned_ set.
+  bool fillByShifts(const manip::Scene& table, Colour colour, int square,
+                    const std::vector<std::string>& pieces, int depth);
   // A request of the move as feasibility planned it, and the table it was planned on.
   struct Planned {
     manip::Scene table;
     manip::GraspResult result;
   };
-  // After a shift, plans the new piece's move again when the table is not the one feasibility
-  // planned it on: the chosen piece and, laid out, up to supply_pieces_tried others. The plan
-  // that works, or else the last failure, becomes the move's plan on the table as it is.
+  // Keeps `planned` (for `request`) as the plan for the table as it is when it still holds
+  // there (Grasper::revalidate); true when it does or the table is the one it was made on.
+  bool keptOnTableAsSeen(Planned& planned, const manip::Request& request);
+  // After the shifts, when the new piece's plan does not hold on the table as it is, plans it
+  // again: the chosen piece and, laid out, up to supply_pieces_tried others. The plan that
+  // works, or else the last failure, becomes the move's plan on the table as it is.
   void replanAfterShift(MoveRecord& move);
   // Runs one request of the move (see moveRequest), executing `planned` when the table is still
   // the one it was planned on and planning again otherwise; updates the scene from what is
@@ -125,14 +135,16 @@ class Match {
   Colour turn_ = Colour::blue;
   int square_ = -1;
   std::string piece_;
-  // A square filled from a neighbour: `piece` pushed in from square `from`, where piece_ goes.
+  // A square filled from a neighbour: `piece` pushed from square `from` into square `into`.
   struct Shift {
     std::string piece;
-    int from = -1;
+    int from = -1, into = -1;
     Planned in;  // the neighbour into the square
   };
-  std::optional<Shift> shift_;
-  Planned planned_;                // piece_ to its square (or, with a shift, to shift_->from)
+  // The chosen square filled by pushes: the first into it, each next into the square the one
+  // before left; piece_ goes where the last stood.
+  std::vector<Shift> shifts_;
+  Planned planned_;                // piece_ to its square (or, with shifts, to shifts_.back().from)
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };
 

@@ -8,16 +8,6 @@
 #include "session.hpp"
 
 namespace manip {
-namespace {
-
-// How far a piece may be seen from the centre of the hold the plan takes it by: the plan's own
-// margin, half the placement tolerance (5 mm by default). Centred, a piece clears each finger's
-// inner face by 2.75 mm and the back plate by 0.2 mm; off centre, the fingertips meet its
-// curved side and the straight approach slides it to the centre, so it is checked there.
-// Where it lands is verified after execution, as always.
-double holdOffset(const GrasperOptions& options) { return options.placement_tolerance / 2; }
-
-}  // namespace
 
 std::string Grasper::revalidate(const Scene& scene, const Request& request,
                                 const GraspResult& planned) const {
@@ -39,20 +29,6 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
   for (const Phase& phase : planned.phases) {
     if (phase.name == "sweep") return "a sweep is not checked again";
     const bool carrying = phase.name == "deliver";
-    if (phase.name == "grasp" && !phase.object.empty()) {
-      SceneObject* held = nullptr;
-      for (auto& object : after.objects)
-        if (object.spec.name == phase.object) held = &object;
-      if (!held) return "the table has no object '" + phase.object + "'";
-      const PlanarPose centre = robot_.arm().toolPose(phase.path.back());
-      const double off = std::hypot(held->spec.pose.x - centre.x, held->spec.pose.y - centre.y);
-      if (off > holdOffset(options_))
-        return "'" + phase.object + "' stands " + std::to_string(off * 1000) +
-               " mm from the centre of the plan's hold";
-      held->spec.pose.x = centre.x;
-      held->spec.pose.y = centre.y;
-      world->moveObject(phase.object, held->spec.pose);
-    }
     if (carrying) world->setObjectMode(phase.object, ObjectMode::attached, phase.path.front());
     const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
     if (!check.stateValid(phase.path.front())) {

@@ -1,0 +1,102 @@
+// Walled-in squares filled by pushing the mover's own pieces on (pieces of a colour are
+// alike): a neighbour into the square, and its square filled by the new piece or, in a chain,
+// by a neighbour of its own.
+#include <algorithm>
+#include <cmath>
+
+#include "match.hpp"
+
+namespace tictactoe {
+namespace {
+
+// Squares this close are next to each other: along the board's rows and diagonally (75 mm and
+// 106 mm apart on the data sheet's board).
+constexpr double kNeighbourDistance = 0.115;
+
+}  // namespace
+
+bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
+                         const std::vector<std::string>& pieces, int depth) {
+  if (depth <= 0) return false;
+  const auto part = static_cast<unsigned>(1 + 2 * shifts_.size());
+  for (const auto& [from, neighbour] : sameColourNeighbours(colour, square)) {
+    const bool in_chain = std::any_of(shifts_.begin(), shifts_.end(), [&](const Shift& shift) {
+      return shift.piece == neighbour || shift.into == from;
+    });
+    if (in_chain) continue;
+    const manip::GraspResult in = grasper_.plan(table, moveRequest(neighbour, square, part));
+    feasibility_time_ += in.planning_time;
+    if (!in.ok) {
+      progress_ << "  square " << square << ", " << neighbour << " from square " << from << ": "
+                << manip::toString(in.error) << ": " << in.message << "\n";
+      continue;
+    }
+    manip::Scene after = table;
+    for (auto& object : after.objects)
+      if (object.spec.name == neighbour)
+        object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
+    after.arm = in.phases.back().path.back();
+    shifts_.push_back(Shift{neighbour, from, square, {table, in}});
+    for (const auto& name : pieces) {
+      const manip::GraspResult planned = grasper_.plan(after, moveRequest(name, from, 2));
+      feasibility_time_ += planned.planning_time;
+      if (!planned.ok)
+        progress_ << "  square " << from << " (left by " << neighbour << "), " << name << ": "
+                  << manip::toString(planned.error) << ": " << planned.message << "\n";
+      if (planned.ok) {
+        piece_ = name;
+        planned_ = {after, planned};
+        for (const Shift& shift : shifts_)
+          progress_ << "  square " << shift.into << ": " << shift.piece << " from square "
+                    << shift.from << " into it\n";
+        progress_ << "  " << name << " to square " << from << "\n";
+        return true;
+      }
+    }
+    // The neighbour's own square walled in too: filled from one of its neighbours in turn.
+    if (fillByShifts(after, colour, from, pieces, depth - 1)) return true;
+    shifts_.pop_back();
+  }
+  return false;
+}
+
+std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(Colour colour,
+                                                                     int square) const {
+  std::vector<std::pair<double, std::pair<int, std::string>>> found;
+  for (int from = 0; from < 9; ++from) {
+    const double apart =
+        std::hypot(layout_.x[from] - layout_.x[square], layout_.y[from] - layout_.y[square]);
+    if (from == square || apart > kNeighbourDistance) continue;
+    for (const auto& object : scene_.objects)
+      if (colourOf(object.spec.name) == colour &&
+          std::hypot(object.spec.pose.x - layout_.x[from], object.spec.pose.y - layout_.y[from]) <=
+              layout_.square_tolerance)
+        found.push_back({apart, {from, object.spec.name}});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::pair<int, std::string>> neighbours;
+  for (auto& entry : found) neighbours.push_back(entry.second);
+  return neighbours;
+}
+
+void Match::replanAfterShift(MoveRecord& move) {
+  const int to = shifts_.back().from;
+  if (keptOnTableAsSeen(planned_, moveRequest(piece_, to, 2))) return;
+  // Planned on the table as it is, with the other pieces of the supply as well.
+  std::vector<std::string> pieces{piece_};
+  if (options_.supply == Supply::laid_out)
+    for (const std::string& name : candidatesFor(turn_, to))
+      if (name != piece_ && static_cast<int>(pieces.size()) <= options_.supply_pieces_tried)
+        pieces.push_back(name);
+  for (const std::string& name : pieces) {
+    const manip::GraspResult planned = grasper_.plan(scene_, moveRequest(name, to, 2));
+    move.planning_time += planned.planning_time;
+    // A failure is kept too: runMove then reports it instead of planning it once more.
+    planned_ = {scene_, planned};
+    if (!planned.ok) continue;
+    piece_ = name;
+    return;
+  }
+}
+
+}  // namespace tictactoe
