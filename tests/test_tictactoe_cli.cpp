@@ -28,13 +28,14 @@ nlohmann::json summaryOf(const manip::test::CommandResult& run) {
 }
 
 TEST(TicTacToeCli, WorkersGiveTheFiguresOfOneProcess) {
-  const auto one = game("--games 2 --seed 1 --board world --json 2>/dev/null");
+  // Three games for two workers: the one done first takes the third from the shared counter.
+  const auto one = game("--games 3 --seed 1 --board world --json 2>/dev/null");
   const auto run_one = manip::test::runCommand(one);
   const auto run_two =
-      manip::test::runCommand(game("--games 2 --seed 1 --board world --jobs 2 --json 2>/dev/null"));
+      manip::test::runCommand(game("--games 3 --seed 1 --board world --jobs 2 --json 2>/dev/null"));
   const auto a = summaryOf(run_one), b = summaryOf(run_two);
-  ASSERT_EQ(a["games"], 2);
-  EXPECT_GT(a["pieces_placed"].get<int>(), 8);  // both games were played, not none
+  ASSERT_EQ(a["games"], 3);
+  EXPECT_GT(a["pieces_placed"].get<int>(), 13);  // all three games were played, not fewer
   for (const char* key : {"games", "completed", "pieces_placed", "boards_cleared", "failures",
                           "stopped", "results", "squares_refused", "relocations"})
     EXPECT_EQ(a[key], b[key]) << key << ": " << a.dump() << "\n" << b.dump();

@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
                        ? "camera"
                        : "world";
 
-    // Plays games first, first + stride, ...: the whole session in one process, or a
-    // worker's share of it.
-    const GamePlayer play = [&](int first_game, int stride, const GameSink& sink) {
+    // Plays the games `next` gives: the whole session in one process, or a worker's share of
+    // it.
+    const GamePlayer play = [&](const NextGame& next, const GameSink& sink) {
       const auto robot = manip::Robot::load(vm["config"].as<std::string>());
       if (!robot->actuator())
         throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
                                                                              : record.size()),
             std::cerr);
       }
-      for (int g = first_game; g < games; g += stride) {
+      for (int g = next(); g >= 0; g = next()) {
         std::cerr << "game " << g + 1 << " of " << games << "\n";
         // Every game from its own number, whichever process plays it.
         rng.seed(seed + 1000u * static_cast<unsigned>(g));
@@ -137,7 +137,9 @@ int main(int argc, char** argv) {
 
     Tally tally;
     if (jobs == 1) {
-      play(0, 1, [&](int game, const GameReport& report) { tally.add(game + 1, report); });
+      int taken = 0;
+      play([&] { return taken < games ? taken++ : -1; },
+           [&](int game, const GameReport& report) { tally.add(game + 1, report); });
     } else {
       const auto reports = playInWorkers(games, jobs, play);
       for (int g = 0; g < games; ++g)

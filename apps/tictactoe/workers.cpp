@@ -1,7 +1,11 @@
 #include "workers.hpp"
 
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <new>
 
 #include <cstdio>
 #include <iostream>
@@ -14,11 +18,15 @@ namespace tictactoe {
 namespace {
 
 // A worker's whole life: play, write one JSON line per game, exit without returning.
-[[noreturn]] void runWorker(int worker, int jobs, const GamePlayer& play, int fd) {
+[[noreturn]] void runWorker(std::atomic<int>& taken, int games, const GamePlayer& play, int fd) {
   FILE* out = fdopen(fd, "w");
   int status = 0;
+  const NextGame next = [&] {
+    const int game = taken.fetch_add(1);
+    return game < games ? game : -1;
+  };
   try {
-    play(worker, jobs, [&](int game, const GameReport& report) {
+    play(next, [&](int game, const GameReport& report) {
       const std::string line = nlohmann::json{{"game", game}, {"report", toJson(report)}}.dump();
       std::fprintf(out, "%s\n", line.c_str());
       std::fflush(out);
@@ -34,9 +42,30 @@ namespace {
   _exit(status);
 }
 
+// A counter in memory the forked workers share (an anonymous shared mapping made before the
+// forks; a lock-free atomic works across processes there).
+class SharedCounter {
+ public:
+  SharedCounter() {
+    void* memory = mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE,
+                        MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (memory == MAP_FAILED) throw manip::Error("cannot share memory with the game workers");
+    counter_ = new (memory) std::atomic<int>(0);
+  }
+  ~SharedCounter() { munmap(counter_, sizeof(std::atomic<int>)); }
+  SharedCounter(const SharedCounter&) = delete;
+  SharedCounter& operator=(const SharedCounter&) = delete;
+  std::atomic<int>& get() { return *counter_; }
+
+ private:
+  static_assert(std::atomic<int>::is_always_lock_free);
+  std::atomic<int>* counter_;
+};
+
 }  // namespace
 
 std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const GamePlayer& play) {
+  SharedCounter taken;
   std::vector<pid_t> pids;
   std::vector<FILE*> pipes;
   for (int worker = 0; worker < jobs; ++worker) {
@@ -50,7 +79,7 @@ std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const 
     if (pid == 0) {
       close(fds[0]);
       for (FILE* other : pipes) std::fclose(other);
-      runWorker(worker, jobs, play, fds[1]);
+      runWorker(taken.get(), games, play, fds[1]);
     }
     close(fds[1]);
     pids.push_back(pid);
