@@ -264,8 +264,8 @@ TEST_F(GrasperSimulation, ExecutesAPlanMadeEarlier) {
   EXPECT_LT(robot->actuator()->jointState().norm(), 1e-12);
 }
 
-// A plan made on one table, checked on the table as seen a little later: it holds while the
-// pieces stand within the plan's margin and nothing is in its way, and says why not otherwise.
+// A plan made on one table, checked on the table as seen a little later: it holds while
+// nothing is in its way where the pieces now stand, and says why not otherwise.
 TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
   Request check = request;
   check.type = RequestType::check_movable;
@@ -288,12 +288,10 @@ TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
   const GraspResult ran = grasper.execute(seen, request, planned);
   ASSERT_TRUE(ran.ok) << ran.message;
   EXPECT_EQ(ran.replans, 0);
-  for (const auto& object : ran.objects) {
-    if (object.name == "p") {
-      EXPECT_LT(std::hypot(object.pose.x - test::kSquareX[4], object.pose.y - test::kSquareY[4]),
-                0.010);
-    }
-  }
+  const auto p = std::find_if(ran.objects.begin(), ran.objects.end(),
+                              [](const ObjectState& object) { return object.name == "p"; });
+  ASSERT_NE(p, ran.objects.end()) << "the simulator reports no p";
+  EXPECT_LT(std::hypot(p->pose.x - test::kSquareX[4], p->pose.y - test::kSquareY[4]), 0.010);
 
   // p 8 mm off: the plan's hold runs into it.
   const std::string off = grasper.revalidate(moved("p", 0.008, 0.0), check, planned);
@@ -320,6 +318,10 @@ TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
   Request further = check;
   further.target = *check.target + Eigen::Vector2d(0.007, 0.0);
   EXPECT_THAT(grasper.revalidate(scene, further, planned), HasSubstr("7.0"));
+  // A table without the piece the plan moves.
+  Scene without_p = scene;
+  std::erase_if(without_p.objects, [](const SceneObject& o) { return o.spec.name == "p"; });
+  EXPECT_THAT(grasper.revalidate(without_p, check, planned), HasSubstr("no object 'p'"));
   // A plan that failed holds nowhere.
   GraspResult failed = planned;
   failed.ok = false;

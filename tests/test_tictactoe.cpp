@@ -160,9 +160,11 @@ TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
   EXPECT_EQ(report.board[2], Colour::blue);
   EXPECT_EQ(report.board[4], Colour::blue);
   EXPECT_THAT(said.str(), ::testing::HasSubstr("from square 4 into square 2"));
-  // The new piece's move, planned before the shift, still holds with the neighbour where it
-  // was seen: it is executed as planned (and re-checked like every other move).
-  EXPECT_THAT(progress.str(), ::testing::HasSubstr("the plan for blue8 "));
+  // The new piece's move, planned before the shift, is checked against the table as seen
+  // after it (here it does not hold: a piece it pushes aside stands where the camera-free
+  // world put it back, a little off; it is planned again), and re-checked like every move.
+  EXPECT_THAT(progress.str(),
+              ::testing::HasSubstr("the plan for blue8 does not hold on the table as seen"));
   EXPECT_GE(moves_rechecked, 10);  // the shift's two requests, each re-checked
 }
 

@@ -154,7 +154,11 @@ bool Match::feasible(Colour colour, int square) {
   // Walled in, the square may still be filled from a neighbour: a piece of the same colour is
   // pushed in from a square next to it, and the new piece put where that one stood. The board
   // is the same as if the new piece had gone to the square (pieces of a colour are alike).
-  return fillByShifts(trial, colour, square, pieces, options_.max_shifts);
+  // Shorter chains first: fewer moves.
+  shift_plans_.clear();
+  for (int pushes = 1; pushes <= options_.max_shifts; ++pushes)
+    if (fillByShifts(trial, colour, square, pieces, pushes)) return true;
+  return false;
 }
 
 void Match::stopFor(GameReport& report, const manip::GraspResult& result,
@@ -284,6 +288,7 @@ Match::State Match::movePiece(GameReport& report) {
   for (size_t k = 0; k < shifts_.size(); ++k) {
     Shift& shift = shifts_[k];
     const auto part = static_cast<unsigned>(1 + 2 * k);
+    // Not kept, the push is planned again on the table as it is (runMove).
     keptOnTableAsSeen(shift.in, moveRequest(shift.piece, shift.into, part));
     if (!runMove(shift.piece, shift.into, part, shift.in, move, report)) return State::done;
     announce("I pushed " + shift.piece + " from square " + std::to_string(shift.from) +

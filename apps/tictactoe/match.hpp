@@ -22,7 +22,7 @@ struct MatchOptions {
   unsigned seed = 1;
   double move_time_limit = 30.0;  // s, for planning each move (the Grasper's request budget)
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
-  int max_shifts = 2;  // a walled-in square filled by a chain of this many same-colour pushes
+  int max_shifts = 2;  // a walled-in square filled by a chain of up to this many same-colour pushes
   BoardSource* board = nullptr;  // where the board is read from; null: the world (worldBoard)
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
@@ -88,14 +88,21 @@ class Match {
   manip::Request moveRequest(const std::string& object, int square, unsigned part = 0) const;
   std::string nextPieceName(Colour colour) const;
   bool feasible(Colour colour, int square);
-  // Pieces of `colour` on squares next to `square`, the nearest first: (square, piece).
-  std::vector<std::pair<int, std::string>> sameColourNeighbours(Colour colour, int square) const;
+  // Pieces of `colour` on `table` on squares next to `square`, the nearest first: (square,
+  // piece).
+  std::vector<std::pair<int, std::string>> sameColourNeighbours(const manip::Scene& table,
+                                                                Colour colour, int square) const;
   struct Shift;
-  // Fills `square` on `table` from a neighbour of `colour` pushed into it, and the neighbour's
-  // square by one of `pieces` or, up to `depth` pushes in all, from a neighbour of its own.
+  // Fills `square` on `table` by exactly `pushes` more pushes after those in shifts_ (which it
+  // appends to): a neighbour of `colour` into the square, then, while pushes are left, a
+  // neighbour of its own into the square it left; the last square left gets one of `pieces`.
   // True with shifts_, piece_ and planned_ set.
   bool fillByShifts(const manip::Scene& table, Colour colour, int square,
-                    const std::vector<std::string>& pieces, int depth);
+                    const std::vector<std::string>& pieces, int pushes);
+  // The plan of `neighbour` pushed into `square` on `table` after the pushes in shifts_, planned
+  // once per square chosen (shift_plans_).
+  manip::GraspResult shiftPlan(const manip::Scene& table, const std::string& neighbour, int square,
+                               unsigned part);
   // A request of the move as feasibility planned it, and the table it was planned on.
   struct Planned {
     manip::Scene table;
@@ -144,6 +151,7 @@ class Match {
   // The chosen square filled by pushes: the first into it, each next into the square the one
   // before left; piece_ goes where the last stood.
   std::vector<Shift> shifts_;
+  std::map<std::string, manip::GraspResult> shift_plans_;  // by the chain of pushes they end
   Planned planned_;                // piece_ to its square (or, with shifts, to shifts_.back().from)
   double feasibility_time_ = 0.0;  // s, planning spent choosing the square of the coming move
 };

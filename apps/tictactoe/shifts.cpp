@@ -16,34 +16,34 @@ constexpr double kNeighbourDistance = 0.115;
 }  // namespace
 
 bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
-                         const std::vector<std::string>& pieces, int depth) {
-  if (depth <= 0) return false;
+                         const std::vector<std::string>& pieces, int pushes) {
   const auto part = static_cast<unsigned>(1 + 2 * shifts_.size());
-  for (const auto& [from, neighbour] : sameColourNeighbours(colour, square)) {
+  for (const auto& [from, neighbour] : sameColourNeighbours(table, colour, square)) {
+    // Not a piece pushed already, nor one standing where an earlier push put it.
     const bool in_chain = std::any_of(shifts_.begin(), shifts_.end(), [&](const Shift& shift) {
       return shift.piece == neighbour || shift.into == from;
     });
     if (in_chain) continue;
-    const manip::GraspResult in = grasper_.plan(table, moveRequest(neighbour, square, part));
-    feasibility_time_ += in.planning_time;
-    if (!in.ok) {
-      progress_ << "  square " << square << ", " << neighbour << " from square " << from << ": "
-                << manip::toString(in.error) << ": " << in.message << "\n";
-      continue;
-    }
+    const manip::GraspResult in = shiftPlan(table, neighbour, square, part);
+    if (!in.ok) continue;
     manip::Scene after = table;
     for (auto& object : after.objects)
       if (object.spec.name == neighbour)
         object.spec.pose = {layout_.x[square], layout_.y[square], object.spec.pose.heading};
     after.arm = in.phases.back().path.back();
     shifts_.push_back(Shift{neighbour, from, square, {table, in}});
-    for (const auto& name : pieces) {
-      const manip::GraspResult planned = grasper_.plan(after, moveRequest(name, from, 2));
-      feasibility_time_ += planned.planning_time;
-      if (!planned.ok)
-        progress_ << "  square " << from << " (left by " << neighbour << "), " << name << ": "
-                  << manip::toString(planned.error) << ": " << planned.message << "\n";
-      if (planned.ok) {
+    if (pushes > 1) {
+      // The neighbour's own square walled in too: filled from one of its neighbours in turn.
+      if (fillByShifts(after, colour, from, pieces, pushes - 1)) return true;
+    } else {
+      for (const auto& name : pieces) {
+        const manip::GraspResult planned = grasper_.plan(after, moveRequest(name, from, 2));
+        feasibility_time_ += planned.planning_time;
+        if (!planned.ok) {
+          progress_ << "  square " << from << " (left by " << neighbour << "), " << name << ": "
+                    << manip::toString(planned.error) << ": " << planned.message << "\n";
+          continue;
+        }
         piece_ = name;
         planned_ = {after, planned};
         for (const Shift& shift : shifts_)
@@ -53,21 +53,37 @@ bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
         return true;
       }
     }
-    // The neighbour's own square walled in too: filled from one of its neighbours in turn.
-    if (fillByShifts(after, colour, from, pieces, depth - 1)) return true;
     shifts_.pop_back();
   }
   return false;
 }
 
-std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(Colour colour,
+manip::GraspResult Match::shiftPlan(const manip::Scene& table, const std::string& neighbour,
+                                    int square, unsigned part) {
+  // Chains are tried shortest first, so the pushes they begin with are asked for again; the
+  // table a push is planned on follows from the pushes before it.
+  std::string key;
+  for (const Shift& shift : shifts_) key += shift.piece + ">" + std::to_string(shift.into) + ";";
+  key += neighbour + ">" + std::to_string(square);
+  if (const auto known = shift_plans_.find(key); known != shift_plans_.end()) return known->second;
+  const manip::GraspResult in = grasper_.plan(table, moveRequest(neighbour, square, part));
+  feasibility_time_ += in.planning_time;
+  if (!in.ok)
+    progress_ << "  square " << square << ", " << neighbour
+              << " pushed in: " << manip::toString(in.error) << ": " << in.message << "\n";
+  shift_plans_[key] = in;
+  return in;
+}
+
+std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(const manip::Scene& table,
+                                                                     Colour colour,
                                                                      int square) const {
   std::vector<std::pair<double, std::pair<int, std::string>>> found;
   for (int from = 0; from < 9; ++from) {
     const double apart =
         std::hypot(layout_.x[from] - layout_.x[square], layout_.y[from] - layout_.y[square]);
     if (from == square || apart > kNeighbourDistance) continue;
-    for (const auto& object : scene_.objects)
+    for (const auto& object : table.objects)
       if (colourOf(object.spec.name) == colour &&
           std::hypot(object.spec.pose.x - layout_.x[from], object.spec.pose.y - layout_.y[from]) <=
               layout_.square_tolerance)

@@ -5,11 +5,11 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <new>
-
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
+#include <thread>
 
 #include "manip/types.hpp"
 #include "tally.hpp"
@@ -86,12 +86,25 @@ std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const 
     pipes.push_back(fdopen(fds[0], "r"));
   }
 
+  // Every pipe read at once, by a thread each: read one after the other, a worker whose pipe
+  // filled up (some 60 games' reports) would wait for those before it to play all theirs.
+  std::vector<std::vector<std::string>> lines(static_cast<size_t>(jobs));
+  {
+    std::vector<std::jthread> readers;
+    for (int worker = 0; worker < jobs; ++worker)
+      readers.emplace_back([&lines, &pipes, worker] {
+        char* line = nullptr;
+        size_t capacity = 0;
+        while (getline(&line, &capacity, pipes[worker]) > 0) lines[worker].emplace_back(line);
+        std::free(line);
+        std::fclose(pipes[worker]);
+      });
+  }
+
   std::vector<std::optional<GameReport>> reports(games);
   std::string failure;
   for (int worker = 0; worker < jobs; ++worker) {
-    char* line = nullptr;
-    size_t capacity = 0;
-    while (getline(&line, &capacity, pipes[worker]) > 0) {
+    for (const std::string& line : lines[worker]) {
       const auto message = nlohmann::json::parse(line, nullptr, false);
       if (!failure.empty()) continue;  // the first failure is the one reported
       if (message.is_discarded() || !message.is_object()) {
@@ -104,8 +117,6 @@ std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const 
         if (game >= 0 && game < games) reports[game] = gameReportFromJson(message.at("report"));
       }
     }
-    std::free(line);
-    std::fclose(pipes[worker]);
     int status = 0;
     waitpid(pids[worker], &status, 0);
     if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))

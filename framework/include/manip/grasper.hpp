@@ -122,11 +122,13 @@ class MANIP_API Grasper {
   GraspResult execute(const Scene& scene, const Request& request, GraspResult planned);
   // Why `planned`, what plan() returned for `request` on another table, does not hold on
   // `scene`; empty when it does. For a table seen a few millimetres off the one planned on:
-  // the plan must start at the scene's arm, every phase be collision-free, as planning has it
-  // (padding included), against where each object stands at that moment (a carried piece in
-  // the bracket, where the hold takes it), and the moved piece end within half the placement
-  // tolerance of the target. Sweeps are not checked (always a reason). When empty,
-  // execute(scene, request, planned) runs it.
+  // the plan must start at the scene's arm, and every phase be collision-free, as planning has
+  // it (padding included), against where each object stands at that moment; a carried piece
+  // is carried where it stands relative to the bracket when the carry begins, and must end
+  // within half the placement tolerance of the target. A piece the plan takes seen closer to
+  // the bracket's back plate than the plan's hold allows is a collision, like any other.
+  // Sweeps are not checked (always a reason). When empty, execute(scene, request, planned)
+  // runs it.
   std::string revalidate(const Scene& scene, const Request& request,
                          const GraspResult& planned) const;
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "manip/grasper.hpp"
-#include "relocation.hpp"
 #include "session.hpp"
 
 namespace manip {
@@ -24,10 +23,10 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
   // Collisions only: whether a carrying motion obeys the push rule does not depend on where
   // the other pieces stand, and the planner made every piece of it admissible.
   const MotionValidator check(robot_.arm(), *world, nullptr, options_.planning.check_resolution);
-  Scene after = scene;  // where each object is once the phases so far have run
-  const Phase* grasp = nullptr;
   for (const Phase& phase : planned.phases) {
     if (phase.name == "sweep") return "a sweep is not checked again";
+    if (!phase.object.empty() && !scene.find(phase.object))
+      return "the table has no object '" + phase.object + "'";
     const bool carrying = phase.name == "deliver";
     if (carrying) world->setObjectMode(phase.object, ObjectMode::attached, phase.path.front());
     const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
@@ -42,20 +41,13 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
         return where + ": the motion to waypoint " + std::to_string(k) + " is blocked" +
                (contact ? " (" + contact->describe() + ")" : "");
       }
-    if (phase.name == "grasp") grasp = &phase;
-    if (carrying) {
-      world->setObjectMode(phase.object, ObjectMode::obstacle, phase.path.back());
-      for (auto& object : after.objects)
-        if (object.spec.name == phase.object && grasp && grasp->object == phase.object)
-          object.spec.pose =
-              grasper_detail::movedPose(robot_.arm(), object.spec.pose, {*grasp, phase});
-    }
+    // Released where it was carried to: the next phases see it there.
+    if (carrying) world->setObjectMode(phase.object, ObjectMode::obstacle, phase.path.back());
   }
   if (request.target) {
-    const SceneObject* moved = after.find(request.object);
-    if (!moved) return "the table has no object '" + request.object + "'";
-    const double off = std::hypot(moved->spec.pose.x - request.target->x(),
-                                  moved->spec.pose.y - request.target->y());
+    if (!scene.find(request.object)) return "the table has no object '" + request.object + "'";
+    const PlanarPose moved = world->objectPose(request.object, planned.phases.back().path.back());
+    const double off = std::hypot(moved.x - request.target->x(), moved.y - request.target->y());
     // The plan's own margin, half the placement tolerance.
     if (off > options_.placement_tolerance / 2)
       return "the plan leaves '" + request.object + "' " + std::to_string(off * 1000) +
