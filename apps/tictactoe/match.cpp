@@ -287,7 +287,7 @@ Match::State Match::movePiece(GameReport& report) {
   // The neighbours pushed on first, in turn, as feasibility planned them.
   for (size_t k = 0; k < shifts_.size(); ++k) {
     Shift& shift = shifts_[k];
-    const auto part = static_cast<unsigned>(1 + 2 * k);
+    const unsigned part = shiftPart(k);
     // Not kept, the push is planned again on the table as it is (runMove).
     keptOnTableAsSeen(shift.in, moveRequest(shift.piece, shift.into, part));
     if (!runMove(shift.piece, shift.into, part, shift.in, move, report)) return State::done;
@@ -297,8 +297,8 @@ Match::State Match::movePiece(GameReport& report) {
                   ? "."
                   : "; the new piece goes to square " + std::to_string(shift.from) + "."));
   }
-  if (!shifts_.empty()) replanAfterShift(move);
   const bool shifted = !shifts_.empty();
+  if (shifted) replanAfterShift(move);
   if (!runMove(piece_, shifted ? shifts_.back().from : square_, shifted ? 2 : 0, planned_, move,
                report))
     return State::done;

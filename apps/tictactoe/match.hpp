@@ -101,8 +101,10 @@ class Match {
                     const std::vector<std::string>& pieces, int pushes);
   // The plan of `neighbour` pushed into `square` on `table` after the pushes in shifts_, planned
   // once per square chosen (shift_plans_).
-  manip::GraspResult shiftPlan(const manip::Scene& table, const std::string& neighbour, int square,
-                               unsigned part);
+  const manip::GraspResult& shiftPlan(const manip::Scene& table, const std::string& neighbour,
+                                      int square, unsigned part);
+  // moveRequest's part of the k-th push of a chain (k from 0).
+  static unsigned shiftPart(size_t k) { return static_cast<unsigned>(1 + 2 * k); }
   // A request of the move as feasibility planned it, and the table it was planned on.
   struct Planned {
     manip::Scene table;

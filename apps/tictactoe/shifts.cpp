@@ -17,14 +17,14 @@ constexpr double kNeighbourDistance = 0.115;
 
 bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
                          const std::vector<std::string>& pieces, int pushes) {
-  const auto part = static_cast<unsigned>(1 + 2 * shifts_.size());
+  const unsigned part = shiftPart(shifts_.size());
   for (const auto& [from, neighbour] : sameColourNeighbours(table, colour, square)) {
     // Not a piece pushed already, nor one standing where an earlier push put it.
     const bool in_chain = std::any_of(shifts_.begin(), shifts_.end(), [&](const Shift& shift) {
       return shift.piece == neighbour || shift.into == from;
     });
     if (in_chain) continue;
-    const manip::GraspResult in = shiftPlan(table, neighbour, square, part);
+    const manip::GraspResult& in = shiftPlan(table, neighbour, square, part);
     if (!in.ok) continue;
     manip::Scene after = table;
     for (auto& object : after.objects)
@@ -58,20 +58,20 @@ bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
   return false;
 }
 
-manip::GraspResult Match::shiftPlan(const manip::Scene& table, const std::string& neighbour,
-                                    int square, unsigned part) {
+const manip::GraspResult& Match::shiftPlan(const manip::Scene& table, const std::string& neighbour,
+                                           int square, unsigned part) {
   // Chains are tried shortest first, so the pushes they begin with are asked for again; the
   // table a push is planned on follows from the pushes before it.
   std::string key;
   for (const Shift& shift : shifts_) key += shift.piece + ">" + std::to_string(shift.into) + ";";
   key += neighbour + ">" + std::to_string(square);
   if (const auto known = shift_plans_.find(key); known != shift_plans_.end()) return known->second;
-  const manip::GraspResult in = grasper_.plan(table, moveRequest(neighbour, square, part));
+  manip::GraspResult& in = shift_plans_[key];
+  in = grasper_.plan(table, moveRequest(neighbour, square, part));
   feasibility_time_ += in.planning_time;
   if (!in.ok)
     progress_ << "  square " << square << ", " << neighbour
               << " pushed in: " << manip::toString(in.error) << ": " << in.message << "\n";
-  shift_plans_[key] = in;
   return in;
 }
 
