@@ -190,6 +190,33 @@ TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
   EXPECT_GE(moves_rechecked, 12);
 }
 
+// Game 199 of the README's 1000, read from the camera as there: blue's square 2 is filled from
+// the centre, blue2 pushed in with blue0 pushed aside and back on the way. blue0 comes back
+// 2.7 mm nearer the centre, so the new piece no longer fits there: the bracket would touch
+// blue0, and blue0, now too near its neighbours, cannot be pushed aside again. The chain goes
+// on instead, planned on the table as seen: blue4 from square 7 into the centre, and the new
+// piece on square 7. (Before, the game stopped here with no_deliver_state.)
+TEST_F(SimulatedGame, AChainGoesOnWhenTheSquareItLeftNoLongerTakesThePiece) {
+  std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
+  const GameReport report = play(Supply::spawn, 198011, 30.0, camera.get(),
+                                 scripted({6, 4, 7, 1, 2}), scripted({3, 8, 5, 2, 0}));
+  if (std::getenv("DUMP_PROGRESS")) std::cerr << progress.str() << said.str();
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_EQ(report.winner, Colour::blue);
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010) << "square " << move.square;
+    EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+  }
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("from square 4 into square 2; the new piece goes "
+                                               "to square 4.\nThe new piece cannot go to square "
+                                               "4 now; I fill it from a neighbour.\n"));
+  EXPECT_THAT(said.str(),
+              ::testing::HasSubstr("from square 7 into square 4; the new piece goes to square 7."));
+  for (int square : {2, 4, 6, 7}) EXPECT_EQ(report.board[square], Colour::blue) << square;
+  EXPECT_GE(moves_rechecked, 7);
+}
+
 // With every piece laid out on the table, a crowded supply often leaves no piece that can be
 // pushed to the chosen square without first moving others aside (relocation is not built
 // yet; under the exact push rule this seed's third move finds no path). The game must still

@@ -117,6 +117,13 @@ class Match {
   // again: the chosen piece and, laid out, up to supply_pieces_tried others. The plan that
   // works, or else the last failure, becomes the move's plan on the table as it is.
   void replanAfterShift(MoveRecord& move);
+  // When the new piece has no plan to the square the last push left (replanAfterShift), fills
+  // that square by a further chain of pushes (fillByShifts on the table as it is, appending to
+  // shifts_). True with the chain and the new piece's plan set; false with planned_ as it was.
+  bool extendChain(MoveRecord& move);
+  // The pieces tried for the square a chain leaves: the new piece, and laid out, up to
+  // supply_pieces_tried others.
+  std::vector<std::string> newPieces(int square) const;
   // Runs one request of the move (see moveRequest), executing `planned` when the table is still
   // the one it was planned on and planning again otherwise; updates the scene from what is
   // seen. False, with the report filled, when the game must stop.

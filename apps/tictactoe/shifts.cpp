@@ -95,16 +95,20 @@ std::vector<std::pair<int, std::string>> Match::sameColourNeighbours(const manip
   return neighbours;
 }
 
+std::vector<std::string> Match::newPieces(int square) const {
+  std::vector<std::string> pieces{piece_};
+  if (options_.supply == Supply::laid_out)
+    for (const std::string& name : candidatesFor(turn_, square))
+      if (name != piece_ && static_cast<int>(pieces.size()) <= options_.supply_pieces_tried)
+        pieces.push_back(name);
+  return pieces;
+}
+
 void Match::replanAfterShift(MoveRecord& move) {
   const int to = shifts_.back().from;
   if (keptOnTableAsSeen(planned_, moveRequest(piece_, to, 2))) return;
   // Planned on the table as it is, with the other pieces of the supply as well.
-  std::vector<std::string> pieces{piece_};
-  if (options_.supply == Supply::laid_out)
-    for (const std::string& name : candidatesFor(turn_, to))
-      if (name != piece_ && static_cast<int>(pieces.size()) <= options_.supply_pieces_tried)
-        pieces.push_back(name);
-  for (const std::string& name : pieces) {
+  for (const std::string& name : newPieces(to)) {
     const manip::GraspResult planned = grasper_.plan(scene_, moveRequest(name, to, 2));
     move.planning_time += planned.planning_time;
     // A failure is kept too: runMove then reports it instead of planning it once more.
@@ -113,6 +117,20 @@ void Match::replanAfterShift(MoveRecord& move) {
     piece_ = name;
     return;
   }
+}
+
+bool Match::extendChain(MoveRecord& move) {
+  const int square = shifts_.back().from;
+  const Planned failed = planned_;
+  // The cached pushes were planned on the table feasibility expected, not on this one.
+  shift_plans_.clear();
+  bool found = false;
+  for (int pushes = 1; pushes <= options_.max_shifts && !found; ++pushes)
+    found = fillByShifts(scene_, turn_, square, newPieces(square), pushes);
+  move.planning_time += feasibility_time_;
+  feasibility_time_ = 0.0;
+  if (!found) planned_ = failed;  // the new piece's own failure is the one to report
+  return found;
 }
 
 }  // namespace tictactoe
