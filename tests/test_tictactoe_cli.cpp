@@ -44,6 +44,22 @@ TEST(TicTacToeCli, WorkersGiveTheFiguresOfOneProcess) {
   EXPECT_EQ(run_one.status, run_two.status);
 }
 
+TEST(TicTacToeCli, AGameReadFromTheCameraDoesNotDependOnTheGamesBeforeIt) {
+  // One process plays game 2 after game 1; two workers each play one as their first. The
+  // simulated camera draws every frame's noise from its seed, so game 2 meets the same frames
+  // only if it is played on a camera of its own (it was not: the figures differed).
+  const auto a = summaryOf(manip::test::runCommand(game("--games 2 --seed 1 --json 2>/dev/null")));
+  const auto b =
+      summaryOf(manip::test::runCommand(game("--games 2 --seed 1 --jobs 2 --json 2>/dev/null")));
+  ASSERT_EQ(a["board_from"], "camera");
+  EXPECT_EQ(a["pieces_placed"], b["pieces_placed"]);
+  EXPECT_EQ(a["stopped"], b["stopped"]);
+  EXPECT_EQ(a["placement_error_m"]["max"].get<double>(),
+            b["placement_error_m"]["max"].get<double>());
+  EXPECT_EQ(a["placement_error_m"]["p50"].get<double>(),
+            b["placement_error_m"]["p50"].get<double>());
+}
+
 TEST(TicTacToeCli, AFailingWorkerStopsTheSessionWithItsMessage) {
   const auto run = manip::test::runCommand(
       (manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +

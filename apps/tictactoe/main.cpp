@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
       "board", po::value<std::string>(),
       "read the board from: camera (the default when the config has a camera) | world")(
       "record", po::value<std::string>(),
-      "write a replay for apps/viewer (and, reading from the camera, FILE.readN.png per read)")(
+      "write a replay for apps/viewer (and, reading from the camera, FILE.readN.png per read; "
+      "FILE.gameG.readN.png in games after the first)")(
       "max-shifts", po::value<int>()->default_value(MatchOptions{}.max_shifts),
       "a walled-in square may be filled by a chain of this many pushes of the mover's pieces, "
       "each into the square the one before left (0: never)")(
@@ -83,39 +84,54 @@ int main(int argc, char** argv) {
     // Plays the games `next` gives: the whole session in one process, or a worker's share of
     // it.
     const GamePlayer play = [&](const NextGame& next, const GameSink& sink) {
-      const auto robot = manip::Robot::load(vm["config"].as<std::string>());
-      if (!robot->actuator())
-        throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+      const auto loadRobot = [&] {
+        auto loaded = manip::Robot::load(vm["config"].as<std::string>());
+        if (!loaded->actuator())
+          throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+        return loaded;
+      };
+      // The process's first game is played on this one, which also draws the replay.
+      const std::unique_ptr<manip::Robot> first_robot = loadRobot();
+      std::unique_ptr<manip::Robot> game_robot;
       const Layout layout =
           vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
       std::mt19937 rng(seed);
       Player blue = makePlayer(vm["blue"].as<std::string>(), rng),
              green = makePlayer(vm["green"].as<std::string>(), rng);
-      manip::Replay replay(robot->arm(), manip::Scene{});
+      manip::Replay replay(first_robot->arm(), manip::Scene{});
       manip::Replay* recording = vm.count("record") ? &replay : nullptr;
       // The board as the layout places it: centre of the middle square, pitch from its
       // neighbours.
       replay.setBoard({layout.x[4], layout.y[4]},
                       std::hypot(layout.x[3] - layout.x[4], layout.y[3] - layout.y[4]),
                       std::atan2(layout.y[3] - layout.y[4], layout.x[3] - layout.x[4]));
-      if (manip::Simulation* simulation = robot->actuator()->simulation(); recording && simulation)
-        simulation->setFrameCallback(
-            [&](double t, const manip::JointVector& q,
-                const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+      const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
+      const std::string record_prefix = record.substr(
+          0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5 : record.size());
       std::unique_ptr<BoardSource> board;
-      if (board_from == "camera") {
-        if (!robot->camera())
-          throw manip::Error(vm["config"].as<std::string>() +
-                             ": --board camera needs a camera in the config (plugins: camera)");
-        const std::string record = vm.count("record") ? vm["record"].as<std::string>() : "";
-        board = cameraBoard(
-            *robot->camera(), layout,
-            record.substr(0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5
-                                                                             : record.size()),
-            std::cerr);
-      }
+      bool first_game = true;
       for (int g = next(); g >= 0; g = next()) {
         std::cerr << "game " << g + 1 << " of " << games << "\n";
+        // Every later game on a robot loaded afresh: its simulator and camera draw their noise
+        // from their seeds, so a game meets the same frames whichever games its process played
+        // before it (a replay by game number, and --jobs, depend on that).
+        if (!first_game) game_robot = loadRobot();
+        manip::Robot& robot = first_game ? *first_robot : *game_robot;
+        if (manip::Simulation* simulation = robot.actuator()->simulation(); recording && simulation)
+          simulation->setFrameCallback(
+              [&](double t, const manip::JointVector& q,
+                  const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+        if (board_from == "camera") {
+          if (!robot.camera())
+            throw manip::Error(vm["config"].as<std::string>() +
+                               ": --board camera needs a camera in the config (plugins: camera)");
+          board = cameraBoard(*robot.camera(), layout,
+                              record_prefix.empty() || first_game
+                                  ? record_prefix
+                                  : record_prefix + ".game" + std::to_string(g + 1),
+                              std::cerr);
+        }
+        first_game = false;
         // Every game from its own number, whichever process plays it.
         rng.seed(seed + 1000u * static_cast<unsigned>(g));
         MatchOptions match_options;
@@ -124,7 +140,7 @@ int main(int argc, char** argv) {
         match_options.seed = seed + 1000u * static_cast<unsigned>(g);
         match_options.board = board.get();
         match_options.max_shifts = max_shifts;
-        Match match(*robot, layout, blue, green, match_options, say, std::cerr, recording);
+        Match match(robot, layout, blue, green, match_options, say, std::cerr, recording);
         const GameReport report = match.play(std::cin);
         sink(g, report);
         if (report.arm_fault) {  // every further move would meet the same fault
