@@ -208,13 +208,16 @@ TEST_F(SimulatedGame, AChainGoesOnWhenTheSquareItLeftNoLongerTakesThePiece) {
     EXPECT_LT(move.placement_error, 0.010) << "square " << move.square;
     EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
   }
-  EXPECT_THAT(said.str(), ::testing::HasSubstr("from square 4 into square 2; the new piece goes "
-                                               "to square 4.\nThe new piece cannot go to square "
-                                               "4 now; I fill it from a neighbour.\n"));
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("from square 4 into square 2; the new piece does "
+                                               "not fit on square 4 now, so I fill it from a "
+                                               "neighbour.\n"));
   EXPECT_THAT(said.str(),
               ::testing::HasSubstr("from square 7 into square 4; the new piece goes to square 7."));
-  for (int square : {2, 4, 6, 7}) EXPECT_EQ(report.board[square], Colour::blue) << square;
-  EXPECT_GE(moves_rechecked, 7);
+  // The board the players made, read from the camera before the sweep: the pushes changed no
+  // square's colour.
+  EXPECT_EQ(report.board, board("g.bgb.bbg"));
+  ASSERT_EQ(report.moves.size(), 7u);
+  EXPECT_EQ(moves_rechecked, 9);  // the last move: two pushes and the new piece
 }
 
 // With every piece laid out on the table, a crowded supply often leaves no piece that can be

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tally.hpp"
@@ -58,6 +61,36 @@ TEST(TicTacToeCli, AGameReadFromTheCameraDoesNotDependOnTheGamesBeforeIt) {
             b["placement_error_m"]["max"].get<double>());
   EXPECT_EQ(a["placement_error_m"]["p50"].get<double>(),
             b["placement_error_m"]["p50"].get<double>());
+}
+
+TEST(TicTacToeCli, ARecordingOfSeveralGamesKeepsOneClock) {
+  // Each game runs on a simulator of its own, whose clock starts at 0; the replay's frames and
+  // messages must still go forward in time (the viewer seeks by time), and the second game's
+  // camera images must not overwrite the first's.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("manip-record-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "games.json";
+  const auto run = manip::test::runCommand(
+      game("--games 2 --seed 1 --record " + file.string() + " --json 2>/dev/null"));
+  std::ifstream in(file);
+  const auto replay = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(replay.is_discarded()) << run.output;
+  const auto forwardInTime = [](const nlohmann::json& list) {
+    for (size_t i = 1; i < list.size(); ++i)
+      if (list[i]["t"].get<double>() < list[i - 1]["t"].get<double>()) return false;
+    return true;
+  };
+  EXPECT_TRUE(forwardInTime(replay["frames"]));
+  EXPECT_TRUE(forwardInTime(replay["events"]));
+  // Both games' messages are there, the second's after the first's.
+  int sweeps = 0;
+  for (const auto& event : replay["events"])
+    sweeps += event.contains("message") && event["message"] == "Sweeping the board.";
+  EXPECT_EQ(sweeps, 2);
+  EXPECT_TRUE(std::filesystem::exists(dir / "games.read001.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "games.game2.read001.png"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TicTacToeCli, AFailingWorkerStopsTheSessionWithItsMessage) {

@@ -21,6 +21,22 @@ Player makePlayer(const std::string& kind, std::mt19937& rng) {
   throw manip::Error("unknown player '" + kind + "' (expected random, perfect or human)");
 }
 
+// `config` with every plugin's `seed` (the simulated camera's, say) moved by `game_seed`.
+manip::RobotConfig seededForGame(const manip::RobotConfig& config, unsigned game_seed) {
+  // A YAML::Node is a handle, and assigning to one changes what every copy sees: the entries
+  // are built anew from clones, so the session's config stays as read.
+  std::map<std::string, manip::RoleEntry> roles;
+  for (const auto& [role, entry] : config.roles) {
+    YAML::Node node = YAML::Clone(entry.node);
+    if (node.IsMap() && node["seed"])
+      node["seed"] = (node["seed"].as<long long>() + game_seed) % 2147483647;  // read as an int
+    roles.emplace(role, manip::RoleEntry{entry.plugin, node, entry.source});
+  }
+  manip::RobotConfig seeded = config;
+  seeded.roles = std::move(roles);
+  return seeded;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -84,21 +100,20 @@ int main(int argc, char** argv) {
     // Plays the games `next` gives: the whole session in one process, or a worker's share of
     // it.
     const GamePlayer play = [&](const NextGame& next, const GameSink& sink) {
-      const auto loadRobot = [&] {
-        auto loaded = manip::Robot::load(vm["config"].as<std::string>());
-        if (!loaded->actuator())
-          throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
-        return loaded;
-      };
-      // The process's first game is played on this one, which also draws the replay.
-      const std::unique_ptr<manip::Robot> first_robot = loadRobot();
+      const manip::RobotConfig config = manip::RobotConfig::load(vm["config"].as<std::string>());
+      // The session's robot: it plays every game on real hardware, draws the replay, and says
+      // whether the actuator simulates.
+      const std::unique_ptr<manip::Robot> session_robot = manip::Robot::create(config);
+      if (!session_robot->actuator())
+        throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+      const bool simulated = session_robot->actuator()->simulation() != nullptr;
       std::unique_ptr<manip::Robot> game_robot;
       const Layout layout =
           vm.count("layout") ? Layout::load(vm["layout"].as<std::string>()) : Layout{};
       std::mt19937 rng(seed);
       Player blue = makePlayer(vm["blue"].as<std::string>(), rng),
              green = makePlayer(vm["green"].as<std::string>(), rng);
-      manip::Replay replay(first_robot->arm(), manip::Scene{});
+      manip::Replay replay(session_robot->arm(), manip::Scene{});
       manip::Replay* recording = vm.count("record") ? &replay : nullptr;
       // The board as the layout places it: centre of the middle square, pitch from its
       // neighbours.
@@ -109,18 +124,29 @@ int main(int argc, char** argv) {
       const std::string record_prefix = record.substr(
           0, record.size() >= 5 && record.ends_with(".json") ? record.size() - 5 : record.size());
       std::unique_ptr<BoardSource> board;
+      // Each simulated game's replay frames follow the one before: a new simulator's clock
+      // starts at 0.
+      double clock_offset = 0.0, clock = 0.0;
       bool first_game = true;
       for (int g = next(); g >= 0; g = next()) {
         std::cerr << "game " << g + 1 << " of " << games << "\n";
-        // Every later game on a robot loaded afresh: its simulator and camera draw their noise
-        // from their seeds, so a game meets the same frames whichever games its process played
-        // before it (a replay by game number, and --jobs, depend on that).
-        if (!first_game) game_robot = loadRobot();
-        manip::Robot& robot = first_game ? *first_robot : *game_robot;
+        const unsigned game_seed = seed + 1000u * static_cast<unsigned>(g);
+        // A simulated game on a robot of its own, each seeded plugin (the camera's noise) seeded
+        // from the game: a game meets the same frames whichever games its process played
+        // before it, which a replay by game number and --jobs depend on.
+        board.reset();
+        game_robot.reset();
+        if (simulated) {
+          game_robot = manip::Robot::create(seededForGame(config, game_seed));
+          clock_offset = clock;
+        }
+        manip::Robot& robot = simulated ? *game_robot : *session_robot;
         if (manip::Simulation* simulation = robot.actuator()->simulation(); recording && simulation)
-          simulation->setFrameCallback(
-              [&](double t, const manip::JointVector& q,
-                  const std::vector<manip::ObjectState>& seen) { replay.addFrame(t, q, seen); });
+          simulation->setFrameCallback([&](double t, const manip::JointVector& q,
+                                           const std::vector<manip::ObjectState>& seen) {
+            clock = clock_offset + t;
+            replay.addFrame(clock, q, seen);
+          });
         if (board_from == "camera") {
           if (!robot.camera())
             throw manip::Error(vm["config"].as<std::string>() +
@@ -133,11 +159,11 @@ int main(int argc, char** argv) {
         }
         first_game = false;
         // Every game from its own number, whichever process plays it.
-        rng.seed(seed + 1000u * static_cast<unsigned>(g));
+        rng.seed(game_seed);
         MatchOptions match_options;
         match_options.supply = supply == "spawn" ? Supply::spawn : Supply::laid_out;
         match_options.first = first;
-        match_options.seed = seed + 1000u * static_cast<unsigned>(g);
+        match_options.seed = game_seed;
         match_options.board = board.get();
         match_options.max_shifts = max_shifts;
         Match match(robot, layout, blue, green, match_options, say, std::cerr, recording);

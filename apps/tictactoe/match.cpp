@@ -284,31 +284,7 @@ Match::State Match::movePiece(GameReport& report) {
   move.square = square_;
   move.planning_time = feasibility_time_;
   feasibility_time_ = 0.0;
-  // The neighbours pushed on first, in turn, as feasibility planned them.
-  bool extended = false;
-  for (size_t k = 0; k < shifts_.size(); ++k) {
-    Shift& shift = shifts_[k];
-    const unsigned part = shiftPart(k);
-    // Not kept, the push is planned again on the table as it is (runMove).
-    keptOnTableAsSeen(shift.in, moveRequest(shift.piece, shift.into, part));
-    if (!runMove(shift.piece, shift.into, part, shift.in, move, report)) return State::done;
-    const int left = shift.from;  // shift is not kept: extendChain adds to shifts_
-    announce("I pushed " + shift.piece + " from square " + std::to_string(left) + " into square " +
-             std::to_string(shift.into) +
-             (k + 1 < shifts_.size()
-                  ? "."
-                  : "; the new piece goes to square " + std::to_string(left) + "."));
-    if (k + 1 < shifts_.size()) continue;
-    replanAfterShift(move);
-    // Pushed pieces end a few millimetres off, and the square left may no longer take the new
-    // piece: the chain then goes on, planned on the table as it is (once a move).
-    if (!planned_.result.ok && !extended) {
-      extended = true;
-      if (extendChain(move))
-        announce("The new piece cannot go to square " + std::to_string(left) +
-                 " now; I fill it from a neighbour.");
-    }
-  }
+  if (!runShifts(move, report)) return State::done;
   const bool shifted = !shifts_.empty();
   if (!runMove(piece_, shifted ? shifts_.back().from : square_, shifted ? 2 : 0, planned_, move,
                report))

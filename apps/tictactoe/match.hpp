@@ -117,9 +117,14 @@ class Match {
   // again: the chosen piece and, laid out, up to supply_pieces_tried others. The plan that
   // works, or else the last failure, becomes the move's plan on the table as it is.
   void replanAfterShift(MoveRecord& move);
+  // Runs the pushes of shifts_ in turn, then has the new piece's plan ready for the square the
+  // last one left (replanAfterShift, or extendChain when that finds none). False, with the
+  // report filled, when a push fails.
+  bool runShifts(MoveRecord& move, GameReport& report);
   // When the new piece has no plan to the square the last push left (replanAfterShift), fills
-  // that square by a further chain of pushes (fillByShifts on the table as it is, appending to
-  // shifts_). True with the chain and the new piece's plan set; false with planned_ as it was.
+  // that square by a further chain of pushes, as many as max_shifts leaves (fillByShifts on the
+  // table as it is, appending to shifts_). True with the chain and the new piece's plan set;
+  // false with planned_ as it was.
   bool extendChain(MoveRecord& move);
   // The pieces tried for the square a chain leaves: the new piece, and laid out, up to
   // supply_pieces_tried others.

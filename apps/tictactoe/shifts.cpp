@@ -58,6 +58,39 @@ bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
   return false;
 }
 
+bool Match::runShifts(MoveRecord& move, GameReport& report) {
+  bool extended = false;
+  for (size_t k = 0; k < shifts_.size(); ++k) {
+    // Copied: extendChain adds to shifts_.
+    const std::string piece = shifts_[k].piece;
+    const int vacated = shifts_[k].from, into = shifts_[k].into;
+    const unsigned part = shiftPart(k);
+    // Not kept, the push is planned again on the table as it is (runMove).
+    keptOnTableAsSeen(shifts_[k].in, moveRequest(piece, into, part));
+    if (!runMove(piece, into, part, shifts_[k].in, move, report)) return false;
+    const std::string pushed = "I pushed " + piece + " from square " + std::to_string(vacated) +
+                               " into square " + std::to_string(into);
+    if (k + 1 < shifts_.size()) {
+      announce(pushed + ".");
+      continue;
+    }
+    replanAfterShift(move);
+    // Pushed pieces end a few millimetres off, and the square left may no longer take the new
+    // piece: the chain then goes on from there, planned on the table as it is (once a move,
+    // within max_shifts).
+    if (!planned_.result.ok && !extended) {
+      extended = true;
+      if (extendChain(move)) {
+        announce(pushed + "; the new piece does not fit on square " + std::to_string(vacated) +
+                 " now, so I fill it from a neighbour.");
+        continue;
+      }
+    }
+    announce(pushed + "; the new piece goes to square " + std::to_string(vacated) + ".");
+  }
+  return true;
+}
+
 const manip::GraspResult& Match::shiftPlan(const manip::Scene& table, const std::string& neighbour,
                                            int square, unsigned part) {
   // Chains are tried shortest first, so the pushes they begin with are asked for again; the
@@ -125,11 +158,12 @@ bool Match::extendChain(MoveRecord& move) {
   // The cached pushes were planned on the table feasibility expected, not on this one.
   shift_plans_.clear();
   bool found = false;
-  for (int pushes = 1; pushes <= options_.max_shifts && !found; ++pushes)
+  const int left = options_.max_shifts - static_cast<int>(shifts_.size());
+  for (int pushes = 1; pushes <= left && !found; ++pushes)
     found = fillByShifts(scene_, turn_, square, newPieces(square), pushes);
   move.planning_time += feasibility_time_;
   feasibility_time_ = 0.0;
-  if (!found) planned_ = failed;  // the new piece's own failure is the one to report
+  if (!found) planned_ = failed;  // the failure replanAfterShift found is the one to report
   return found;
 }
 
