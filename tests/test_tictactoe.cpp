@@ -169,8 +169,9 @@ TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
 }
 
 // Square 1, on the far edge, walled in by its neighbours: blue 5 is pushed into it, blue 8 into
-// square 5, and the new piece put on square 8, a chain of two pushes (game 65 of the README's
-// 1000, read from the camera as there; blue's first choice of square 2 is refused). Square 2
+// square 5, and the new piece put on square 8, a chain of two pushes (the squares and seed of
+// game 65 of a 1000-game run, read from the camera with the config's seed as that run did
+// before cameras were seeded per game; blue's first choice of square 2 is refused). Square 2
 // is filled from the centre before it.
 TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
   std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
@@ -190,7 +191,8 @@ TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
   EXPECT_GE(moves_rechecked, 12);
 }
 
-// Game 199 of the README's 1000, read from the camera as there: blue's square 2 is filled from
+// The squares and seed of game 199 of a 1000-game run, read from the camera with the config's
+// seed as that run did before cameras were seeded per game: blue's square 2 is filled from
 // the centre, blue2 pushed in with blue0 pushed aside and back on the way. blue0 comes back
 // 2.7 mm nearer the centre, so the new piece no longer fits there: the bracket would touch
 // blue0, and blue0, now too near its neighbours, cannot be pushed aside again. The chain goes
