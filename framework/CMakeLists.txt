@@ -1,4 +1,5 @@
 add_library(manip SHARED
+  src/check/path_recheck.cpp
   src/check/push_rule.cpp
   src/collision/object_table.cpp
   src/config/camera_calibration.cpp

@@ -8,6 +8,7 @@
 #include <functional>
 #include <random>
 
+#include "manip/check/path_recheck.hpp"
 #include "manip/check/push_rule.hpp"
 #include "manip/robot.hpp"
 #include "path_check.hpp"
@@ -354,6 +355,31 @@ TEST_F(RealArm, RecheckPathJudgesTheWholePath) {
   ASSERT_TRUE(problem.has_value());
   EXPECT_NE(problem->find("deg off the fingers on segment 4"), std::string::npos) << *problem;
   EXPECT_EQ(test::recheckPath(robot_->arm(), world, sideways, 0.0005), std::nullopt);
+}
+
+// The re-check of a whole result, as `tictactoe --recheck` and the game tests use it: a carry
+// judged by the push rule with its piece attached, a phase that only moves the arm judged by
+// collisions with the pieces where they stand.
+TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
+  const Path push = ikPath(line(kStart, 0.0, 20 * kMm), 40);
+  const Path sideways = ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45);
+  const PlanarPose held = fk(push.front());
+  const auto judged = [&](const Phase& phase) {
+    auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot_->arm());
+    world->addObject({"piece", Shape::cylinder(0.0185, 0.030), {held.x, held.y, 0.0}, 0.0});
+    GraspResult result;
+    result.phases = {phase};
+    return check::recheckResult(robot_->arm(), *world, Request::moveTo("piece", {0.0, 0.0}), result,
+                                0.0005);
+  };
+  EXPECT_EQ(judged({"deliver", "piece", push, 0.0, {}}), std::vector<std::string>{});
+  const auto pushed_off = judged({"deliver", "piece", sideways, 0.0, {}});
+  ASSERT_EQ(pushed_off.size(), 1u);
+  EXPECT_EQ(pushed_off[0].rfind("piece deliver: c-bracket rule broken", 0), 0u) << pushed_off[0];
+  // The same straight push without the piece attached: the back plate runs into it.
+  const auto not_carried = judged({"rest", "piece", push, 0.0, {}});
+  ASSERT_EQ(not_carried.size(), 1u);
+  EXPECT_EQ(not_carried[0].rfind("piece rest: collision", 0), 0u) << not_carried[0];
 }
 
 }  // namespace

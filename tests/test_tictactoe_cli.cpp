@@ -130,6 +130,8 @@ TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
   move.placement_error = 0.004;
   move.relocations = 2;
   report.moves = {move, MoveRecord{}};
+  report.requests_rechecked = 4;
+  report.recheck_problems = {"blue1 to square 2, blue1 deliver: c-bracket rule broken"};
   const GameReport back = gameReportFromJson(toJson(report));
   EXPECT_EQ(back.completed, report.completed);
   EXPECT_EQ(back.winner, Colour::green);
@@ -142,6 +144,8 @@ TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
   EXPECT_DOUBLE_EQ(back.moves[0].planning_time, 1.25);
   EXPECT_DOUBLE_EQ(back.moves[0].placement_error, 0.004);
   EXPECT_EQ(back.moves[0].relocations, 2);
+  EXPECT_EQ(back.requests_rechecked, 4);
+  EXPECT_EQ(back.recheck_problems, report.recheck_problems);
 
   Tally tally;
   tally.add(7, report);
@@ -150,6 +154,22 @@ TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
   EXPECT_EQ(summary["stopped"][0]["game"], 7);
   EXPECT_EQ(summary["squares_refused"], 3);
   EXPECT_EQ(summary["relocations"], 2);
+  EXPECT_EQ(summary["recheck"]["requests"], 4);
+  EXPECT_EQ(summary["recheck"]["problems"][0]["game"], 7);
+}
+
+TEST(TicTacToeCli, RecheckJudgesEveryRequestPlayed) {
+  // Without --recheck the summary has no re-check; with it, every request of the game was
+  // re-checked (the checker itself is tested on bad paths in test_push_rule.cpp).
+  const auto plain = summaryOf(
+      manip::test::runCommand(game("--games 1 --seed 1 --board world --json 2>/dev/null")));
+  EXPECT_FALSE(plain.contains("recheck"));
+  const auto checked = summaryOf(manip::test::runCommand(
+      game("--games 1 --seed 1 --board world --recheck --json 2>/dev/null")));
+  ASSERT_TRUE(checked.contains("recheck")) << checked.dump();
+  EXPECT_GE(checked["recheck"]["requests"].get<int>(), checked["pieces_placed"].get<int>());
+  EXPECT_EQ(checked["recheck"]["problems"], nlohmann::json::array()) << checked.dump(2);
+  EXPECT_EQ(checked["pieces_placed"], plain["pieces_placed"]);
 }
 
 }  // namespace

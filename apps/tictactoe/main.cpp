@@ -64,7 +64,10 @@ int main(int argc, char** argv) {
       "each into the square the one before left (0: never)")(
       "jobs", po::value<int>()->default_value(1),
       "play the games in this many processes (same figures as one; for long runs)")(
-      "json", "print a JSON summary on stdout");
+      "recheck",
+      "re-check every request played, independently of the planners: the plane checker with no "
+      "padding at 0.5 mrad, and carrying by the data sheet's push rule; the problems found are in "
+      "the summary")("json", "print a JSON summary on stdout");
   try {
     po::variables_map vm;
     if (!manip::cli::parseCommandLine(argc, argv, options, vm)) return 0;
@@ -166,6 +169,7 @@ int main(int argc, char** argv) {
         match_options.seed = game_seed;
         match_options.board = board.get();
         match_options.max_shifts = max_shifts;
+        match_options.recheck = vm.count("recheck") > 0;
         Match match(robot, layout, blue, green, match_options, say, std::cerr, recording);
         const GameReport report = match.play(std::cin);
         sink(g, report);

@@ -321,6 +321,15 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
   const manip::GraspResult result =
       unchanged ? grasper_.execute(scene_, request, planned.result) : grasper_.run(scene_, request);
   if (options_.on_move) options_.on_move(scene_, request, result);
+  // A re-plan after a slip started from a table the game did not see.
+  if (options_.recheck && result.ok && result.replans == 0) {
+    ++report.requests_rechecked;
+    for (const std::string& problem : recheckMove(robot_, scene_, request, result)) {
+      progress_ << "  re-check: " << problem << "\n";
+      report.recheck_problems.push_back(request.object + " to square " + std::to_string(square) +
+                                        ", " + problem);
+    }
+  }
   // A plan executed as made was counted at feasibility; re-plans after a slip were not.
   move.planning_time += result.planning_time - (unchanged ? planned.result.planning_time : 0.0);
   if (replay_) replay_->addResult(result);

@@ -24,6 +24,8 @@ struct MatchOptions {
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
   int max_shifts = 2;  // a walled-in square filled by a chain of up to this many same-colour pushes
   BoardSource* board = nullptr;  // where the board is read from; null: the world (worldBoard)
+  // Every request played re-checked independently (recheckMove), its problems in the report.
+  bool recheck = false;
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
       on_move;
@@ -47,9 +49,18 @@ struct GameReport {
   std::string failure;     // why an uncompleted game stopped
   bool arm_fault = false;  // the actuator stopped with a fault: no further game can be played
   bool board_cleared = false;
-  int squares_refused = 0;  // squares the robot could not reach when a player chose them
-  bool stuck = false;       // no empty square could be reached: the board was swept early
+  int squares_refused = 0;     // squares the robot could not reach when a player chose them
+  bool stuck = false;          // no empty square could be reached: the board was swept early
+  int requests_rechecked = 0;  // with MatchOptions::recheck
+  std::vector<std::string> recheck_problems;  // what the re-check found ("request 3: ...")
 };
+
+// Every phase of a request played from `table` re-checked independently of the planners
+// (manip/check/path_recheck.hpp): the plane checker, unpadded, at 0.5 mrad, and a carrying
+// phase by the data sheet's push rule. One line per phase that fails.
+std::vector<std::string> recheckMove(const manip::Robot& robot, const manip::Scene& table,
+                                     const manip::Request& request,
+                                     const manip::GraspResult& result);
 
 class Match {
  public:

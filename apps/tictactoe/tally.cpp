@@ -22,6 +22,8 @@ nlohmann::json toJson(const GameReport& report) {
           {"squares_refused", report.squares_refused},
           {"failure", report.failure},
           {"arm_fault", report.arm_fault},
+          {"requests_rechecked", report.requests_rechecked},
+          {"recheck_problems", report.recheck_problems},
           {"moves", moves}};
 }
 
@@ -36,6 +38,8 @@ GameReport gameReportFromJson(const nlohmann::json& json) {
   report.squares_refused = json.at("squares_refused").get<int>();
   report.failure = json.at("failure").get<std::string>();
   report.arm_fault = json.at("arm_fault").get<bool>();
+  report.requests_rechecked = json.at("requests_rechecked").get<int>();
+  report.recheck_problems = json.at("recheck_problems").get<std::vector<std::string>>();
   for (const auto& move : json.at("moves")) {
     MoveRecord record;
     record.ok = move.at("ok").get<bool>();
@@ -64,28 +68,35 @@ void Tally::add(int game, const GameReport& report) {
   }
   if (!report.completed && report.failure.rfind("sweep", 0) == 0) ++failures_["sweep"];
   refused_ += report.squares_refused;
+  rechecked_ += report.requests_rechecked;
+  for (const std::string& problem : report.recheck_problems)
+    recheck_problems_.push_back({{"game", game}, {"problem", problem}});
   if (!report.completed && !report.failure.empty())
     stopped_.push_back({{"game", game}, {"reason", report.failure}});
 }
 
 nlohmann::json Tally::summary(int games, const std::string& board_from) const {
-  return {{"games", games},
-          {"board_from", board_from},
-          {"completed", completed_},
-          {"boards_cleared", cleared_},
-          {"pieces_placed", placed_},
-          {"failures", failures_},
-          {"stopped", stopped_},
-          {"results", winners_},
-          {"squares_refused", refused_},
-          {"relocations", relocated_},
-          {"planning_time_s",
-           {{"p50", percentile(planning_, 0.5)},
-            {"p95", percentile(planning_, 0.95)},
-            {"p99", percentile(planning_, 0.99)},
-            {"max", percentile(planning_, 1.0)}}},
-          {"placement_error_m",
-           {{"p50", percentile(placement_, 0.5)}, {"max", percentile(placement_, 1.0)}}}};
+  nlohmann::json summary = {
+      {"games", games},
+      {"board_from", board_from},
+      {"completed", completed_},
+      {"boards_cleared", cleared_},
+      {"pieces_placed", placed_},
+      {"failures", failures_},
+      {"stopped", stopped_},
+      {"results", winners_},
+      {"squares_refused", refused_},
+      {"relocations", relocated_},
+      {"planning_time_s",
+       {{"p50", percentile(planning_, 0.5)},
+        {"p95", percentile(planning_, 0.95)},
+        {"p99", percentile(planning_, 0.99)},
+        {"max", percentile(planning_, 1.0)}}},
+      {"placement_error_m",
+       {{"p50", percentile(placement_, 0.5)}, {"max", percentile(placement_, 1.0)}}}};
+  if (rechecked_ > 0)
+    summary["recheck"] = {{"requests", rechecked_}, {"problems", recheck_problems_}};
+  return summary;
 }
 
 void Tally::print(std::ostream& out, int games) const {
@@ -106,6 +117,12 @@ void Tally::print(std::ostream& out, int games) const {
   std::snprintf(line, sizeof line, "  placement error: p50 %.1f mm, max %.1f mm\n",
                 percentile(placement_, 0.5) * 1e3, percentile(placement_, 1.0) * 1e3);
   out << line;
+  if (rechecked_ > 0) {
+    out << "  re-checked: " << rechecked_ << " requests, " << recheck_problems_.size()
+        << " problems\n";
+    for (const auto& found : recheck_problems_)
+      out << "    game " << found["game"] << ": " << found["problem"].get<std::string>() << "\n";
+  }
 }
 
 }  // namespace tictactoe

@@ -30,6 +30,8 @@ class Tally {
   std::map<std::string, int> failures_, winners_;
   nlohmann::json stopped_ = nlohmann::json::array();  // why each uncompleted game ended
   std::vector<double> planning_, placement_;
+  int rechecked_ = 0;
+  nlohmann::json recheck_problems_ = nlohmann::json::array();  // {game, problem}
 };
 
 }  // namespace tictactoe

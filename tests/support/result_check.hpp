@@ -16,20 +16,9 @@ inline void recheckResult(const Robot& robot, const Scene& scene, const Request&
                           const GraspResult& result) {
   auto world = makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
   for (const auto& o : scene.objects) world->addObject(o.spec);
-  for (const Phase& phase : result.phases) {
-    if (phase.name == "sweep") continue;  // the swing pushes pieces on purpose
-    const std::string& object = phase.object.empty() ? request.object : phase.object;
-    std::optional<BracketRule> rule;
-    if (phase.name == "deliver") {
-      world->setObjectMode(object, ObjectMode::attached, phase.path.front());
-      rule = BracketRule{};
-    }
-    const auto problem = recheckPath(robot.arm(), *world, phase.path, 0.0005, rule);
-    EXPECT_FALSE(problem.has_value()) << object << " " << phase.name << ": " << *problem;
-    // Released where it was carried to: the next phases see it there.
-    if (phase.name == "deliver")
-      world->setObjectMode(object, ObjectMode::obstacle, phase.path.back());
-  }
+  for (const std::string& problem :
+       check::recheckResult(robot.arm(), *world, request, result, 0.0005))
+    ADD_FAILURE() << problem;
 }
 
 }  // namespace manip::test

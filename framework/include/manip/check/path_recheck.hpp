@@ -1,0 +1,37 @@
+// An independent re-check of returned paths, written without the planners' code: every
+// straight joint-space segment walked at a finer resolution than a planner uses, each
+// configuration checked for joint limits and collisions, and a carrying path judged by the
+// data sheet's push rule (push_rule.hpp) on its continuous motion. The tests re-check every
+// path they are given with it, and `tictactoe --recheck` every move it plays.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manip/check/push_rule.hpp"
+#include "manip/collision_world.hpp"
+#include "manip/grasper.hpp"
+
+namespace manip::check {
+
+// Why `path` breaks `rule` ("c-bracket rule broken: ... (worst ... deg over ... chords)"), or
+// nullopt when it keeps it.
+MANIP_API std::optional<std::string> recheckPushRule(const ArmModel& arm, const Path& path,
+                                                     const PushRule& rule);
+
+// Why `path` leaves the joint limits or collides in `world`, walked in joint steps of at most
+// `resolution` rad, or, given `rule`, breaks the push rule; nullopt when it keeps them all.
+MANIP_API std::optional<std::string> recheckPath(const ArmModel& arm, const CollisionWorld& world,
+                                                 const Path& path, double resolution,
+                                                 const std::optional<PushRule>& rule = {});
+
+// Every phase of `result` re-checked in `world`, which must hold the request's table as it was
+// before, unpadded: a deliver phase with its object attached and judged by the push rule,
+// every other phase collision-free among the objects where they then stand (a sweep is left
+// out: it pushes pieces on purpose). One line per phase that fails ("blue1 deliver: ...").
+MANIP_API std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& world,
+                                                 const Request& request, const GraspResult& result,
+                                                 double resolution);
+
+}  // namespace manip::check

@@ -1,0 +1,69 @@
+#include "manip/check/path_recheck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace manip::check {
+
+std::optional<std::string> recheckPushRule(const ArmModel& arm, const Path& path,
+                                           const PushRule& rule) {
+  const PushReport report = checkPushRule(path, toolPoseOf(arm), rule);
+  if (report.ok()) return std::nullopt;
+  std::ostringstream what;
+  what << "c-bracket rule broken: " << report.violation->describe() << std::fixed
+       << std::setprecision(1) << " (worst " << report.worst_deviation * 180 / M_PI << " deg over "
+       << report.chords << " chords)";
+  return what.str();
+}
+
+std::optional<std::string> recheckPath(const ArmModel& arm, const CollisionWorld& world,
+                                       const Path& path, double resolution,
+                                       const std::optional<PushRule>& rule) {
+  auto fail = [](const std::string& what, size_t segment, double t) {
+    std::ostringstream out;
+    out << what << " on segment " << segment << " at t = " << t;
+    return std::optional<std::string>(out.str());
+  };
+  if (path.empty()) return std::string("empty path");
+  for (size_t s = 0; s + 1 < path.size(); ++s) {
+    const JointVector& a = path[s];
+    const JointVector& b = path[s + 1];
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
+    for (int k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      const JointVector q = a + (b - a) * t;
+      for (int j = 0; j < arm.dof(); ++j)
+        if (q[j] < arm.joints()[j].lower - 1e-12 || q[j] > arm.joints()[j].upper + 1e-12)
+          return fail("joint limit", s, t);
+      if (world.inCollision(q))
+        return fail("collision (" + world.explain(q)->describe() + ")", s, t);
+    }
+  }
+  // The carrying rule is one continuous motion: judged over the whole path, not per segment.
+  if (rule) return recheckPushRule(arm, path, *rule);
+  return std::nullopt;
+}
+
+std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& world,
+                                       const Request& request, const GraspResult& result,
+                                       double resolution) {
+  std::vector<std::string> problems;
+  for (const Phase& phase : result.phases) {
+    if (phase.name == "sweep") continue;
+    const std::string& object = phase.object.empty() ? request.object : phase.object;
+    const bool carries = phase.name == "deliver";
+    if (carries) world.setObjectMode(object, ObjectMode::attached, phase.path.front());
+    if (const auto problem =
+            recheckPath(arm, world, phase.path, resolution,
+                        carries ? std::optional<PushRule>(PushRule{}) : std::nullopt))
+      problems.push_back(object + " " + phase.name + ": " + *problem);
+    // Released where it was carried to: the next phases see it there.
+    if (carries) world.setObjectMode(object, ObjectMode::obstacle, phase.path.back());
+  }
+  return problems;
+}
+
+}  // namespace manip::check
