@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
       "jobs", po::value<int>()->default_value(1),
       "play the games in this many processes (same figures as one; for long runs)")(
       "recheck",
-      "re-check every request played, independently of the planners: the plane checker with no "
+      "re-check every request that succeeded without a re-plan (sweeps aside), independently of "
+      "the planners: the plane checker with no "
       "padding at 0.5 mrad, and carrying by the data sheet's push rule; the problems found are in "
       "the summary")("json", "print a JSON summary on stdout");
   try {

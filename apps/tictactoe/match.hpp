@@ -24,7 +24,8 @@ struct MatchOptions {
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
   int max_shifts = 2;  // a walled-in square filled by a chain of up to this many same-colour pushes
   BoardSource* board = nullptr;  // where the board is read from; null: the world (worldBoard)
-  // Every request played re-checked independently (recheckMove), its problems in the report.
+  // Every request that succeeded without a re-plan re-checked independently (recheckMove), its
+  // problems in the report.
   bool recheck = false;
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
@@ -52,7 +53,8 @@ struct GameReport {
   int squares_refused = 0;     // squares the robot could not reach when a player chose them
   bool stuck = false;          // no empty square could be reached: the board was swept early
   int requests_rechecked = 0;  // with MatchOptions::recheck
-  std::vector<std::string> recheck_problems;  // what the re-check found ("request 3: ...")
+  // What the re-check found ("blue1 to square 2, blue1 deliver: c-bracket rule broken: ...").
+  std::vector<std::string> recheck_problems;
 };
 
 // Every phase of a request played from `table` re-checked independently of the planners
