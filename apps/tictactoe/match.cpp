@@ -49,7 +49,8 @@ Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, Matc
       own_board_(options_.board
                      ? nullptr
                      : worldBoard(layout_, robot.actuator() && robot.actuator()->observer())),
-      board_(options_.board ? options_.board : own_board_.get()) {}
+      board_(options_.board ? options_.board : own_board_.get()),
+      recheck_world_(options_.recheck ? recheckWorld(robot) : nullptr) {}
 
 void Match::announce(const std::string& message) {
   say_ << message << "\n";
@@ -324,7 +325,8 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
   // A re-plan after a slip started from a table the game did not see.
   if (options_.recheck && result.ok && result.replans == 0) {
     ++report.requests_rechecked;
-    for (const std::string& problem : recheckMove(robot_, scene_, request, result)) {
+    for (const std::string& problem :
+         recheckMove(robot_.arm(), *recheck_world_, scene_, request, result)) {
       progress_ << "  re-check: " << problem << "\n";
       report.recheck_problems.push_back(request.object + " to square " + std::to_string(square) +
                                         ", " + problem);

@@ -57,11 +57,14 @@ struct GameReport {
   std::vector<std::string> recheck_problems;
 };
 
+// The world recheckMove copies: the plane checker with no padding and no objects, whatever the
+// robot plans with (a path that touches nothing passes). Loaded once a game, not per request.
+std::unique_ptr<manip::CollisionWorld> recheckWorld(const manip::Robot& robot);
 // Every phase of a request played from `table` re-checked independently of the planners
-// (manip/check/path_recheck.hpp): the plane checker, unpadded, at 0.5 mrad, and a carrying
-// phase by the data sheet's push rule. One line per phase that fails.
-std::vector<std::string> recheckMove(const manip::Robot& robot, const manip::Scene& table,
-                                     const manip::Request& request,
+// (manip/check/path_recheck.hpp) in a copy of `empty` (recheckWorld) holding the table, at
+// 0.5 mrad, and a carrying phase by the data sheet's push rule. One line per phase that fails.
+std::vector<std::string> recheckMove(const manip::ArmModel& arm, const manip::CollisionWorld& empty,
+                                     const manip::Scene& table, const manip::Request& request,
                                      const manip::GraspResult& result);
 
 class Match {
@@ -163,6 +166,7 @@ class Match {
   manip::Scene scene_;
   std::unique_ptr<BoardSource> own_board_;  // when the options name none
   BoardSource* board_;
+  std::unique_ptr<manip::CollisionWorld> recheck_world_;  // with options_.recheck
   int pieces_made_ = 0;
   unsigned move_number_ = 0;  // moves tried this game: each plans with its own seed
   // This game's state between the states.
