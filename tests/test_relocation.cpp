@@ -25,6 +25,18 @@ class Relocating : public ::testing::Test {
   static double distance(const PlanarPose& pose, const Eigen::Vector2d& to) {
     return std::hypot(pose.x - to.x(), pose.y - to.y());
   }
+  // The moved piece on the target, every other piece back where it was (within 10 mm).
+  void expectEveryPieceWhereItBelongs(const GraspResult& ran) const {
+    ASSERT_EQ(ran.objects.size(), scene.objects.size());
+    for (const ObjectState& seen : ran.objects) {
+      const SceneObject* before = scene.find(seen.name);
+      ASSERT_NE(before, nullptr);
+      const Eigen::Vector2d belongs =
+          seen.name == request.object ? *request.target
+                                      : Eigen::Vector2d(before->spec.pose.x, before->spec.pose.y);
+      EXPECT_LT(distance(seen.pose, belongs), 0.010) << seen.name;
+    }
+  }
   std::unique_ptr<Robot> robot;
   Scene scene;
   Request request;
@@ -74,21 +86,11 @@ TEST_F(Relocating, RestorePutsTheBlockerBackInTheSimulator) {
   ASSERT_EQ(ran.phases.size(), 9u);
   EXPECT_EQ(ran.phases[8].object, ran.relocations[0].object);
   if (ran.replans == 0) test::recheckResult(*robot, scene, request, ran);
-  ASSERT_EQ(ran.objects.size(), scene.objects.size());
-  for (const ObjectState& seen : ran.objects) {
-    const SceneObject* before = scene.find(seen.name);
-    ASSERT_NE(before, nullptr);
-    const Eigen::Vector2d belongs = seen.name == request.object
-                                        ? *request.target
-                                        : Eigen::Vector2d(before->spec.pose.x, before->spec.pose.y);
-    EXPECT_LT(distance(seen.pose, belongs), 0.010) << seen.name;
-  }
+  expectEveryPieceWhereItBelongs(ran);
 }
 
 // The same blocked centre on the Bullet + OMPL setup, pushing the blocker aside: planned,
-// re-checked and run in the simulator. (Putting it back, restore, is not found there within
-// minutes: the push back into its walled square is a narrow passage that OMPL's one-tree RRT
-// over the plane pose misses, where the native search from both ends finds it in 0.3 s.)
+// re-checked and run in the simulator.
 TEST_F(Relocating, BlockedCentreAsideRunsWithBulletAndOmpl) {
   robot = Robot::load((test::sourceDir() / "config/handeye_bullet_ompl.yaml").string());
   request.relocate = Relocate::aside;
@@ -109,6 +111,30 @@ TEST_F(Relocating, BlockedCentreAsideRunsWithBulletAndOmpl) {
       EXPECT_LT(distance(object.pose, *request.target), 0.010);
     }
   EXPECT_TRUE(seen);
+}
+
+// And the scene's own request, restore, on Bullet + OMPL: the push back into the blocker's
+// walled square needs the fingers up to 25 deg off the direction of travel (a push along them
+// would take the wrist past its limits), which OMPL's plane search now has. Planned, re-checked
+// phase by phase, run in the simulator, every piece where it belongs.
+TEST_F(Relocating, RestorePutsTheBlockerBackWithBulletAndOmpl) {
+  robot = Robot::load((test::sourceDir() / "config/handeye_bullet_ompl.yaml").string());
+  request.relocate = Relocate::restore;
+  request.time_limit = 300.0;
+  // The config's iteration cap ends each search, never the clock: the same plan on any machine.
+  GrasperOptions options = GrasperOptions::fromConfig(robot->config());
+  options.relocation.max_attempt_time = 300.0;
+  Grasper grasper(*robot, options);
+  const GraspResult planned = grasper.plan(scene, request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 1u);
+  EXPECT_TRUE(planned.relocations[0].restored);
+  ASSERT_EQ(planned.phases.size(), 9u);
+  test::recheckResult(*robot, scene, request, planned);
+  resetSimulation(*robot, scene);
+  const GraspResult ran = grasper.execute(scene, request, planned);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  expectEveryPieceWhereItBelongs(ran);
 }
 
 TEST_F(Relocating, NothingMovableKeepsTheDirectMovesError) {

@@ -34,34 +34,73 @@ void setPose(const PlanarPose& pose, ob::State* state) {
   s->setYaw(pose.heading);
 }
 
-// The tool's plane pose, measured and interpolated along the shortest forward Dubins path
-// (manip/dubins.hpp: OMPL's own DubinsStateSpace aborts on poses many turn radii apart).
+// A push with the fingers a fixed `offset` off the direction of travel: the forward Dubins path
+// of a car whose heading is the direction of travel (the bracket's heading minus the offset),
+// the bracket turned `offset` from it all along. Offset 0 is the plain Dubins car; 20-30 deg
+// off, the same push often keeps the wrist inside its limits where one along the fingers
+// cannot (the cbracket plugin steers the same way).
+class OffsetPush {
+ public:
+  OffsetPush(const PlanarPose& from, const PlanarPose& to, double radius, double offset)
+      : path_(turned(from, -offset), turned(to, -offset), radius), offset_(offset) {}
+  bool valid() const { return path_.valid(); }
+  double length() const { return path_.length(); }
+  PlanarPose at(double distance) const { return turned(path_.at(distance), offset_); }
+
+ private:
+  static PlanarPose turned(PlanarPose pose, double by) {
+    pose.heading = wrapAngle(pose.heading + by);
+    return pose;
+  }
+  DubinsPath path_;
+  double offset_;
+};
+
+// The pushes from `from` to `to`, one per offset, valid ones only, shortest first.
+std::vector<OffsetPush> pushesBetween(const PlanarPose& from, const PlanarPose& to,
+                                      const PlaneCarryParameters& parameters) {
+  std::vector<OffsetPush> pushes;
+  for (const double offset : parameters.push_offsets) {
+    OffsetPush push(from, to, parameters.turning_radius, offset);
+    if (push.valid()) pushes.push_back(push);
+  }
+  std::stable_sort(pushes.begin(), pushes.end(), [](const OffsetPush& a, const OffsetPush& b) {
+    return a.length() < b.length();
+  });
+  return pushes;
+}
+
+// The tool's plane pose, measured and interpolated along the shortest of the offset pushes
+// between two poses (manip/dubins.hpp: OMPL's own DubinsStateSpace aborts on poses many turn
+// radii apart).
 class PushSpace : public ob::SE2StateSpace {
  public:
-  explicit PushSpace(double turning_radius) : radius_(turning_radius) {
+  explicit PushSpace(const PlaneCarryParameters& parameters) : parameters_(parameters) {
     setName("PushSpace" + getName());
   }
   bool isMetricSpace() const override { return false; }
   bool hasSymmetricDistance() const override { return false; }
   bool hasSymmetricInterpolate() const override { return false; }
   double distance(const ob::State* a, const ob::State* b) const override {
-    const DubinsPath path(poseOf(a), poseOf(b), radius_);
-    return path.valid() ? path.length() : std::numeric_limits<double>::infinity();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const double offset : parameters_.push_offsets) {
+      const OffsetPush push(poseOf(a), poseOf(b), parameters_.turning_radius, offset);
+      if (push.valid()) shortest = std::min(shortest, push.length());
+    }
+    return shortest;
   }
   void interpolate(const ob::State* from, const ob::State* to, double t,
                    ob::State* state) const override {
-    const DubinsPath path(poseOf(from), poseOf(to), radius_);
-    if (!path.valid()) {
+    const std::vector<OffsetPush> pushes = pushesBetween(poseOf(from), poseOf(to), parameters_);
+    if (pushes.empty()) {
       copyState(state, t < 1.0 ? from : to);
       return;
     }
-    PlanarPose p = t >= 1.0 ? poseOf(to) : path.at(t * path.length());
-    p.heading = wrapAngle(p.heading);
-    setPose(p, state);
+    setPose(t >= 1.0 ? poseOf(to) : pushes.front().at(t * pushes.front().length()), state);
   }
 
  private:
-  double radius_;
+  PlaneCarryParameters parameters_;
 };
 
 // OMPL's RRT with its goal-bias generator seeded per query, so that the same seed gives the
@@ -117,6 +156,12 @@ PlaneCarryParameters PlaneCarryParameters::read(PluginParams& params) {
   p.range = positive("carrying_range", p.range);
   p.margin = positive("carrying_margin", p.margin);
   p.goal_bias = params.number("carrying_goal_bias", p.goal_bias);
+  p.push_offsets = params.numbers("carrying_push_offsets", p.push_offsets);
+  if (p.push_offsets.empty())
+    params.fail("carrying_push_offsets", "'carrying_push_offsets' needs at least one offset");
+  for (const double offset : p.push_offsets)
+    if (!(std::abs(offset) < std::numbers::pi / 2))
+      params.fail("carrying_push_offsets", "'carrying_push_offsets' must lie within +-pi/2");
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     params.fail("carrying_goal_bias", "'carrying_goal_bias' must be between 0 and 1");
   return p;
@@ -146,19 +191,24 @@ class PlaneCarry::Query : public ob::MotionValidator {
     return configuration(poseOf(state), q) && validator_.stateValid(q);
   }
 
-  // The Dubins path from s1 to s2 as joint waypoints after `from` (the configuration at s1),
-  // each straight piece admissible, within limits and collision-free.
+  // The motion from s1 to s2 as joint waypoints after `from` (the configuration at s1): the
+  // first of the offset pushes between them, shortest first, whose every straight piece is
+  // admissible, within limits and collision-free. The same poses always give the same motion.
   bool follow(const ob::State* s1, const ob::State* s2, const JointVector& from,
               Path& waypoints) const {
-    const DubinsPath path(poseOf(s1), poseOf(s2), owner_.parameters_.turning_radius);
-    if (!path.valid()) return false;
+    for (const OffsetPush& push : pushesBetween(poseOf(s1), poseOf(s2), owner_.parameters_))
+      if (followPush(push, from, waypoints)) return true;
+    return false;
+  }
+
+  bool followPush(const OffsetPush& push, const JointVector& from, Path& waypoints) const {
     const int steps = std::max(
-        1, static_cast<int>(std::ceil(path.length() / owner_.parameters_.waypoint_spacing)));
+        1, static_cast<int>(std::ceil(push.length() / owner_.parameters_.waypoint_spacing)));
     const size_t first = waypoints.size();
     JointVector previous = from;
     bool ok = true;
     for (int k = 1; k <= steps && ok; ++k)
-      ok = followPiece(path, path.length() * (k - 1) / steps, path.length() * k / steps, previous,
+      ok = followPiece(push, push.length() * (k - 1) / steps, push.length() * k / steps, previous,
                        waypoints, 0);
     ok = ok &&
          validator_.checkPieces(from, std::span<const JointVector>(waypoints).subspan(first)) ==
@@ -190,10 +240,9 @@ class PlaneCarry::Query : public ob::MotionValidator {
   // The piece of `path` between two distances along it, from `previous` (updated): the IK point
   // at its end, the nearest solution, when the straight joint motion there is admissible; else
   // the piece halved, a few times at most (a joint-space line bends off a tight arc).
-  bool followPiece(const DubinsPath& path, double from_distance, double to_distance,
+  bool followPiece(const OffsetPush& path, double from_distance, double to_distance,
                    JointVector& previous, Path& waypoints, int depth) const {
-    PlanarPose point = path.at(to_distance);
-    point.heading = wrapAngle(point.heading);
+    const PlanarPose point = path.at(to_distance);
     JointVector next = previous;
     if (!owner_.ik_.nearestSolution(point, owner_.parameters_.max_joint_jump, next)) return false;
     if (!validator_.constraint()->admissible(previous, next)) {
@@ -269,7 +318,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
                   "none of the " + std::to_string(problem.goals.size()) +
                       " goals is valid and on the IK branch the piece is carried on");
 
-  auto space = std::make_shared<PushSpace>(parameters_.turning_radius);
+  auto space = std::make_shared<PushSpace>(parameters_);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, low_x - parameters_.margin);
   bounds.setHigh(0, high_x + parameters_.margin);
@@ -311,7 +360,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     if (problem.cancel && problem.cancel->load()) return finish(PlanStatus::cancelled, "cancelled");
     return finish(budget.outOfIterations() ? PlanStatus::iteration_limit : PlanStatus::time_limit,
-                  "OMPL RRT over the tool's plane pose (Dubins, forward only) found no carrying "
+                  "OMPL RRT over the tool's plane pose (forward pushes and arcs) found no carrying "
                   "path within the " +
                       std::string(budget.outOfIterations() ? "iteration" : "time") + " limit");
   }

@@ -1,17 +1,20 @@
 // Carrying through OMPL: with a motion constraint the ompl planner searches over the tool's
-// plane pose (x, y, heading), an SE(2) space measured and interpolated along Dubins paths
-// (manip/dubins.hpp, after L. E. Dubins, American Journal of Mathematics 79, 1957): a Dubins
-// car moves only forwards along its heading, on straight lines and arcs of a least radius,
-// which is how a push-only bracket can move a piece (straight along its fingers, turning on
-// tight arcs).
+// plane pose (x, y, heading), an SE(2) space measured and interpolated along forward Dubins
+// paths (manip/dubins.hpp, after L. E. Dubins, American Journal of Mathematics 79, 1957) with
+// the fingers a fixed offset off the direction of travel: a Dubins car moves only forwards, on
+// straight lines and arcs of a least radius, which is how a push-only bracket can move a piece
+// (pushing inside the cone of its fingers, turning on tight arcs). Each motion keeps one of
+// `push_offsets`; a node may change it (the direction of travel turns, the fingers do not).
+// Without the offsets the push back into a walled square is often impossible: the wrist would
+// leave its limits where the same push 25 deg off stays inside them.
 //
 // Each pose maps to one joint configuration on the IK branch the piece was taken on (a carried
-// piece cannot change it). A motion between two poses is their Dubins path, followed by IK in
-// small steps, each step the solution nearest the one before; every straight joint piece
-// between them is judged by the motion constraint and checked for limits and collisions, so
-// the constraint stays the judge. OMPL's RRT grows one tree from the start, biased towards the
-// goals: its bidirectional planners grow the goal tree by interpolating away from the tree and
-// then check the motion back, which in a forward-only space is a different, looping path.
+// piece cannot change it). A motion between two poses is the shortest of their offset pushes that
+// holds, followed by IK in small steps, each step the solution nearest the one before; every
+// straight joint piece between them is judged by the motion constraint and checked for limits and
+// collisions, so the constraint stays the judge. OMPL's RRT grows one tree from the start, biased
+// towards the goals: its bidirectional planners grow the goal tree by interpolating away from the
+// tree and then check the motion back, which in a forward-only space is a different, looping path.
 //
 // Joint-space planning with the constraint's steered motions (the plugin's way without this)
 // stays available as `carrying: joint_space`; on the board's narrow gaps it rarely finds the
@@ -19,6 +22,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "manip/arm_model.hpp"
 #include "manip/ik_solver.hpp"
@@ -35,6 +39,9 @@ struct PlaneCarryParameters {
   double range = 0.05;              // m, the longest motion RRT adds at once
   double goal_bias = 0.2;           // of RRT's samples, a goal pose
   double margin = 0.15;             // m, the sampled area around the start and goal positions
+  // rad, the fingers' offsets off the direction of travel a motion may keep (0, +-12.5, +-25 deg)
+  std::vector<double> push_offsets{0.0, 0.2181661564992912, -0.2181661564992912, 0.4363323129985824,
+                                   -0.4363323129985824};
 
   // From the plugin's `carrying_*` parameters (docs/formats.md); errors at the key.
   static PlaneCarryParameters read(PluginParams& params);
