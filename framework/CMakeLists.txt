@@ -15,6 +15,7 @@ add_library(manip SHARED
   src/grasper/holds.cpp
   src/grasper/phases.cpp
   src/grasper/relocation.cpp
+  src/grasper/staging.cpp
   src/grasper/request_checks.cpp
   src/grasper/revalidate.cpp
   src/grasper/sequences.cpp

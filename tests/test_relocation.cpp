@@ -27,6 +27,10 @@ class Relocating : public ::testing::Test {
   }
   // The moved piece on the target, every other piece back where it was (within 10 mm).
   void expectEveryPieceWhereItBelongs(const GraspResult& ran) const {
+    expectEveryPieceWhereItBelongs(scene, request, ran);
+  }
+  static void expectEveryPieceWhereItBelongs(const Scene& scene, const Request& request,
+                                             const GraspResult& ran) {
     ASSERT_EQ(ran.objects.size(), scene.objects.size());
     for (const ObjectState& seen : ran.objects) {
       const SceneObject* before = scene.find(seen.name);
@@ -176,18 +180,62 @@ TEST_F(Relocating, AMissingTargetIsAnInvalidRequest) {
   EXPECT_THAT(planned.message, HasSubstr("needs 'target'"));
 }
 
-// config/scenes/last_corner.yaml: every square taken but the far corner. No push sequence the
-// Grasper can find puts a piece there, and it says so precisely; the centre piece can be
-// pushed in, which is how the game fills the corner (test_tictactoe).
-TEST_F(Relocating, TheLastCornerIsReportedUnreachableButTheCentrePieceGoesIn) {
+// config/scenes/last_corner.yaml: every square taken but the far corner. No blocker can be
+// pushed aside, and no carry on the IK branch the piece is taken on from the spawn gets there;
+// set down beside the board and taken again from another side, it does. The centre piece can
+// also be pushed in, which is how the game filled the corner before (test_tictactoe).
+TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
   const Scene corner = Scene::load((test::sourceDir() / "config/scenes/last_corner.yaml").string());
-  const GraspResult next = Grasper(*robot).plan(corner, *corner.request);
-  ASSERT_FALSE(next.ok);
-  EXPECT_EQ(next.error, ErrorKind::no_deliver_path) << next.message;
-  EXPECT_THAT(next.message, HasSubstr("cannot be carried there"));
-  EXPECT_THAT(next.message, HasSubstr("pushing objects aside did not help (tried "));
+  const Request& corner_request = *corner.request;
+  // Without the set-down, as before: no blocker can be pushed aside, and the carry on the
+  // branch the piece is taken on from the spawn cannot get there.
+  GrasperOptions no_staging = GrasperOptions::fromConfig(robot->config());
+  no_staging.relocation.max_staging_spots = 0;
+  const GraspResult direct = Grasper(*robot, no_staging).plan(corner, corner_request);
+  ASSERT_FALSE(direct.ok);
+  EXPECT_EQ(direct.error, ErrorKind::no_deliver_path) << direct.message;
+  EXPECT_THAT(direct.message, HasSubstr("cannot be carried there"));
+  EXPECT_THAT(direct.message, HasSubstr("pushing objects aside did not help (tried "));
+  EXPECT_THAT(direct.message, Not(HasSubstr("set down at")));
 
-  Request centre_in = *corner.request;
+  // With it: set down beside the board, taken again from another side (the IK branch changes
+  // there) and pushed in; the way home retraces the way in. Re-checked phase by phase.
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(corner, corner_request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 1u);
+  const Relocation& staged = planned.relocations[0];
+  EXPECT_EQ(staged.object, corner_request.object);
+  EXPECT_FALSE(staged.restored);
+  EXPECT_THAT(planned.message, HasSubstr("taken again from another side"));
+  std::vector<std::string> names;
+  for (const Phase& phase : planned.phases) {
+    names.push_back(phase.name);
+    EXPECT_EQ(phase.object, corner_request.object);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"grasp", "deliver", "grasp", "deliver", "disengage"}));
+  // The set-down spot is off the board, clear of every piece.
+  for (const auto& other : corner.objects) {
+    if (other.spec.name == corner_request.object) continue;
+    EXPECT_GT(distance(other.spec.pose, {staged.to.x, staged.to.y}), 0.037) << other.spec.name;
+  }
+  // The hold is taken again on the other IK branch (the elbow's sign), which a carry cannot
+  // change: the reason the set-down is needed.
+  const double elbow_first = planned.phases[1].path.back()[1];
+  const double elbow_second = planned.phases[3].path.back()[1];
+  EXPECT_LT(elbow_first * elbow_second, 0.0) << elbow_first << " then " << elbow_second;
+  test::recheckResult(*robot, corner, corner_request, planned);
+
+  // Run in the simulator, one leg at a time: the piece on square 2, every other piece where
+  // it was.
+  Scene table = corner;
+  resetSimulation(*robot, table);
+  const GraspResult ran = grasper.execute(table, corner_request, planned);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  expectEveryPieceWhereItBelongs(corner, corner_request, ran);
+
+  // The centre piece can still be pushed in instead (the game's shift).
+  Request centre_in = corner_request;
   centre_in.object = "blue4";
   const GraspResult in = Grasper(*robot).plan(corner, centre_in);
   ASSERT_TRUE(in.ok) << in.message;

@@ -368,8 +368,10 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
   scene_.arm = robot_.actuator()->jointState();
   move.relocations += static_cast<int>(result.relocations.size());
   for (const manip::Relocation& pushed : result.relocations)
-    announce("I pushed " + pushed.object + " out of the way" +
-             (pushed.restored ? " and back." : "."));
+    announce(pushed.object == piece
+                 ? "I set the piece down on the way and took it from another side."
+                 : "I pushed " + pushed.object + " out of the way" +
+                       (pushed.restored ? " and back." : "."));
   return true;
 }
 

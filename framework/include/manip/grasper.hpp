@@ -51,6 +51,12 @@ struct RelocationOptions {
   double clearance = 0.03;         // m, a spot keeps this much room around the other objects
   std::vector<double> spot_distances{0.07, 0.10, 0.13, 0.17};  // m, rings around the blocker
   int spot_directions = 12;                                    // points on each ring
+  // Setting the moved piece itself down on the way and taking it again from another side
+  // (its IK branch may change there, which it cannot while carried): tried when no blocker
+  // helps, at most `max_staging_spots` places on rings around the target.
+  int max_staging_spots = 6;
+  std::vector<double> staging_distances{0.10, 0.14, 0.18};  // m, rings around the target
+  int staging_directions = 16;                              // points on each ring
 };
 
 struct GrasperOptions {

@@ -110,9 +110,14 @@ GraspResult Grasper::follow(Scene& current, const Request& request, GraspResult 
 
 GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspResult planned) {
   // The plan's phases in runs of one object each: the pushes aside, the move, the pushes back.
+  // A piece set down on the way and taken again (its grasp after its deliver) starts a run.
   std::vector<std::pair<std::string, std::vector<Phase>>> steps;
   for (Phase& phase : planned.phases) {
-    if (steps.empty() || steps.back().first != phase.object) steps.push_back({phase.object, {}});
+    const bool taken_again = !steps.empty() && phase.name == "grasp" &&
+                             std::any_of(steps.back().second.begin(), steps.back().second.end(),
+                                         [](const Phase& p) { return p.name == "deliver"; });
+    if (steps.empty() || steps.back().first != phase.object || taken_again)
+      steps.push_back({phase.object, {}});
     steps.back().second.push_back(std::move(phase));
   }
   GraspResult total = planned;
@@ -131,6 +136,14 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
       step.target = Eigen::Vector2d(to.x, to.y);
       step.target_heading.reset();
       step.rest = RestType::settle;
+    } else if (const auto staged =
+                   std::find_if(planned.relocations.begin(), planned.relocations.end(),
+                                [&](const Relocation& r) { return r.object == request.object; });
+               staged != planned.relocations.end() && visits[object]++ == 0) {
+      // Set down on the way, left in the bracket: the next run takes it from there.
+      step.target = Eigen::Vector2d(staged->to.x, staged->to.y);
+      step.target_heading.reset();
+      step.rest = RestType::stay;
     }
     GraspResult part;
     part.ok = true;

@@ -59,9 +59,13 @@ std::string doneMessage(const Request& request, const GraspResult& result, const
   std::string message = "moved " + request.object + " to (" + std::to_string(request.target->x()) +
                         ", " + std::to_string(request.target->y()) + ")";
   for (const Relocation& r : result.relocations)
-    message += ", pushing " + r.object + " from (" + std::to_string(r.from.x) + ", " +
-               std::to_string(r.from.y) + ") to (" + std::to_string(r.to.x) + ", " +
-               std::to_string(r.to.y) + ")" + (r.restored ? " and back" : "") + " on the way";
+    if (r.object == request.object)
+      message += ", set down at (" + std::to_string(r.to.x) + ", " + std::to_string(r.to.y) +
+                 ") on the way and taken again from another side";
+    else
+      message += ", pushing " + r.object + " from (" + std::to_string(r.from.x) + ", " +
+                 std::to_string(r.from.y) + ") to (" + std::to_string(r.to.x) + ", " +
+                 std::to_string(r.to.y) + ")" + (r.restored ? " and back" : "") + " on the way";
   return message;
 }
 

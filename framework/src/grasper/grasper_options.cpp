@@ -26,6 +26,9 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation) {
   relocation.clearance = p.number("clearance", relocation.clearance);
   relocation.spot_distances = p.numbers("spot_distances", relocation.spot_distances);
   relocation.spot_directions = p.integer("spot_directions", relocation.spot_directions);
+  relocation.max_staging_spots = p.integer("max_staging_spots", relocation.max_staging_spots);
+  relocation.staging_distances = p.numbers("staging_distances", relocation.staging_distances);
+  relocation.staging_directions = p.integer("staging_directions", relocation.staging_directions);
   const auto share = [&](const char* key, double value) {
     if (!(value > 0.0 && value <= 1.0))
       p.fail(key, std::string("'") + key + "' is a share of the time: above 0, at most 1");
@@ -41,6 +44,12 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation) {
     if (!(d > 0.0)) p.fail("spot_distances", "every spot distance must be positive");
   if (relocation.spot_directions < 1)
     p.fail("spot_directions", "'spot_directions' must be at least 1");
+  if (relocation.max_staging_spots < 0)
+    p.fail("max_staging_spots", "'max_staging_spots' must not be negative");
+  for (const double d : relocation.staging_distances)
+    if (!(d > 0.0)) p.fail("staging_distances", "every staging distance must be positive");
+  if (relocation.staging_directions < 1)
+    p.fail("staging_directions", "'staging_directions' must be at least 1");
 }
 
 }  // namespace

@@ -111,13 +111,14 @@ Path Session::retreatFrom(const JointVector& q) const {
 }
 
 std::optional<Phase> Session::disengagePhase(const Path& retreat, const Path& carried,
-                                             size_t index) {
+                                             const Path& approached, size_t index) {
   // Home from the retreat's end, first with a small budget: the usual way out is open and found
   // within a few hundred iterations, and where it is not (the carry wound the arm round the
   // base, say) a search of the whole budget rarely finds the one narrow way back.
   std::optional<Phase> phase = planPhase("disengage", retreat.back(), {restState()}, nullptr,
                                          ErrorKind::no_rest_path, index, 1.0, kQuickIterations);
-  if (!phase && result_.error != ErrorKind::timeout) phase = retracePhase(retreat, carried, index);
+  if (!phase && result_.error != ErrorKind::timeout)
+    phase = retracePhase(retreat, carried, approached, index);
   if (!phase && result_.error != ErrorKind::timeout)
     phase = planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path,
                       index);
@@ -127,24 +128,47 @@ std::optional<Phase> Session::disengagePhase(const Path& retreat, const Path& ca
   return phase;
 }
 
-std::optional<Phase> Session::retracePhase(const Path& retreat, const Path& carried, size_t index) {
+std::optional<Phase> Session::retracePhase(const Path& retreat, const Path& carried,
+                                           const Path& approached, size_t index) {
   // The arm came in along `carried` with the piece in the bracket; with the piece left at the
   // target only the last stretch of that way, around the piece, is blocked. Back along it from
   // the latest configuration that the retreat's end reaches by a straight valid motion, then
-  // planned home from where the carry began.
+  // planned home from where the carry began; failing that, back along the grasp path too (and
+  // the way the arm reached the request's start, when known), planned home from the start of
+  // each. A piece set down and taken again from another side came in folded among the others:
+  // the way home from there is narrow, and the way it came is known.
   const MotionValidator check = validator();
   size_t open = 1;  // carried[0 .. open - 1] is a valid way back to carried[0]
   while (open < carried.size() && check.motionValid(carried[open], carried[open - 1])) ++open;
-  for (size_t k = open; k-- > 0;) {
-    if (!check.motionValid(retreat.back(), carried[k])) continue;
-    std::optional<Phase> home = planPhase("disengage", carried.front(), {restState()}, nullptr,
-                                          ErrorKind::no_rest_path, index);
-    if (!home) return std::nullopt;
-    Path path{retreat.back()};
-    for (size_t j = k + 1; j-- > 1;) path.push_back(carried[j]);
-    path.insert(path.end(), home->path.begin(), home->path.end());
-    home->path = std::move(path);
-    return home;
+  size_t k = open;
+  while (k-- > 0 && !check.motionValid(retreat.back(), carried[k])) {
+  }
+  if (k >= open) return std::nullopt;  // wrapped: no carry configuration in straight reach
+  Path back{retreat.back()};
+  for (size_t j = k + 1; j-- > 1;) back.push_back(carried[j]);
+  // Each earlier leg ends where the one after it begins.
+  const std::vector<const Path*> legs{&carried, &approached, &way_in_};
+  for (size_t leg = 0; leg < legs.size(); ++leg) {
+    const Path& l = *legs[leg];
+    if (leg > 0) {
+      const Path& after = *legs[leg - 1];
+      if (l.size() < 2 || (l.back() - after.front()).cwiseAbs().maxCoeff() > 1e-9) break;
+      for (size_t j = l.size() - 1; j > 0; --j)
+        if (!check.motionValid(l[j], l[j - 1])) return std::nullopt;
+      back.push_back(after.front());
+      for (size_t j = l.size() - 1; j-- > 1;) back.push_back(l[j]);
+    }
+    std::optional<Phase> home =
+        (l.front() - restState()).cwiseAbs().maxCoeff() < 1e-12
+            ? Phase{"disengage", object_ ? object_->spec.name : "", {restState()}, 0.0, {}}
+            : planPhase("disengage", l.front(), {restState()}, nullptr, ErrorKind::no_rest_path,
+                        index);
+    if (home) {
+      back.insert(back.end(), home->path.begin(), home->path.end());
+      home->path = std::move(back);
+      return home;
+    }
+    if (result_.error == ErrorKind::timeout) return std::nullopt;
   }
   return std::nullopt;
 }

@@ -12,16 +12,6 @@ namespace {
 // a few millimetres to spare: a pushed piece's path keeps this far from other objects.
 constexpr double kBracketHalfWidth = 0.03;
 
-// The radius of a circle around the object's footprint.
-double footprintRadius(const ObjectSpec& spec) {
-  if (spec.shape.kind == Shape::Kind::box) return spec.shape.box_size.head<2>().norm() / 2;
-  return spec.shape.radius;
-}
-
-Eigen::Vector2d positionOf(const SceneObject& object) {
-  return {object.spec.pose.x, object.spec.pose.y};
-}
-
 double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
@@ -52,6 +42,15 @@ bool freeHold(const CollisionWorld& world, const Eigen::Vector2d& p, double head
 
 }  // namespace
 
+double footprintRadius(const ObjectSpec& spec) {
+  if (spec.shape.kind == Shape::Kind::box) return spec.shape.box_size.head<2>().norm() / 2;
+  return spec.shape.radius;
+}
+
+Eigen::Vector2d positionOf(const SceneObject& object) {
+  return {object.spec.pose.x, object.spec.pose.y};
+}
+
 PlanarPose movedPose(const ArmModel& arm, const PlanarPose& before,
                      const std::vector<Phase>& phases) {
   const Phase* grasp = nullptr;
@@ -80,8 +79,7 @@ double RelocationPlanner::remaining() const {
 }
 
 GraspResult RelocationPlanner::move(const Scene& scene, const std::string& object,
-                                    const Eigen::Vector2d& to, double share, bool capped,
-                                    std::vector<std::string>* blockers) {
+                                    const Eigen::Vector2d& to, double share, const SubMove& how) {
   Request sub = request_;
   sub.type = request_.type == RequestType::check_movable ? RequestType::check_movable
                                                          : RequestType::move_to;
@@ -92,13 +90,15 @@ GraspResult RelocationPlanner::move(const Scene& scene, const std::string& objec
   // A sub-move that is followed by another must leave the arm clear of the piece.
   if (object != request_.object || request_.relocate == Relocate::restore)
     sub.rest = RestType::settle;
+  if (how.rest) sub.rest = *how.rest;
   sub.seed = request_.seed + 7919u * attempts_++;
   sub.time_limit = std::max(remaining() * share, 1e-9);
-  if (capped) sub.time_limit = std::min(sub.time_limit, options_.relocation.max_attempt_time);
+  if (how.capped) sub.time_limit = std::min(sub.time_limit, options_.relocation.max_attempt_time);
   Session session(robot_, options_, scene, sub);
+  session.setWayIn(how.way_in);
   GraspResult result = session.run();
   planning_time_ += result.planning_time;
-  if (blockers) *blockers = session.blockers();
+  if (how.blockers) *how.blockers = session.blockers();
   return result;
 }
 
@@ -107,8 +107,11 @@ GraspResult RelocationPlanner::plan() {
   if (!request_.target) return Session(robot_, options_, scene_, request_).run();
   const Eigen::Vector2d target = *request_.target;
   std::vector<std::string> seen;
+  SubMove direct_move;
+  direct_move.capped = false;
+  direct_move.blockers = &seen;
   GraspResult direct =
-      move(scene_, request_.object, target, options_.relocation.direct_share, false, &seen);
+      move(scene_, request_.object, target, options_.relocation.direct_share, direct_move);
   const bool may_help = direct.error != ErrorKind::invalid_request &&
                         direct.error != ErrorKind::start_in_collision &&
                         direct.error != ErrorKind::pickup_unreachable &&
@@ -129,6 +132,12 @@ GraspResult RelocationPlanner::plan() {
       if (auto planned = tryRelocation(*blocker, spot, graspable)) return *planned;
       if (!graspable) break;  // no other spot makes the blocker itself easier to take
     }
+  }
+  const std::vector<Eigen::Vector2d> staging = stagingSpots();
+  for (const Eigen::Vector2d& spot : staging) {
+    if (remaining() <= 0.0) break;
+    tried_.push_back(request_.object + " set down at " + at(spot));
+    if (auto planned = tryStaging(spot)) return *planned;
   }
   direct.planning_time = planning_time_;
   std::string tried;
@@ -287,7 +296,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
                                                             bool& graspable) {
   const RelocationOptions& o = options_.relocation;
   const std::string& name = blocker.spec.name;
-  GraspResult aside = move(scene_, name, spot, o.attempt_share, true);
+  GraspResult aside = move(scene_, name, spot, o.attempt_share, {});
   if (!aside.ok) {
     graspable = !aside.failed_step.starts_with("grasp");
     return std::nullopt;
@@ -297,7 +306,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
     if (object.spec.name == name)
       object.spec.pose = movedPose(robot_.arm(), object.spec.pose, aside.phases);
   cleared.arm = aside.phases.back().path.back();
-  GraspResult main = move(cleared, request_.object, *request_.target, o.attempt_share, true);
+  GraspResult main = move(cleared, request_.object, *request_.target, o.attempt_share, {});
   if (!main.ok) return std::nullopt;
   GraspResult combined = main;
   combined.phases = aside.phases;
@@ -309,7 +318,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
       if (object.spec.name == request_.object)
         object.spec.pose = movedPose(robot_.arm(), object.spec.pose, main.phases);
     done.arm = main.phases.back().path.back();
-    GraspResult back = move(done, name, positionOf(blocker), o.attempt_share, true);
+    GraspResult back = move(done, name, positionOf(blocker), o.attempt_share, {});
     if (!back.ok) return std::nullopt;
     combined.phases.insert(combined.phases.end(), back.phases.begin(), back.phases.end());
     relocation.restored = true;

@@ -5,7 +5,10 @@
 // to the nearest free spot that keeps clear of the move, and the move planned again in the
 // scene as it would then be. With `restore` the blocker is pushed back afterwards. Every
 // sub-move is an ordinary move of the Grasper: its carrying obeys the push rule and it is
-// checked against where every object is at that moment.
+// checked against where every object is at that moment. When no blocker helps, the moved piece
+// itself may be set down near the target and taken again from another side: a regrasp (T.
+// Lozano-Perez et al., "Handey: a robot system that recognizes, plans, and manipulates", ICRA
+// 1987), which lets the arm change its IK branch, as it cannot with the piece in the bracket.
 #pragma once
 
 #include <optional>
@@ -24,10 +27,16 @@ class RelocationPlanner {
   GraspResult plan();
 
  private:
-  // One plain move in `scene` (no relocation), within `share` of the time left and, when
-  // `capped`, at most max_attempt_time.
+  struct SubMove {
+    bool capped = true;            // at most max_attempt_time
+    std::optional<RestType> rest;  // replaces the sub-move's own (a piece set down to be taken
+                                   // again stays in the bracket: the arm goes on from there)
+    Path way_in;                   // how the arm reached the scene's arm pose (Session::setWayIn)
+    std::vector<std::string>* blockers = nullptr;  // out: the objects seen in the way
+  };
+  // One plain move in `scene` (no relocation), within `share` of the time left.
   GraspResult move(const Scene& scene, const std::string& object, const Eigen::Vector2d& to,
-                   double share, bool capped, std::vector<std::string>* blockers = nullptr);
+                   double share, const SubMove& how);
   // Blockers to try: movable objects that free the most holds (at the piece and, with the piece
   // carried, at the target) when out of the way, then those seen in the way, then those near
   // the move's line.
@@ -43,6 +52,11 @@ class RelocationPlanner {
   // blocker could not even be taken.
   std::optional<GraspResult> tryRelocation(const SceneObject& blocker, const Eigen::Vector2d& spot,
                                            bool& graspable);
+  // Free, reachable places near the target to set the moved piece down on the way, those
+  // from which a free hold at the target points first.
+  std::vector<Eigen::Vector2d> stagingSpots() const;
+  // The move with the piece set down at `spot` and taken again from another side, or nullopt.
+  std::optional<GraspResult> tryStaging(const Eigen::Vector2d& spot);
   double remaining() const;
 
   Robot& robot_;
@@ -54,6 +68,10 @@ class RelocationPlanner {
   double planning_time_ = 0.0;
   std::vector<std::string> tried_;  // for the message when nothing works
 };
+
+// The radius of a circle around the object's footprint.
+double footprintRadius(const ObjectSpec& spec);
+Eigen::Vector2d positionOf(const SceneObject& object);
 
 // Where `object` ends after the phases of its move: carried from its hold at the grasp phase's
 // end to the deliver phase's end.

@@ -158,7 +158,9 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
     }
     const Path retreat = retreatFrom(delivered);
     if (!retreat.empty()) {
-      if (std::optional<Phase> away = disengagePhase(retreat, carry->path, phases.size() + 1)) {
+      const Path& approached = phases.empty() ? Path{} : phases.back().path;
+      if (std::optional<Phase> away =
+              disengagePhase(retreat, carry->path, approached, phases.size() + 1)) {
         phases.push_back(std::move(*carry));
         phases.push_back(std::move(*away));
         return true;

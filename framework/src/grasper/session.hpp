@@ -54,6 +54,9 @@ class Session {
   // The objects seen in the way, in the order first met: in contacts that ruled out a hold or
   // made a phase's start invalid.
   const std::vector<std::string>& blockers() const { return blockers_; }
+  // How the arm reached the scene's arm pose (a path ending there), for a disengage that finds
+  // no way home to retrace: after the request's own way in, this one.
+  void setWayIn(Path way_in) { way_in_ = std::move(way_in); }
 
  private:
   // --- request checks (request_checks.cpp)
@@ -97,10 +100,13 @@ class Session {
   std::optional<Phase> graspPhase(const std::vector<GraspCandidate>& candidates, size_t index,
                                   double share = 1.0);
   // Step 5: back off along the fingers (leaving the piece), then to the rest state; `carried`
-  // is the deliver path that brought the arm there.
-  std::optional<Phase> disengagePhase(const Path& retreat, const Path& carried, size_t index);
-  // The way home back along `carried`, for when planning from the retreat finds none.
-  std::optional<Phase> retracePhase(const Path& retreat, const Path& carried, size_t index);
+  // is the deliver path that brought the arm there, `approached` the grasp path before it.
+  std::optional<Phase> disengagePhase(const Path& retreat, const Path& carried,
+                                      const Path& approached, size_t index);
+  // The way home back along `carried` (and then `approached`), for when planning from the
+  // retreat finds none.
+  std::optional<Phase> retracePhase(const Path& retreat, const Path& carried,
+                                    const Path& approached, size_t index);
   Path retreatFrom(const JointVector& q) const;
   MotionValidator validator(const MotionConstraint* constraint = nullptr) const;
   double remaining() const;
@@ -142,6 +148,7 @@ class Session {
   unsigned round_ = 0;      // attempts at the whole move so far: each plans with other seeds
   bool timed_out_ = false;  // a planner call ran out of its share of the time
   std::vector<std::string> blockers_;
+  Path way_in_;
 };
 
 }  // namespace manip::grasper_detail

@@ -1,0 +1,98 @@
+// Setting the moved piece down on the way and taking it again from another side (relocation.hpp).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "relocation.hpp"
+
+namespace manip::grasper_detail {
+
+std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
+  const RelocationOptions& o = options_.relocation;
+  const SceneObject* moved = scene_.find(request_.object);
+  const Eigen::Vector2d to = *request_.target;
+  const double r = footprintRadius(moved->spec);
+  // The headings of the holds that carry the piece at the target without touching anything:
+  // the last push into the target runs roughly along one of them.
+  std::unique_ptr<CollisionWorld> world = planningWorld(robot_.world(), scene_, options_.padding);
+  world->moveObject(moved->spec.name, {to.x(), to.y(), moved->spec.pose.heading});
+  std::vector<double> free_headings;
+  IkSolutions solutions;
+  for (const double heading : sampledHeadings(options_.heading_step)) {
+    robot_.ik().solve({to.x(), to.y(), heading}, solutions);
+    bool free = false;
+    for (int s = 0; s < solutions.count && !free; ++s) {
+      world->setObjectMode(moved->spec.name, ObjectMode::attached, solutions.q[s]);
+      free = !world->inCollision(solutions.q[s]);
+      world->setObjectMode(moved->spec.name, ObjectMode::obstacle, solutions.q[s]);
+    }
+    if (free) free_headings.push_back(heading);
+  }
+  if (free_headings.empty()) return {};
+  std::vector<std::pair<std::pair<double, double>, Eigen::Vector2d>> ranked;
+  for (const double distance : o.staging_distances)
+    for (int k = 0; k < o.staging_directions; ++k) {
+      const double angle = -std::numbers::pi + 2 * std::numbers::pi * k / o.staging_directions;
+      const Eigen::Vector2d p = to + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      if (!scene_.onTable(p) || (p - positionOf(*moved)).norm() < r) continue;
+      double room = std::numeric_limits<double>::infinity();
+      for (const auto& other : scene_.objects)
+        if (&other != moved) room = std::min(room, (positionOf(other) - p).norm());
+      if (room < r + r + o.clearance) continue;
+      bool reachable = false;
+      for (int h = 0; h < 8 && !reachable; ++h) {
+        robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + h * std::numbers::pi / 4}, solutions);
+        reachable = !solutions.empty();
+      }
+      if (!reachable) continue;
+      // From the spot towards the target: how far that is off the nearest free hold's heading,
+      // in steps of 15 deg, then the most open spot.
+      const double towards = std::atan2(to.y() - p.y(), to.x() - p.x());
+      double off = std::numbers::pi;
+      for (const double heading : free_headings)
+        off = std::min(off, std::abs(wrapAngle(towards - heading)));
+      ranked.push_back({{std::floor(off / (std::numbers::pi / 12)), -room}, p});
+    }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::Vector2d> spots;
+  for (const auto& entry : ranked) {
+    if (static_cast<int>(spots.size()) >= o.max_staging_spots) break;
+    spots.push_back(entry.second);
+  }
+  return spots;
+}
+
+std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& spot) {
+  const RelocationOptions& o = options_.relocation;
+  // Set down and left in the bracket: the arm takes it again from where it stands, since the
+  // way from the spot to the rest pose and back may be the narrow part.
+  SubMove set_down;
+  set_down.rest = RestType::stay;
+  GraspResult down = move(scene_, request_.object, spot, o.attempt_share, set_down);
+  if (!down.ok) return std::nullopt;
+  Scene staged = scene_;
+  const SceneObject* moved = scene_.find(request_.object);
+  for (auto& object : staged.objects)
+    if (object.spec.name == request_.object)
+      object.spec.pose = movedPose(robot_.arm(), object.spec.pose, down.phases);
+  staged.arm = down.phases.back().path.back();
+  // The way the arm came, for a way home from the target that only retracing finds.
+  SubMove take_again;
+  for (const Phase& phase : down.phases)
+    take_again.way_in.insert(take_again.way_in.end(),
+                             phase.path.begin() + (take_again.way_in.empty() ? 0 : 1),
+                             phase.path.end());
+  GraspResult on = move(staged, request_.object, *request_.target, o.attempt_share, take_again);
+  if (!on.ok) return std::nullopt;
+  GraspResult combined = on;
+  combined.phases = down.phases;
+  combined.phases.insert(combined.phases.end(), on.phases.begin(), on.phases.end());
+  combined.relocations = {Relocation{request_.object, moved->spec.pose,
+                                     staged.find(request_.object)->spec.pose, false}};
+  combined.planning_time = planning_time_;
+  return combined;
+}
+
+}  // namespace manip::grasper_detail
