@@ -380,6 +380,9 @@ TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
   const auto not_carried = judged({"rest", "piece", push, 0.0, {}});
   ASSERT_EQ(not_carried.size(), 1u);
   EXPECT_EQ(not_carried[0].rfind("piece rest: collision", 0), 0u) << not_carried[0];
+  // A phase without waypoints is named, not read past its end.
+  EXPECT_EQ(judged({"deliver", "piece", {}, 0.0, {}}),
+            std::vector<std::string>{"piece deliver: the phase has no waypoints"});
 }
 
 }  // namespace

@@ -147,7 +147,7 @@ TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
   EXPECT_EQ(back.requests_rechecked, 4);
   EXPECT_EQ(back.recheck_problems, report.recheck_problems);
 
-  Tally tally;
+  Tally tally(true);
   tally.add(7, report);
   const auto summary = tally.summary(1, "world");
   EXPECT_EQ(summary["failures"]["timeout"], 1);
@@ -156,6 +156,13 @@ TEST(TicTacToeCli, AGameReportSurvivesItsJson) {
   EXPECT_EQ(summary["relocations"], 2);
   EXPECT_EQ(summary["recheck"]["requests"], 4);
   EXPECT_EQ(summary["recheck"]["problems"][0]["game"], 7);
+  // Asked for, the re-check is in the summary even when no request was re-checked.
+  GameReport none;
+  Tally asked(true), not_asked(false);
+  asked.add(1, none);
+  not_asked.add(1, none);
+  EXPECT_EQ(asked.summary(1, "world")["recheck"]["requests"], 0);
+  EXPECT_FALSE(not_asked.summary(1, "world").contains("recheck"));
 }
 
 TEST(TicTacToeCli, RecheckJudgesEveryRequestPlayed) {
@@ -170,6 +177,14 @@ TEST(TicTacToeCli, RecheckJudgesEveryRequestPlayed) {
   EXPECT_GE(checked["recheck"]["requests"].get<int>(), checked["pieces_placed"].get<int>());
   EXPECT_EQ(checked["recheck"]["problems"], nlohmann::json::array()) << checked.dump(2);
   EXPECT_EQ(checked["pieces_placed"], plain["pieces_placed"]);
+  // Two games in two workers re-check what two games in one process do.
+  const auto one = summaryOf(manip::test::runCommand(
+      game("--games 2 --seed 1 --board world --recheck --json 2>/dev/null")));
+  const auto two = summaryOf(manip::test::runCommand(
+      game("--games 2 --seed 1 --board world --recheck --jobs 2 --json 2>/dev/null")));
+  ASSERT_TRUE(two.contains("recheck")) << two.dump();
+  EXPECT_EQ(two["recheck"], one["recheck"]);
+  EXPECT_GT(two["recheck"]["requests"].get<int>(), checked["recheck"]["requests"].get<int>());
 }
 
 }  // namespace

@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       if (recording) replay.write(vm["record"].as<std::string>());
     };
 
-    Tally tally;
+    Tally tally(vm.count("recheck") > 0);
     if (jobs == 1) {
       int taken = 0;
       play([&] { return taken < games ? taken++ : -1; },

@@ -94,8 +94,7 @@ nlohmann::json Tally::summary(int games, const std::string& board_from) const {
         {"max", percentile(planning_, 1.0)}}},
       {"placement_error_m",
        {{"p50", percentile(placement_, 0.5)}, {"max", percentile(placement_, 1.0)}}}};
-  if (rechecked_ > 0)
-    summary["recheck"] = {{"requests", rechecked_}, {"problems", recheck_problems_}};
+  if (recheck_) summary["recheck"] = {{"requests", rechecked_}, {"problems", recheck_problems_}};
   return summary;
 }
 
@@ -117,7 +116,7 @@ void Tally::print(std::ostream& out, int games) const {
   std::snprintf(line, sizeof line, "  placement error: p50 %.1f mm, max %.1f mm\n",
                 percentile(placement_, 0.5) * 1e3, percentile(placement_, 1.0) * 1e3);
   out << line;
-  if (rechecked_ > 0) {
+  if (recheck_) {
     out << "  re-checked: " << rechecked_ << " requests, " << recheck_problems_.size()
         << " problems\n";
     for (const auto& found : recheck_problems_)

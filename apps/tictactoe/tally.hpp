@@ -19,6 +19,9 @@ GameReport gameReportFromJson(const nlohmann::json& json);
 
 class Tally {
  public:
+  // `rechecked`: the games re-check their requests (--recheck); the summary then says how many
+  // and what was found, even when none was.
+  explicit Tally(bool rechecked = false) : recheck_(rechecked) {}
   // `game` counts from 1.
   void add(int game, const GameReport& report);
   int completed() const { return completed_; }
@@ -30,6 +33,7 @@ class Tally {
   std::map<std::string, int> failures_, winners_;
   nlohmann::json stopped_ = nlohmann::json::array();  // why each uncompleted game ended
   std::vector<double> planning_, placement_;
+  bool recheck_ = false;
   int rechecked_ = 0;
   nlohmann::json recheck_problems_ = nlohmann::json::array();  // {game, problem}
 };

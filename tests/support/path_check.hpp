@@ -5,10 +5,7 @@
 // continuous motion, by 1 mm chords rather than a tolerance per sub-step, which adds up.
 #pragma once
 
-#include <cmath>
-#include <iomanip>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "manip/arm_model.hpp"

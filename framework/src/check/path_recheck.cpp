@@ -55,6 +55,10 @@ std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& worl
     if (phase.name == "sweep") continue;
     const std::string& object = phase.object.empty() ? request.object : phase.object;
     const bool carries = phase.name == "deliver";
+    if (phase.path.empty()) {
+      problems.push_back(object + " " + phase.name + ": the phase has no waypoints");
+      continue;
+    }
     if (carries) world.setObjectMode(object, ObjectMode::attached, phase.path.front());
     if (const auto problem =
             recheckPath(arm, world, phase.path, resolution,
