@@ -27,7 +27,7 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   # times slower, a search times out and the game takes another (valid) course.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
-    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn"
+    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached"
 fi
 
 # Each fuzz target for a few seconds (scripts/fuzz.sh; longer runs by hand).

@@ -93,6 +93,16 @@ struct SimulatedGame : ::testing::Test {
   int moves_rechecked = 0;
 
   // Random players unless `blue` and `green` are given.
+  // The robot config's Grasper options without setting the piece down on the way and taking
+  // it again (relocation.max_staging_spots 0): for the games that show the chains of pushes,
+  // which a set-down now often makes unneeded.
+  manip::GrasperOptions withoutSetDowns() const {
+    manip::GrasperOptions options = manip::GrasperOptions::fromConfig(robot->config());
+    options.relocation.max_staging_spots = 0;
+    return options;
+  }
+  std::optional<manip::GrasperOptions> grasper;  // unset: the config's
+
   GameReport play(Supply supply, unsigned seed, double move_time_limit = 30.0,
                   BoardSource* board = nullptr, Player blue = {}, Player green = {}) {
     MatchOptions options;
@@ -109,6 +119,7 @@ struct SimulatedGame : ::testing::Test {
       manip::test::recheckResult(*robot, before, request, result);
     };
     options.board = board;
+    options.grasper = grasper;
     Match match(*robot, Layout{}, blue ? blue : randomPlayer(rng),
                 green ? green : randomPlayer(rng), options, said, progress, nullptr);
     return match.play(no_input);
@@ -135,10 +146,18 @@ TEST_F(SimulatedGame, SeededSpawnGameEndsWithEveryPieceOnItsSquare) {
   EXPECT_NE(said.str().find("Sweeping the board."), std::string::npos);
 }
 
-// A player that plays `squares` in order.
+// A player that plays `squares` in order, skipping those taken; when they run out, the first
+// empty square.
 Player scripted(std::vector<int> squares) {
   auto next = std::make_shared<size_t>(0);
-  return [squares, next](const Board&, Colour) { return squares[(*next)++ % squares.size()]; };
+  return [squares, next](const Board& board, Colour) {
+    while (*next < squares.size()) {
+      const int square = squares[(*next)++];
+      if (board[square] == Colour::none) return square;
+    }
+    const std::vector<int> empty = emptySquares(board);
+    return empty.empty() ? 0 : empty.front();
+  };
 }
 
 // The game's last move goes to square 2, the far corner, with every other square taken: no push
@@ -146,6 +165,7 @@ Player scripted(std::vector<int> squares) {
 // why). The centre piece has the mover's colour, so it is pushed into square 2 and the new
 // piece put in the centre: the board is the one the player chose.
 TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
+  grasper = withoutSetDowns();
   const GameReport report =
       play(Supply::spawn, 1, 30.0, nullptr, scripted({4, 1, 3, 8, 2}), scripted({0, 5, 6, 7}));
   ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
@@ -168,12 +188,47 @@ TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
   EXPECT_GE(moves_rechecked, 10);  // the shift's two requests, each re-checked
 }
 
+// Game 17 of a 1000-game run (`tictactoe --games 1 --seed 16011`), read from the camera: green's
+// fourth piece goes to square 2, the far corner, with squares 1, 4 and 5 taken. It is set down
+// beside the board and taken again from another side, and green wins on the diagonal. Without
+// the set-down, square 2 is refused, and the game stops with it the last square left, as game
+// 17 did before.
+TEST_F(SimulatedGame, AWalledInCornerIsReachedBySettingThePieceDownOnTheWay) {
+  std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
+  const GameReport report = play(Supply::spawn, 16011, 30.0, camera.get(), scripted({1, 7, 8, 3}),
+                                 scripted({6, 5, 4, 2}));
+  if (std::getenv("DUMP_PROGRESS")) std::cerr << progress.str() << said.str();
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_EQ(report.squares_refused, 0) << progress.str();
+  EXPECT_EQ(report.winner, Colour::green);
+  ASSERT_EQ(report.moves.size(), 8u);
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010) << "square " << move.square;
+    EXPECT_EQ(report.board[move.square], move.colour) << "square " << move.square;
+  }
+  EXPECT_EQ(report.board, board(".bgbgggbb"));
+  EXPECT_THAT(said.str(), ::testing::HasSubstr(
+                              "I set the piece down on the way and took it from another side."));
+  EXPECT_EQ(moves_rechecked, 8);
+
+  // The same game without the set-down (the camera reads on; the board is the same).
+  grasper = withoutSetDowns();
+  said.str("");
+  const GameReport stopped = play(Supply::spawn, 16011, 30.0, camera.get(), scripted({1, 7, 8, 3}),
+                                  scripted({6, 5, 4, 2}));
+  EXPECT_FALSE(stopped.completed);
+  EXPECT_EQ(stopped.failure, "no_reachable_square: square(s) 2 left") << said.str();
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("Sorry! I cannot reach square 2."));
+}
+
 // Square 1, on the far edge, walled in by its neighbours: blue 5 is pushed into it, blue 8 into
 // square 5, and the new piece put on square 8, a chain of two pushes (the squares and seed of
 // game 65 of a 1000-game run, read from the camera with the config's seed as that run did
 // before cameras were seeded per game; blue's first choice of square 2 is refused). Square 2
 // is filled from the centre before it.
 TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
+  grasper = withoutSetDowns();
   std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
   const GameReport report = play(Supply::spawn, 64011, 30.0, camera.get(),
                                  scripted({5, 0, 8, 2, 6, 1}), scripted({7, 4, 3, 2}));
@@ -199,6 +254,7 @@ TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
 // on instead, planned on the table as seen: blue4 from square 7 into the centre, and the new
 // piece on square 7. (Before, the game stopped here with no_deliver_state.)
 TEST_F(SimulatedGame, AChainGoesOnWhenTheSquareItLeftNoLongerTakesThePiece) {
+  grasper = withoutSetDowns();
   std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
   const GameReport report = play(Supply::spawn, 198011, 30.0, camera.get(),
                                  scripted({6, 4, 7, 1, 2}), scripted({3, 8, 5, 2, 0}));

@@ -37,7 +37,8 @@ bool sameTable(const manip::Scene& a, const manip::Scene& b) {
 Match::Match(manip::Robot& robot, Layout layout, Player blue, Player green, MatchOptions options,
              std::ostream& say, std::ostream& progress, manip::Replay* replay)
     : robot_(robot),
-      grasper_(robot),
+      grasper_(robot, options.grasper ? *options.grasper
+                                      : manip::GrasperOptions::fromConfig(robot.config())),
       sweeper_(robot, sweepOptions(grasper_.options())),
       layout_(layout),
       blue_(std::move(blue)),

@@ -27,6 +27,8 @@ struct MatchOptions {
   // Every request that succeeded without a re-plan re-checked independently (recheckMove), its
   // problems in the report.
   bool recheck = false;
+  // The Grasper's options for every move; unset: those of the robot's config.
+  std::optional<manip::GrasperOptions> grasper;
   // Called after each move is run, with the table before it, the request and the result.
   std::function<void(const manip::Scene&, const manip::Request&, const manip::GraspResult&)>
       on_move;

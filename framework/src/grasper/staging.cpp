@@ -36,10 +36,16 @@ std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
       const double angle = -std::numbers::pi + 2 * std::numbers::pi * k / o.staging_directions;
       const Eigen::Vector2d p = to + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       if (!scene_.onTable(p) || (p - positionOf(*moved)).norm() < r) continue;
+      // Clear of every other object by `clearance`; room: the distance to the nearest.
       double room = std::numeric_limits<double>::infinity();
-      for (const auto& other : scene_.objects)
-        if (&other != moved) room = std::min(room, (positionOf(other) - p).norm());
-      if (room < r + r + o.clearance) continue;
+      bool clear = true;
+      for (const auto& other : scene_.objects) {
+        if (&other == moved) continue;
+        const double d = (positionOf(other) - p).norm();
+        room = std::min(room, d);
+        clear = clear && d >= r + footprintRadius(other.spec) + o.clearance;
+      }
+      if (!clear) continue;
       bool reachable = false;
       for (int h = 0; h < 8 && !reachable; ++h) {
         robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + h * std::numbers::pi / 4}, solutions);
@@ -71,7 +77,10 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& 
   SubMove set_down;
   set_down.rest = RestType::stay;
   GraspResult down = move(scene_, request_.object, spot, o.attempt_share, set_down);
-  if (!down.ok) return std::nullopt;
+  if (!down.ok) {
+    tried_.back() += std::string(" (no way there: ") + toString(down.error) + ")";
+    return std::nullopt;
+  }
   Scene staged = scene_;
   const SceneObject* moved = scene_.find(request_.object);
   for (auto& object : staged.objects)
@@ -85,7 +94,10 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& 
                              phase.path.begin() + (take_again.way_in.empty() ? 0 : 1),
                              phase.path.end());
   GraspResult on = move(staged, request_.object, *request_.target, o.attempt_share, take_again);
-  if (!on.ok) return std::nullopt;
+  if (!on.ok) {
+    tried_.back() += std::string(" (then ") + toString(on.error) + ")";
+    return std::nullopt;
+  }
   GraspResult combined = on;
   combined.phases = down.phases;
   combined.phases.insert(combined.phases.end(), on.phases.begin(), on.phases.end());
