@@ -383,6 +383,22 @@ TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
   // A phase without waypoints is named, not read past its end.
   EXPECT_EQ(judged({"deliver", "piece", {}, 0.0, {}}),
             std::vector<std::string>{"piece deliver: the phase has no waypoints"});
+  // Two phases that do not meet: the arm would jump between them.
+  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot_->arm());
+  GraspResult apart;
+  Path away = {push.back(), push.back() + JointVector::Constant(3, 0.01)};
+  Path elsewhere = {push.back() + JointVector::Constant(3, 0.02), push.back()};
+  apart.phases = {{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}};
+  const auto jumped = check::recheckResult(robot_->arm(), *world,
+                                           Request::moveTo("piece", {0.0, 0.0}), apart, 0.0005);
+  ASSERT_EQ(jumped.size(), 1u);
+  EXPECT_NE(jumped[0].find("rest: starts 0.010000 rad from where the phase before ended"),
+            std::string::npos)
+      << jumped[0];
+  apart.phases[1].path.front() = away.back();
+  EXPECT_EQ(check::recheckResult(robot_->arm(), *world, Request::moveTo("piece", {0.0, 0.0}), apart,
+                                 0.0005),
+            std::vector<std::string>{});
 }
 
 }  // namespace

@@ -125,7 +125,8 @@ TEST_F(Relocating, RestorePutsTheBlockerBackWithBulletAndOmpl) {
   robot = Robot::load((test::sourceDir() / "config/handeye_bullet_ompl.yaml").string());
   request.relocate = Relocate::restore;
   request.time_limit = 300.0;
-  // The config's iteration cap ends each search, never the clock: the same plan on any machine.
+  // The config's iteration cap ends each search, not the clock, unless the machine is several
+  // times slower than this one (a branch's first round has a tenth of the time).
   GrasperOptions options = GrasperOptions::fromConfig(robot->config());
   options.relocation.max_attempt_time = 300.0;
   Grasper grasper(*robot, options);
@@ -196,7 +197,7 @@ TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
   EXPECT_EQ(direct.error, ErrorKind::no_deliver_path) << direct.message;
   EXPECT_THAT(direct.message, HasSubstr("cannot be carried there"));
   EXPECT_THAT(direct.message, HasSubstr("pushing objects aside did not help (tried "));
-  EXPECT_THAT(direct.message, Not(HasSubstr("set down at")));
+  EXPECT_THAT(direct.message, Not(HasSubstr("down on the way")));
 
   // With it: set down beside the board, taken again from another side (the IK branch changes
   // there) and pushed in; the way home retraces the way in. Re-checked phase by phase.
@@ -214,7 +215,8 @@ TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
     EXPECT_EQ(phase.object, corner_request.object);
   }
   EXPECT_EQ(names, (std::vector<std::string>{"grasp", "deliver", "grasp", "deliver", "disengage"}));
-  // The set-down spot is off the board, clear of every piece.
+  // The set-down spot is on the table, clear of every piece.
+  EXPECT_TRUE(corner.onTable({staged.to.x, staged.to.y}));
   for (const auto& other : corner.objects) {
     if (other.spec.name == corner_request.object) continue;
     EXPECT_GT(distance(other.spec.pose, {staged.to.x, staged.to.y}), 0.037) << other.spec.name;
@@ -224,6 +226,16 @@ TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
   const double elbow_first = planned.phases[1].path.back()[1];
   const double elbow_second = planned.phases[3].path.back()[1];
   EXPECT_LT(elbow_first * elbow_second, 0.0) << elbow_first << " then " << elbow_second;
+  // The way home from the corner is the way in, back: through where the piece was taken again
+  // and on to the arm's start, the rest pose.
+  const Path& home = planned.phases[4].path;
+  const auto passes = [&](const JointVector& q) {
+    return std::any_of(home.begin(), home.end(),
+                       [&](const JointVector& p) { return (p - q).cwiseAbs().maxCoeff() < 1e-9; });
+  };
+  EXPECT_TRUE(passes(planned.phases[2].path.front()));
+  EXPECT_TRUE(passes(planned.phases[1].path.front()));
+  EXPECT_LT((home.back() - planned.phases[0].path.front()).cwiseAbs().maxCoeff(), 1e-9);
   test::recheckResult(*robot, corner, corner_request, planned);
 
   // Run in the simulator, one leg at a time: the piece on square 2, every other piece where

@@ -160,10 +160,11 @@ Player scripted(std::vector<int> squares) {
   };
 }
 
-// The game's last move goes to square 2, the far corner, with every other square taken: no push
-// reaches it, not even with a neighbour pushed aside (config/scenes/last_corner.yaml shows
-// why). The centre piece has the mover's colour, so it is pushed into square 2 and the new
-// piece put in the centre: the board is the one the player chose.
+// The game's last move goes to square 2, the far corner, with every other square taken: with
+// set-downs off, no push reaches it, not even with a neighbour pushed aside
+// (config/scenes/last_corner.yaml shows why). The centre piece has the mover's colour, so it is
+// pushed into square 2 and the new piece put in the centre: the board is the one the player
+// chose.
 TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
   grasper = withoutSetDowns();
   const GameReport report =

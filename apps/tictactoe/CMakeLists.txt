@@ -1,4 +1,4 @@
-add_library(tictactoe_core STATIC board_source.cpp game.cpp match.cpp recheck.cpp shifts.cpp tally.cpp workers.cpp)
+add_library(tictactoe_core STATIC board_source.cpp game.cpp match.cpp recheck.cpp shifts.cpp supply.cpp tally.cpp workers.cpp)
 target_include_directories(tictactoe_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tictactoe_core PUBLIC manip manip_apps_common manip_vision opencv_imgcodecs)
 target_precompile_headers(tictactoe_core REUSE_FROM manip_apps_common)

@@ -41,7 +41,7 @@ struct MoveRecord {
   std::string error;             // error kind when not ok
   double planning_time = 0.0;    // s
   double placement_error = 0.0;  // m, where the piece ended from the square's centre
-  int relocations = 0;           // pieces pushed out of the way (and back) for this move
+  int relocations = 0;  // pieces pushed out of the way (and back), or set down, for this move
 };
 
 struct GameReport {
@@ -68,6 +68,9 @@ std::unique_ptr<manip::CollisionWorld> recheckWorld(const manip::Robot& robot);
 std::vector<std::string> recheckMove(const manip::ArmModel& arm, const manip::CollisionWorld& empty,
                                      const manip::Scene& table, const manip::Request& request,
                                      const manip::GraspResult& result);
+
+// A movable game piece named `name`, standing at (x, y).
+manip::SceneObject makePiece(const Layout& layout, const std::string& name, double x, double y);
 
 class Match {
  public:

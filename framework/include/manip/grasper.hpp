@@ -41,7 +41,8 @@ enum class ErrorKind {
 };
 const char* toString(ErrorKind kind);
 
-// How a move looks for objects to push out of its way (Request::relocate).
+// How a move looks for objects to push out of its way, or a place to set the moved piece down
+// on the way (Request::relocate).
 struct RelocationOptions {
   double direct_share = 0.3;       // of the request's time, for the move without relocation
   int max_blockers = 4;            // movable objects tried as the one in the way
@@ -84,7 +85,8 @@ struct Phase {
   PlanningStatistics statistics;  // from the planner (empty for phases computed directly)
 };
 
-// An object a move pushed out of its way: from where to where, and whether it was put back.
+// An object a move pushed out of its way: from where to where, and whether it was put back. An
+// entry naming the moved object itself is where it was set down on the way and taken again.
 struct Relocation {
   std::string object;
   PlanarPose from, to;
@@ -96,8 +98,10 @@ struct GraspResult {
   RequestType request = RequestType::move_to;
   ErrorKind error = ErrorKind::none;
   std::string message;
-  std::string failed_step;    // which of the steps above, for errors
-  std::vector<Phase> phases;  // with relocations: aside, the move, back (restore), in order
+  std::string failed_step;  // which of the steps above, for errors
+  // With relocations: aside, the move, back (restore), in order; with a set-down, the move to
+  // where it is set down (grasp, deliver), then the move on from there.
+  std::vector<Phase> phases;
   std::vector<Relocation> relocations;
   double planning_time = 0.0;  // s, all phases (and re-plans)
   int replans = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
@@ -51,14 +52,23 @@ std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& worl
                                        const Request& request, const GraspResult& result,
                                        double resolution) {
   std::vector<std::string> problems;
+  const JointVector* previous_end = nullptr;  // where the phase before left the arm
   for (const Phase& phase : result.phases) {
-    if (phase.name == "sweep") continue;
     const std::string& object = phase.object.empty() ? request.object : phase.object;
-    const bool carries = phase.name == "deliver";
     if (phase.path.empty()) {
       problems.push_back(object + " " + phase.name + ": the phase has no waypoints");
       continue;
     }
+    // The arm runs the phases one after another: a gap between them would be a jump.
+    if (previous_end && (phase.path.front() - *previous_end).cwiseAbs().maxCoeff() > 1e-9) {
+      char gap[96];
+      std::snprintf(gap, sizeof gap, ": starts %.6f rad from where the phase before ended",
+                    (phase.path.front() - *previous_end).cwiseAbs().maxCoeff());
+      problems.push_back(object + " " + phase.name + gap);
+    }
+    previous_end = &phase.path.back();
+    if (phase.name == "sweep") continue;
+    const bool carries = phase.name == "deliver";
     if (carries) world.setObjectMode(object, ObjectMode::attached, phase.path.front());
     if (const auto problem =
             recheckPath(arm, world, phase.path, resolution,

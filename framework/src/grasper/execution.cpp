@@ -59,6 +59,15 @@ GraspResult noActuator(RequestType type) {
   return result;
 }
 
+// `total`, the steps so far, failed as `part` did; its message after `prefix`.
+GraspResult& failedAt(GraspResult& total, const GraspResult& part, const std::string& prefix) {
+  total.ok = false;
+  total.error = part.error;
+  total.failed_step = part.failed_step;
+  total.message = prefix + part.message;
+  return total;
+}
+
 }  // namespace
 
 GraspResult Grasper::run(const Scene& scene, const Request& request) {
@@ -149,6 +158,21 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
     part.ok = true;
     part.request = RequestType::move_to;
     part.phases = std::move(phases);
+    // Planned before the steps ahead of it ran: when one of them slipped and was planned again,
+    // or the arm is not where this step starts (a piece set down is held where the re-plan
+    // left it), the step is planned again from the table as it is, if it no longer holds there.
+    const bool arm_elsewhere =
+        current.arm && !part.phases.empty() && !part.phases.front().path.empty() &&
+        (*current.arm - part.phases.front().path.front()).cwiseAbs().maxCoeff() > 1e-6;
+    if ((total.replans > 0 || arm_elsewhere) && !revalidate(current, step, part).empty()) {
+      GraspResult again = plan(current, step);
+      total.planning_time += again.planning_time;
+      again.planning_time = 0.0;
+      if (!again.ok)
+        return failedAt(total, again, object + ": planned again after the step before it was: ");
+      ++total.replans;
+      part = std::move(again);
+    }
     part = follow(current, step, std::move(part));
     total.phases.insert(total.phases.end(), part.phases.begin(), part.phases.end());
     total.replans += part.replans;
@@ -156,13 +180,7 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
     total.objects = part.objects;
     total.fault_phase = part.fault_phase;
     total.fault = part.fault;
-    if (!part.ok) {
-      total.ok = false;
-      total.error = part.error;
-      total.failed_step = part.failed_step;
-      total.message = object + ": " + part.message;
-      return total;
-    }
+    if (!part.ok) return failedAt(total, part, object + ": ");
   }
   return total;
 }

@@ -158,11 +158,14 @@ std::optional<Phase> Session::retracePhase(const Path& retreat, const Path& carr
       back.push_back(after.front());
       for (size_t j = l.size() - 1; j-- > 1;) back.push_back(l[j]);
     }
+    // With a known way in still to go back along, a quick try only: a search that stops on the
+    // clock would otherwise spend the time the known way needs.
+    const int iterations = leg + 1 < legs.size() && way_in_.size() > 1 ? kQuickIterations : 0;
     std::optional<Phase> home =
         (l.front() - restState()).cwiseAbs().maxCoeff() < 1e-12
             ? Phase{"disengage", object_ ? object_->spec.name : "", {restState()}, 0.0, {}}
             : planPhase("disengage", l.front(), {restState()}, nullptr, ErrorKind::no_rest_path,
-                        index);
+                        index, 1.0, iterations);
     if (home) {
       back.insert(back.end(), home->path.begin(), home->path.end());
       home->path = std::move(back);

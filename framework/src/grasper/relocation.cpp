@@ -86,7 +86,8 @@ GraspResult RelocationPlanner::move(const Scene& scene, const std::string& objec
   sub.object = object;
   sub.target = to;
   sub.relocate = Relocate::never;
-  if (object != request_.object) sub.target_heading.reset();
+  // A blocker's spot, or the place the piece is set down on the way: any heading will do.
+  if (object != request_.object || to != *request_.target) sub.target_heading.reset();
   // A sub-move that is followed by another must leave the arm clear of the piece.
   if (object != request_.object || request_.relocate == Relocate::restore)
     sub.rest = RestType::settle;
@@ -136,7 +137,7 @@ GraspResult RelocationPlanner::plan() {
   const std::vector<Eigen::Vector2d> staging = stagingSpots();
   for (const Eigen::Vector2d& spot : staging) {
     if (remaining() <= 0.0) break;
-    tried_.push_back(request_.object + " set down at " + at(spot));
+    set_downs_.push_back(at(spot));
     if (auto planned = tryStaging(spot)) return *planned;
   }
   direct.planning_time = planning_time_;
@@ -147,6 +148,13 @@ GraspResult RelocationPlanner::plan() {
   else if (!tried.empty())
     direct.message += "; pushing objects aside did not help (tried " + tried + ")";
   if (!without_spot.empty()) direct.message += "; no free spot to push " + without_spot + " to";
+  std::string set_down;
+  for (const auto& t : set_downs_) set_down += (set_down.empty() ? "" : ", ") + t;
+  if (!set_down.empty())
+    direct.message += "; setting " + request_.object +
+                      " down on the way to take it again did not help (tried " + set_down + ")";
+  else if (options_.relocation.max_staging_spots > 0 && staging.empty())
+    direct.message += "; no free place near the target to set " + request_.object + " down";
   return direct;
 }
 

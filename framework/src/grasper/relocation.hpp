@@ -66,7 +66,8 @@ class RelocationPlanner {
   Clock::time_point deadline_;
   unsigned attempts_ = 0;  // sub-moves planned so far: each with its own seed
   double planning_time_ = 0.0;
-  std::vector<std::string> tried_;  // for the message when nothing works
+  std::vector<std::string> tried_;      // for the message when nothing works: blockers' spots
+  std::vector<std::string> set_downs_;  // and places the piece was set down at
 };
 
 // The radius of a circle around the object's footprint.

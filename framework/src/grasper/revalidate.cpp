@@ -27,9 +27,10 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
     if (phase.name == "sweep") return "a sweep is not checked again";
     if (!phase.object.empty() && !scene.find(phase.object))
       return "the table has no object '" + phase.object + "'";
+    const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
+    if (phase.path.empty()) return where + " has no waypoints";
     const bool carrying = phase.name == "deliver";
     if (carrying) world->setObjectMode(phase.object, ObjectMode::attached, phase.path.front());
-    const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
     if (!check.stateValid(phase.path.front())) {
       const auto contact = world->explain(phase.path.front());
       return where + " starts in collision" + (contact ? " (" + contact->describe() + ")" : "");

@@ -103,8 +103,8 @@ class Session {
   // is the deliver path that brought the arm there, `approached` the grasp path before it.
   std::optional<Phase> disengagePhase(const Path& retreat, const Path& carried,
                                       const Path& approached, size_t index);
-  // The way home back along `carried` (and then `approached`), for when planning from the
-  // retreat finds none.
+  // The way home back along `carried`, then `approached`, then the way in (setWayIn), for when
+  // planning from the retreat finds none.
   std::optional<Phase> retracePhase(const Path& retreat, const Path& carried,
                                     const Path& approached, size_t index);
   Path retreatFrom(const JointVector& q) const;

@@ -35,7 +35,12 @@ std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
     for (int k = 0; k < o.staging_directions; ++k) {
       const double angle = -std::numbers::pi + 2 * std::numbers::pi * k / o.staging_directions;
       const Eigen::Vector2d p = to + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      if (!scene_.onTable(p) || (p - positionOf(*moved)).norm() < r) continue;
+      // On the table with the whole piece, not only its centre.
+      const bool on_table = scene_.onTable(p) && scene_.onTable(p + Eigen::Vector2d(r, 0)) &&
+                            scene_.onTable(p - Eigen::Vector2d(r, 0)) &&
+                            scene_.onTable(p + Eigen::Vector2d(0, r)) &&
+                            scene_.onTable(p - Eigen::Vector2d(0, r));
+      if (!on_table || (p - positionOf(*moved)).norm() < r) continue;
       // Clear of every other object by `clearance`; room: the distance to the nearest.
       double room = std::numeric_limits<double>::infinity();
       bool clear = true;
@@ -78,7 +83,7 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& 
   set_down.rest = RestType::stay;
   GraspResult down = move(scene_, request_.object, spot, o.attempt_share, set_down);
   if (!down.ok) {
-    tried_.back() += std::string(" (no way there: ") + toString(down.error) + ")";
+    set_downs_.back() += std::string(" (no way there: ") + toString(down.error) + ")";
     return std::nullopt;
   }
   Scene staged = scene_;
@@ -89,13 +94,14 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& 
   staged.arm = down.phases.back().path.back();
   // The way the arm came, for a way home from the target that only retracing finds.
   SubMove take_again;
+  take_again.rest = request_.rest;  // the last sub-move: the request's own rest
   for (const Phase& phase : down.phases)
     take_again.way_in.insert(take_again.way_in.end(),
                              phase.path.begin() + (take_again.way_in.empty() ? 0 : 1),
                              phase.path.end());
   GraspResult on = move(staged, request_.object, *request_.target, o.attempt_share, take_again);
   if (!on.ok) {
-    tried_.back() += std::string(" (then ") + toString(on.error) + ")";
+    set_downs_.back() += std::string(" (then ") + toString(on.error) + ")";
     return std::nullopt;
   }
   GraspResult combined = on;

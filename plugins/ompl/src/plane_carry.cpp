@@ -34,18 +34,19 @@ void setPose(const PlanarPose& pose, ob::State* state) {
   s->setYaw(pose.heading);
 }
 
-// A push with the fingers a fixed `offset` off the direction of travel: the forward Dubins path
-// of a car whose heading is the direction of travel (the bracket's heading minus the offset),
-// the bracket turned `offset` from it all along. Offset 0 is the plain Dubins car; 20-30 deg
+// A push with the fingers a fixed `offset` off the direction of travel (fingers = travel -
+// offset, as the cbracket plugin has it): the forward Dubins path of a car whose heading is the
+// direction of travel (the bracket's heading plus the offset), the bracket turned back by
+// `offset` from it all along. Offset 0 is the plain Dubins car; 20-30 deg
 // off, the same push often keeps the wrist inside its limits where one along the fingers
 // cannot (the cbracket plugin steers the same way).
 class OffsetPush {
  public:
   OffsetPush(const PlanarPose& from, const PlanarPose& to, double radius, double offset)
-      : path_(turned(from, -offset), turned(to, -offset), radius), offset_(offset) {}
+      : path_(turned(from, offset), turned(to, offset), radius), offset_(offset) {}
   bool valid() const { return path_.valid(); }
   double length() const { return path_.length(); }
-  PlanarPose at(double distance) const { return turned(path_.at(distance), offset_); }
+  PlanarPose at(double distance) const { return turned(path_.at(distance), -offset_); }
 
  private:
   static PlanarPose turned(PlanarPose pose, double by) {

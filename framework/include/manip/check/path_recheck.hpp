@@ -30,7 +30,8 @@ MANIP_API std::optional<std::string> recheckPath(const ArmModel& arm, const Coll
 // before, unpadded: a deliver phase with its object attached and judged by the push rule,
 // every other phase collision-free among the objects where they then stand. A sweep is left
 // out (it pushes pieces on purpose), and the objects stay where they were: judge what follows a
-// sweep elsewhere. One line per phase that fails ("blue1 deliver: ...").
+// sweep elsewhere. Each phase must start where the one before it ended. One line per phase
+// that fails ("blue1 deliver: ...").
 MANIP_API std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& world,
                                                  const Request& request, const GraspResult& result,
                                                  double resolution);
