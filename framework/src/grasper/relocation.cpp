@@ -51,6 +51,24 @@ Eigen::Vector2d positionOf(const SceneObject& object) {
   return {object.spec.pose.x, object.spec.pose.y};
 }
 
+bool withinReach(const IkSolver& ik, const Eigen::Vector2d& p) {
+  IkSolutions solutions;
+  for (int k = 0; k < 8; ++k) {
+    ik.solve({p.x(), p.y(), -std::numbers::pi + k * std::numbers::pi / 4}, solutions);
+    if (!solutions.empty()) return true;
+  }
+  return false;
+}
+
+Scene tableAfter(const ArmModel& arm, const Scene& before, const std::string& object,
+                 const std::vector<Phase>& phases) {
+  Scene after = before;
+  for (auto& o : after.objects)
+    if (o.spec.name == object) o.spec.pose = movedPose(arm, o.spec.pose, phases);
+  after.arm = phases.back().path.back();
+  return after;
+}
+
 PlanarPose movedPose(const ArmModel& arm, const PlanarPose& before,
                      const std::vector<Phase>& phases) {
   const Phase* grasp = nullptr;
@@ -263,12 +281,7 @@ bool RelocationPlanner::spotFree(const SceneObject& blocker, const Eigen::Vector
         distanceToSegment(positionOf(other), home, p) < r_other + kBracketHalfWidth)
       return false;
   }
-  IkSolutions solutions;
-  for (int k = 0; k < 8; ++k) {
-    robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + k * std::numbers::pi / 4}, solutions);
-    if (!solutions.empty()) return true;
-  }
-  return false;  // out of reach
+  return withinReach(robot_.ik(), p);
 }
 
 std::vector<Eigen::Vector2d> RelocationPlanner::spotsFor(const SceneObject& blocker) const {
@@ -309,11 +322,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
     graspable = !aside.failed_step.starts_with("grasp");
     return std::nullopt;
   }
-  Scene cleared = scene_;
-  for (auto& object : cleared.objects)
-    if (object.spec.name == name)
-      object.spec.pose = movedPose(robot_.arm(), object.spec.pose, aside.phases);
-  cleared.arm = aside.phases.back().path.back();
+  const Scene cleared = tableAfter(robot_.arm(), scene_, name, aside.phases);
   GraspResult main = move(cleared, request_.object, *request_.target, o.attempt_share, {});
   if (!main.ok) return std::nullopt;
   GraspResult combined = main;
@@ -321,11 +330,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
   combined.phases.insert(combined.phases.end(), main.phases.begin(), main.phases.end());
   Relocation relocation{name, blocker.spec.pose, cleared.find(name)->spec.pose, false};
   if (request_.relocate == Relocate::restore) {
-    Scene done = cleared;
-    for (auto& object : done.objects)
-      if (object.spec.name == request_.object)
-        object.spec.pose = movedPose(robot_.arm(), object.spec.pose, main.phases);
-    done.arm = main.phases.back().path.back();
+    const Scene done = tableAfter(robot_.arm(), cleared, request_.object, main.phases);
     GraspResult back = move(done, name, positionOf(blocker), o.attempt_share, {});
     if (!back.ok) return std::nullopt;
     combined.phases.insert(combined.phases.end(), back.phases.begin(), back.phases.end());

@@ -74,6 +74,13 @@ class RelocationPlanner {
 double footprintRadius(const ObjectSpec& spec);
 Eigen::Vector2d positionOf(const SceneObject& object);
 
+// Whether the tool reaches `p` at one of 8 headings at least.
+bool withinReach(const IkSolver& ik, const Eigen::Vector2d& p);
+// The table after `phases` moved `object` (planned, not seen): it where they left it, the arm
+// where the last phase ends.
+Scene tableAfter(const ArmModel& arm, const Scene& before, const std::string& object,
+                 const std::vector<Phase>& phases);
+
 // Where `object` ends after the phases of its move: carried from its hold at the grasp phase's
 // end to the deliver phase's end.
 PlanarPose movedPose(const ArmModel& arm, const PlanarPose& before,

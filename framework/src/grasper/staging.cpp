@@ -51,12 +51,7 @@ std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
         clear = clear && d >= r + footprintRadius(other.spec) + o.clearance;
       }
       if (!clear) continue;
-      bool reachable = false;
-      for (int h = 0; h < 8 && !reachable; ++h) {
-        robot_.ik().solve({p.x(), p.y(), -std::numbers::pi + h * std::numbers::pi / 4}, solutions);
-        reachable = !solutions.empty();
-      }
-      if (!reachable) continue;
+      if (!withinReach(robot_.ik(), p)) continue;
       // From the spot towards the target: how far that is off the nearest free hold's heading,
       // in steps of 15 deg, then the most open spot.
       const double towards = std::atan2(to.y() - p.y(), to.x() - p.x());
@@ -86,12 +81,8 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& 
     set_downs_.back() += std::string(" (no way there: ") + toString(down.error) + ")";
     return std::nullopt;
   }
-  Scene staged = scene_;
+  const Scene staged = tableAfter(robot_.arm(), scene_, request_.object, down.phases);
   const SceneObject* moved = scene_.find(request_.object);
-  for (auto& object : staged.objects)
-    if (object.spec.name == request_.object)
-      object.spec.pose = movedPose(robot_.arm(), object.spec.pose, down.phases);
-  staged.arm = down.phases.back().path.back();
   // The way the arm came, for a way home from the target that only retracing finds.
   SubMove take_again;
   take_again.rest = request_.rest;  // the last sub-move: the request's own rest
