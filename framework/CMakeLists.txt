@@ -13,6 +13,7 @@ add_library(manip SHARED
   src/grasper/grasper.cpp
   src/grasper/grasper_options.cpp
   src/grasper/holds.cpp
+  src/grasper/nudges.cpp
   src/grasper/phases.cpp
   src/grasper/relocation.cpp
   src/grasper/staging.cpp

@@ -84,6 +84,15 @@ TEST_F(ConfigTest, GrasperSectionErrorsPointAtTheKey) {
   expectError(good + "grasper:\n  padding: -1\n", 11, "'padding' must not be negative");
   expectError(good + "grasper:\n  relocation:\n    direct_share: 2\n", 12,
               "'direct_share' is a share of the time");
+  // The set-down's options, each at the line of its own key.
+  expectError(good + "grasper:\n  relocation:\n    max_staging_spots: -1\n", 12,
+              "'max_staging_spots' must not be negative");
+  expectError(good + "grasper:\n  relocation:\n    staging_distances: [0.1, 0]\n", 12,
+              "every staging distance must be positive");
+  expectError(good + "grasper:\n  relocation:\n    staging_directions: 0\n", 12,
+              "'staging_directions' must be at least 1");
+  expectError(good + "grasper:\n  relocation:\n    staging_distances: near\n", 12,
+              "staging_distances");
   expectError(good + "grasper:\n  planning: { step_siz: 1 }\n", 11, "step_siz");
   expectError(good + "grasper: 3\n", 10, "'grasper' must be a mapping");
 }

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "manip/grasper.hpp"
 #include "result_check.hpp"
 #include "test_support.hpp"
@@ -40,6 +42,27 @@ class Relocating : public ::testing::Test {
                                       : Eigen::Vector2d(before->spec.pose.x, before->spec.pose.y);
       EXPECT_LT(distance(seen.pose, belongs), 0.010) << seen.name;
     }
+  }
+  static Scene sampleScene(const std::string& file) {
+    return Scene::load((test::sourceDir() / "config/scenes" / file).string());
+  }
+  // The scene's own request planned with the config's Grasper options, `change`d.
+  GraspResult planWith(const Scene& table,
+                       const std::function<void(RelocationOptions&)>& change) const {
+    GrasperOptions options = GrasperOptions::fromConfig(robot->config());
+    change(options.relocation);
+    return Grasper(*robot, options).plan(table, *table.request);
+  }
+  // Without what `change` turns off, the scene's request fails as `kind`, saying each of
+  // `says` and not `never`.
+  void expectFailsWithout(const Scene& table, const std::function<void(RelocationOptions&)>& change,
+                          ErrorKind kind, const std::vector<std::string>& says,
+                          const std::string& never) const {
+    const GraspResult failed = planWith(table, change);
+    ASSERT_FALSE(failed.ok);
+    EXPECT_EQ(failed.error, kind) << failed.message;
+    for (const std::string& text : says) EXPECT_THAT(failed.message, HasSubstr(text));
+    EXPECT_THAT(failed.message, Not(HasSubstr(never)));
   }
   std::unique_ptr<Robot> robot;
   Scene scene;
@@ -162,7 +185,22 @@ TEST_F(Relocating, NoFreeSpotIsNamed) {
   ASSERT_FALSE(planned.ok);
   EXPECT_EQ(planned.error, ErrorKind::no_deliver_state);
   EXPECT_THAT(planned.message, HasSubstr("no free spot to push "));
-  EXPECT_THAT(planned.message, Not(HasSubstr("did not help")));
+  EXPECT_THAT(planned.message, Not(HasSubstr("pushing objects aside did not help")));
+}
+
+// config/scenes/walled_in_edge.yaml: game 27's board, every square taken but the middle of the
+// far edge. Each hold there touches a neighbour, and none of those can be held to be pushed
+// aside: the error says so and names them.
+TEST_F(Relocating, TheWalledInEdgeNamesTheNeighboursThatCannotBeMoved) {
+  const Scene edge = sampleScene("walled_in_edge.yaml");
+  const GraspResult planned = Grasper(*robot).plan(edge, *edge.request);
+  ASSERT_FALSE(planned.ok);
+  EXPECT_EQ(planned.error, ErrorKind::no_deliver_state) << planned.message;
+  EXPECT_THAT(planned.message, HasSubstr("no collision-free way to hold 'next' at the target"));
+  EXPECT_THAT(planned.message, HasSubstr("no free spot to push "));
+  for (const char* neighbour : {"blue0", "green4"})
+    EXPECT_THAT(planned.message, HasSubstr(neighbour));
+  EXPECT_TRUE(planned.phases.empty());
 }
 
 TEST_F(Relocating, ABadRequestIsNotRelocatedAround) {
@@ -186,18 +224,13 @@ TEST_F(Relocating, AMissingTargetIsAnInvalidRequest) {
 // set down beside the board and taken again from another side, it does. The centre piece can
 // also be pushed in, which is how the game filled the corner before (test_tictactoe).
 TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
-  const Scene corner = Scene::load((test::sourceDir() / "config/scenes/last_corner.yaml").string());
+  const Scene corner = sampleScene("last_corner.yaml");
   const Request& corner_request = *corner.request;
   // Without the set-down, as before: no blocker can be pushed aside, and the carry on the
   // branch the piece is taken on from the spawn cannot get there.
-  GrasperOptions no_staging = GrasperOptions::fromConfig(robot->config());
-  no_staging.relocation.max_staging_spots = 0;
-  const GraspResult direct = Grasper(*robot, no_staging).plan(corner, corner_request);
-  ASSERT_FALSE(direct.ok);
-  EXPECT_EQ(direct.error, ErrorKind::no_deliver_path) << direct.message;
-  EXPECT_THAT(direct.message, HasSubstr("cannot be carried there"));
-  EXPECT_THAT(direct.message, HasSubstr("pushing objects aside did not help (tried "));
-  EXPECT_THAT(direct.message, Not(HasSubstr("down on the way")));
+  expectFailsWithout(
+      corner, [](RelocationOptions& o) { o.max_staging_spots = 0; }, ErrorKind::no_deliver_path,
+      {"cannot be carried there", "pushing objects aside did not help (tried "}, "down on the way");
 
   // With it: set down beside the board, taken again from another side (the IK branch changes
   // there) and pushed in; the way home retraces the way in. Re-checked phase by phase.
@@ -252,6 +285,45 @@ TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
   const GraspResult in = Grasper(*robot).plan(corner, centre_in);
   ASSERT_TRUE(in.ok) << in.message;
   test::recheckResult(*robot, corner, centre_in, in);
+}
+
+// config/scenes/narrow_corner.yaml: the far corner as a game left it, the piece on square 7
+// 2 mm nearer the base than its square's centre, which closes the way to every set-down place.
+// Nudged 5 mm outwards first (a straight push along the fingers), it opens.
+TEST_F(Relocating, AFarCornerPastACrowdedRowIsReachedByNudgingAPieceOutwards) {
+  const Scene corner = sampleScene("narrow_corner.yaml");
+  const Request& corner_request = *corner.request;
+  expectFailsWithout(
+      corner, [](RelocationOptions& o) { o.max_nudges = 0; }, ErrorKind::no_deliver_path,
+      {"down on the way to take it again did not help"}, "nudging");
+
+  Grasper grasper(*robot);
+  const GraspResult planned = grasper.plan(corner, corner_request);
+  ASSERT_TRUE(planned.ok) << toString(planned.error) << ": " << planned.message;
+  ASSERT_EQ(planned.relocations.size(), 2u);
+  const Relocation& nudged = planned.relocations[0];
+  EXPECT_NE(nudged.object, corner_request.object);
+  EXPECT_FALSE(nudged.restored);
+  // Outwards, away from the base, by at most the nudge distance: within a restore's 5 mm.
+  const Eigen::Vector2d from(nudged.from.x, nudged.from.y), to(nudged.to.x, nudged.to.y);
+  EXPECT_GT((to - from).norm(), 0.004);
+  EXPECT_LE((to - from).norm(), 0.005 + 1e-9);
+  EXPECT_GT(to.norm(), from.norm());
+  EXPECT_EQ(planned.relocations[1].object, corner_request.object);  // then set down
+  // The nudge is one straight push along the fingers.
+  ASSERT_GE(planned.phases.size(), 3u);
+  EXPECT_EQ(planned.phases[0].object, nudged.object);
+  EXPECT_EQ(planned.phases[1].name, "deliver");
+  const PlanarPose push_start = robot->arm().toolPose(planned.phases[1].path.front());
+  const PlanarPose push_end = robot->arm().toolPose(planned.phases[1].path.back());
+  EXPECT_NEAR(push_start.heading, push_end.heading, 1e-6);
+  test::recheckResult(*robot, corner, corner_request, planned);
+
+  Scene table = corner;
+  resetSimulation(*robot, table);
+  const GraspResult ran = grasper.execute(table, corner_request, planned);
+  ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
+  expectEveryPieceWhereItBelongs(corner, corner_request, ran);
 }
 
 }  // namespace

@@ -93,12 +93,14 @@ struct SimulatedGame : ::testing::Test {
   int moves_rechecked = 0;
 
   // Random players unless `blue` and `green` are given.
-  // The robot config's Grasper options without setting the piece down on the way and taking
-  // it again (relocation.max_staging_spots 0): for the games that show the chains of pushes,
-  // which a set-down now often makes unneeded.
-  manip::GrasperOptions withoutSetDowns() const {
+  // The robot config's Grasper options without its last resorts: setting the piece down on
+  // the way and taking it again (relocation.max_staging_spots 0), and nudging the pieces
+  // nearest the base (max_nudges 0). For the games that show the chains of pushes, which
+  // either can make unneeded.
+  manip::GrasperOptions withoutSetDownsOrNudges() const {
     manip::GrasperOptions options = manip::GrasperOptions::fromConfig(robot->config());
     options.relocation.max_staging_spots = 0;
+    options.relocation.max_nudges = 0;
     return options;
   }
   std::optional<manip::GrasperOptions> grasper;  // unset: the config's
@@ -166,7 +168,7 @@ Player scripted(std::vector<int> squares) {
 // pushed into square 2 and the new piece put in the centre: the board is the one the player
 // chose.
 TEST_F(SimulatedGame, AWalledInCornerIsFilledFromANeighbourOfTheSameColour) {
-  grasper = withoutSetDowns();
+  grasper = withoutSetDownsOrNudges();
   const GameReport report =
       play(Supply::spawn, 1, 30.0, nullptr, scripted({4, 1, 3, 8, 2}), scripted({0, 5, 6, 7}));
   ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
@@ -214,7 +216,7 @@ TEST_F(SimulatedGame, AWalledInCornerIsReachedBySettingThePieceDownOnTheWay) {
   EXPECT_EQ(moves_rechecked, 8);
 
   // The same game without the set-down (the camera reads on; the board is the same).
-  grasper = withoutSetDowns();
+  grasper = withoutSetDownsOrNudges();
   said.str("");
   const GameReport stopped = play(Supply::spawn, 16011, 30.0, camera.get(), scripted({1, 7, 8, 3}),
                                   scripted({6, 5, 4, 2}));
@@ -229,7 +231,7 @@ TEST_F(SimulatedGame, AWalledInCornerIsReachedBySettingThePieceDownOnTheWay) {
 // before cameras were seeded per game; blue's first choice of square 2 is refused). Square 2
 // is filled from the centre before it.
 TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
-  grasper = withoutSetDowns();
+  grasper = withoutSetDownsOrNudges();
   std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
   const GameReport report = play(Supply::spawn, 64011, 30.0, camera.get(),
                                  scripted({5, 0, 8, 2, 6, 1}), scripted({7, 4, 3, 2}));
@@ -255,7 +257,7 @@ TEST_F(SimulatedGame, AFarSquareIsFilledByAChainOfPushes) {
 // on instead, planned on the table as seen: blue4 from square 7 into the centre, and the new
 // piece on square 7. (Before, the game stopped here with no_deliver_state.)
 TEST_F(SimulatedGame, AChainGoesOnWhenTheSquareItLeftNoLongerTakesThePiece) {
-  grasper = withoutSetDowns();
+  grasper = withoutSetDownsOrNudges();
   std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
   const GameReport report = play(Supply::spawn, 198011, 30.0, camera.get(),
                                  scripted({6, 4, 7, 1, 2}), scripted({3, 8, 5, 2, 0}));

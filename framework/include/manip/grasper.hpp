@@ -58,6 +58,11 @@ struct RelocationOptions {
   int max_staging_spots = 6;
   std::vector<double> staging_distances{0.10, 0.14, 0.18};  // m, rings around the target
   int staging_directions = 16;                              // points on each ring
+  // Last, nudging one of the `max_nudges` movable objects nearest the arm's base outwards by
+  // `nudge_distance`, then the move, directly or with a set-down: a few millimetres there
+  // widen the room the arm folds through. A nudge is within a restore's 5 mm: not pushed back.
+  int max_nudges = 3;
+  double nudge_distance = 0.005;  // m; above 0, at most 0.005
 };
 
 struct GrasperOptions {

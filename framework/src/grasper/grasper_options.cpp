@@ -29,6 +29,8 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation) {
   relocation.max_staging_spots = p.integer("max_staging_spots", relocation.max_staging_spots);
   relocation.staging_distances = p.numbers("staging_distances", relocation.staging_distances);
   relocation.staging_directions = p.integer("staging_directions", relocation.staging_directions);
+  relocation.max_nudges = p.integer("max_nudges", relocation.max_nudges);
+  relocation.nudge_distance = p.number("nudge_distance", relocation.nudge_distance);
   const auto share = [&](const char* key, double value) {
     if (!(value > 0.0 && value <= 1.0))
       p.fail(key, std::string("'") + key + "' is a share of the time: above 0, at most 1");
@@ -50,6 +52,10 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation) {
     if (!(d > 0.0)) p.fail("staging_distances", "every staging distance must be positive");
   if (relocation.staging_directions < 1)
     p.fail("staging_directions", "'staging_directions' must be at least 1");
+  if (relocation.max_nudges < 0) p.fail("max_nudges", "'max_nudges' must not be negative");
+  // A restore puts a blocker back within 5 mm in the plan: a nudge stays within that.
+  if (!(relocation.nudge_distance > 0.0 && relocation.nudge_distance <= 0.005))
+    p.fail("nudge_distance", "'nudge_distance' must be above 0 and at most 0.005 m");
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // One phase at a time: the planner within the request's time, and the straight tool lines that
 // start (approach) and end (retreat) a carrying move.
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "session.hpp"
 #include "tool_lines.hpp"
@@ -11,6 +13,9 @@ namespace {
 // Iterations of the first, quick try at a way home from a delivery (the budget is for the
 // planner's iteration count; the native planner makes about 300 000 a second here).
 constexpr int kQuickIterations = 20000;
+// How far off the fingers a short delivery may point to be pushed straight: well inside the
+// push rule's 40 deg.
+constexpr double kStraightPushCone = 20.0 * std::numbers::pi / 180.0;
 
 }  // namespace
 
@@ -65,6 +70,26 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   }
   fail(kind, name, "no " + name + " path: " + why);
   return std::nullopt;
+}
+
+bool Session::pushesStraight(const PlanarPose& held) const {
+  const Eigen::Vector2d from(held.x, held.y), to = *request_.target;
+  const double length = (to - from).norm();
+  if (length < 1e-9 || length > options_.approach_distance) return false;
+  if (request_.target_heading &&
+      std::abs(wrapAngle(*request_.target_heading - held.heading)) > 1e-9)
+    return false;
+  const double chord = std::atan2(to.y() - from.y(), to.x() - from.x());
+  return std::abs(wrapAngle(chord - held.heading)) <= kStraightPushCone;
+}
+
+std::optional<Phase> Session::straightPush(const JointVector& grasped) const {
+  if (!pushesStraight(arm_.toolPose(grasped))) return std::nullopt;
+  const Eigen::Vector2d to = *request_.target;
+  Path line =
+      straightToolLine(arm_, ik_, validator(robot_.constraint()), grasped, to, options_.line_step);
+  if (line.empty()) return std::nullopt;
+  return Phase{"deliver", object_->spec.name, std::move(line), 0.0, {}};
 }
 
 std::optional<Phase> Session::graspPhase(const std::vector<GraspCandidate>& candidates,

@@ -110,6 +110,7 @@ GraspResult RelocationPlanner::move(const Scene& scene, const std::string& objec
   if (object != request_.object || request_.relocate == Relocate::restore)
     sub.rest = RestType::settle;
   if (how.rest) sub.rest = *how.rest;
+  if (how.heading) sub.target_heading = how.heading;
   sub.seed = request_.seed + 7919u * attempts_++;
   sub.time_limit = std::max(remaining() * share, 1e-9);
   if (how.capped) sub.time_limit = std::min(sub.time_limit, options_.relocation.max_attempt_time);
@@ -152,12 +153,13 @@ GraspResult RelocationPlanner::plan() {
       if (!graspable) break;  // no other spot makes the blocker itself easier to take
     }
   }
-  const std::vector<Eigen::Vector2d> staging = stagingSpots();
+  const std::vector<Eigen::Vector2d> staging = stagingSpots(scene_);
   for (const Eigen::Vector2d& spot : staging) {
     if (remaining() <= 0.0) break;
     set_downs_.push_back(at(spot));
-    if (auto planned = tryStaging(spot)) return *planned;
+    if (auto planned = tryStaging(scene_, spot)) return *planned;
   }
+  if (auto planned = tryNudges()) return *planned;
   direct.planning_time = planning_time_;
   std::string tried;
   for (const auto& t : tried_) tried += (tried.empty() ? "" : ", ") + t;
@@ -173,6 +175,10 @@ GraspResult RelocationPlanner::plan() {
                       " down on the way to take it again did not help (tried " + set_down + ")";
   else if (options_.relocation.max_staging_spots > 0 && staging.empty())
     direct.message += "; no free place near the target to set " + request_.object + " down";
+  std::string nudged;
+  for (const auto& t : nudged_) nudged += (nudged.empty() ? "" : ", ") + t;
+  if (!nudged.empty())
+    direct.message += "; nudging objects outwards did not help (tried " + nudged + ")";
   return direct;
 }
 

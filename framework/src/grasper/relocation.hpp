@@ -28,10 +28,11 @@ class RelocationPlanner {
 
  private:
   struct SubMove {
-    bool capped = true;            // at most max_attempt_time
-    std::optional<RestType> rest;  // replaces the sub-move's own (a piece set down to be taken
-                                   // again stays in the bracket: the arm goes on from there)
-    Path way_in;                   // how the arm reached the scene's arm pose (Session::setWayIn)
+    bool capped = true;             // at most max_attempt_time
+    std::optional<RestType> rest;   // replaces the sub-move's own (a piece set down to be taken
+                                    // again stays in the bracket: the arm goes on from there)
+    Path way_in;                    // how the arm reached the scene's arm pose (Session::setWayIn)
+    std::optional<double> heading;  // the bracket's at the target (else any)
     std::vector<std::string>* blockers = nullptr;  // out: the objects seen in the way
   };
   // One plain move in `scene` (no relocation), within `share` of the time left.
@@ -52,11 +53,18 @@ class RelocationPlanner {
   // blocker could not even be taken.
   std::optional<GraspResult> tryRelocation(const SceneObject& blocker, const Eigen::Vector2d& spot,
                                            bool& graspable);
-  // Free, reachable places near the target to set the moved piece down on the way, those
-  // from which a free hold at the target points first.
-  std::vector<Eigen::Vector2d> stagingSpots() const;
-  // The move with the piece set down at `spot` and taken again from another side, or nullopt.
-  std::optional<GraspResult> tryStaging(const Eigen::Vector2d& spot);
+  // Free, reachable places near the target on `table` to set the moved piece down on the way,
+  // those from which a free hold at the target points first.
+  std::vector<Eigen::Vector2d> stagingSpots(const Scene& table) const;
+  // The move on `table` with the piece set down at `spot` and taken again from another side,
+  // or nullopt.
+  std::optional<GraspResult> tryStaging(const Scene& table, const Eigen::Vector2d& spot);
+  // The move with one object nearest the arm's base nudged outwards first (nudges.cpp), or
+  // nullopt.
+  std::optional<GraspResult> tryNudges();
+  // The move on `table`, directly or else with a set-down (each named with `after` in the
+  // message when nothing works), or nullopt.
+  std::optional<GraspResult> directOrStaged(const Scene& table, const std::string& after);
   double remaining() const;
 
   Robot& robot_;
@@ -68,6 +76,7 @@ class RelocationPlanner {
   double planning_time_ = 0.0;
   std::vector<std::string> tried_;      // for the message when nothing works: blockers' spots
   std::vector<std::string> set_downs_;  // and places the piece was set down at
+  std::vector<std::string> nudged_;     // and objects nudged
 };
 
 // The radius of a circle around the object's footprint.

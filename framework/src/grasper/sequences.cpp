@@ -128,7 +128,17 @@ std::optional<std::vector<Phase>> Session::tryBranch(int branch,
   if (reachable.empty()) return std::nullopt;
   result_.error = ErrorKind::none;
   std::vector<Phase> phases;
-  if (auto grasp = graspPhase(held, 0, share)) {
+  // A short delivery is taken, where it can be, by a hold it is a straight push from.
+  std::vector<GraspCandidate> straight;
+  for (const auto& c : held)
+    if (pushesStraight(arm_.toolPose(c.hold.q))) straight.push_back(c);
+  std::optional<Phase> grasp;
+  if (!straight.empty() && straight.size() < held.size()) {
+    grasp = graspPhase(straight, 0, share);
+    if (grasp) clearError();
+  }
+  if (!grasp) grasp = graspPhase(held, 0, share);
+  if (grasp) {
     const JointVector grasped = grasp->path.back();  // the approach ends in the hold
     phases.push_back(std::move(*grasp));
     if (deliver(grasped, reachable, share, phases)) return phases;
@@ -147,8 +157,10 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
   // home from its end) is dropped and the delivery planned again to the other goals; with a
   // blocked retreat, every goal whose retreat is blocked goes too.
   for (int attempt = 0; attempt < 3; ++attempt) {
-    std::optional<Phase> carry = planPhase("deliver", grasped, goals, robot_.constraint(),
-                                           ErrorKind::no_deliver_path, phases.size(), share);
+    std::optional<Phase> carry = attempt == 0 ? straightPush(grasped) : std::nullopt;
+    if (!carry)
+      carry = planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path,
+                        phases.size(), share);
     if (!carry) return false;
     const JointVector delivered = carry->path.back();
     world_->setObjectMode(name, ObjectMode::obstacle, delivered);

@@ -107,6 +107,12 @@ class Session {
   // planning from the retreat finds none.
   std::optional<Phase> retracePhase(const Path& retreat, const Path& carried,
                                     const Path& approached, size_t index);
+  // A short delivery (at most the approach distance, roughly along the fingers) as one
+  // straight push at the hold's heading, or nullopt: a search in pushes of its own step
+  // length may not land on a target a few millimetres off.
+  std::optional<Phase> straightPush(const JointVector& grasped) const;
+  // Whether a delivery from a hold at `held` is such a push.
+  bool pushesStraight(const PlanarPose& held) const;
   Path retreatFrom(const JointVector& q) const;
   MotionValidator validator(const MotionConstraint* constraint = nullptr) const;
   double remaining() const;

@@ -8,14 +8,14 @@
 
 namespace manip::grasper_detail {
 
-std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
+std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots(const Scene& table) const {
   const RelocationOptions& o = options_.relocation;
-  const SceneObject* moved = scene_.find(request_.object);
+  const SceneObject* moved = table.find(request_.object);
   const Eigen::Vector2d to = *request_.target;
   const double r = footprintRadius(moved->spec);
   // The headings of the holds that carry the piece at the target without touching anything:
   // the last push into the target runs roughly along one of them.
-  std::unique_ptr<CollisionWorld> world = planningWorld(robot_.world(), scene_, options_.padding);
+  std::unique_ptr<CollisionWorld> world = planningWorld(robot_.world(), table, options_.padding);
   world->moveObject(moved->spec.name, {to.x(), to.y(), moved->spec.pose.heading});
   std::vector<double> free_headings;
   IkSolutions solutions;
@@ -36,15 +36,15 @@ std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
       const double angle = -std::numbers::pi + 2 * std::numbers::pi * k / o.staging_directions;
       const Eigen::Vector2d p = to + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       // On the table with the whole piece, not only its centre.
-      const bool on_table = scene_.onTable(p) && scene_.onTable(p + Eigen::Vector2d(r, 0)) &&
-                            scene_.onTable(p - Eigen::Vector2d(r, 0)) &&
-                            scene_.onTable(p + Eigen::Vector2d(0, r)) &&
-                            scene_.onTable(p - Eigen::Vector2d(0, r));
+      const bool on_table = table.onTable(p) && table.onTable(p + Eigen::Vector2d(r, 0)) &&
+                            table.onTable(p - Eigen::Vector2d(r, 0)) &&
+                            table.onTable(p + Eigen::Vector2d(0, r)) &&
+                            table.onTable(p - Eigen::Vector2d(0, r));
       if (!on_table || (p - positionOf(*moved)).norm() < r) continue;
       // Clear of every other object by `clearance`; room: the distance to the nearest.
       double room = std::numeric_limits<double>::infinity();
       bool clear = true;
-      for (const auto& other : scene_.objects) {
+      for (const auto& other : table.objects) {
         if (&other == moved) continue;
         const double d = (positionOf(other) - p).norm();
         room = std::min(room, d);
@@ -70,19 +70,20 @@ std::vector<Eigen::Vector2d> RelocationPlanner::stagingSpots() const {
   return spots;
 }
 
-std::optional<GraspResult> RelocationPlanner::tryStaging(const Eigen::Vector2d& spot) {
+std::optional<GraspResult> RelocationPlanner::tryStaging(const Scene& table,
+                                                         const Eigen::Vector2d& spot) {
   const RelocationOptions& o = options_.relocation;
   // Set down and left in the bracket: the arm takes it again from where it stands, since the
   // way from the spot to the rest pose and back may be the narrow part.
   SubMove set_down;
   set_down.rest = RestType::stay;
-  GraspResult down = move(scene_, request_.object, spot, o.attempt_share, set_down);
+  GraspResult down = move(table, request_.object, spot, o.attempt_share, set_down);
   if (!down.ok) {
     set_downs_.back() += std::string(" (no way there: ") + toString(down.error) + ")";
     return std::nullopt;
   }
-  const Scene staged = tableAfter(robot_.arm(), scene_, request_.object, down.phases);
-  const SceneObject* moved = scene_.find(request_.object);
+  const Scene staged = tableAfter(robot_.arm(), table, request_.object, down.phases);
+  const SceneObject* moved = table.find(request_.object);
   // The way the arm came, for a way home from the target that only retracing finds.
   SubMove take_again;
   take_again.rest = request_.rest;  // the last sub-move: the request's own rest
