@@ -21,13 +21,14 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DMANIP_SANITIZE=ON -DMANIP_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   # All but the push-aside-and-back run and the long games read from the camera (the laid-out
-  # one, and the chains of pushes), which take minutes there; their planner, collision,
+  # one, the chains of pushes, and the corners reached by a set-down or a nudge), which take
+  # minutes there; their planner, collision,
   # relocation, camera, shift and simulator code runs sanitized in the other tests. The chain
   # games also pin one game's course, and the app's planning budgets are seconds: several
   # times slower, a search times out and the game takes another (valid) course.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
-    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached"
+    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge"
 fi
 
 # Each fuzz target for a few seconds (scripts/fuzz.sh; longer runs by hand).

@@ -93,6 +93,17 @@ TEST_F(ConfigTest, GrasperSectionErrorsPointAtTheKey) {
               "'staging_directions' must be at least 1");
   expectError(good + "grasper:\n  relocation:\n    staging_distances: near\n", 12,
               "staging_distances");
+  // And the nudge's: within half the placement tolerance, a restore's margin.
+  expectError(good + "grasper:\n  relocation:\n    max_nudges: -1\n", 12,
+              "'max_nudges' must not be negative");
+  expectError(good + "grasper:\n  relocation:\n    nudge_distance: 0\n", 12,
+              "'nudge_distance' must be above 0 and at most half of placement_tolerance");
+  expectError(good + "grasper:\n  relocation:\n    nudge_distance: 0.006\n", 12,
+              "'nudge_distance' must be above 0 and at most half of placement_tolerance");
+  expectError(good +
+                  "grasper:\n  placement_tolerance: 0.004\n  relocation:\n"
+                  "    nudge_distance: 0.003\n",
+              13, "at most half of placement_tolerance (0.002");
   expectError(good + "grasper:\n  planning: { step_siz: 1 }\n", 11, "step_siz");
   expectError(good + "grasper: 3\n", 10, "'grasper' must be a mapping");
 }

@@ -197,9 +197,11 @@ TEST_F(Relocating, TheWalledInEdgeNamesTheNeighboursThatCannotBeMoved) {
   ASSERT_FALSE(planned.ok);
   EXPECT_EQ(planned.error, ErrorKind::no_deliver_state) << planned.message;
   EXPECT_THAT(planned.message, HasSubstr("no collision-free way to hold 'next' at the target"));
-  EXPECT_THAT(planned.message, HasSubstr("no free spot to push "));
-  for (const char* neighbour : {"blue0", "green4"})
-    EXPECT_THAT(planned.message, HasSubstr(neighbour));
+  // The piece on square 0 could be held, and pushing it aside did not help; the centre's has
+  // nowhere to go. Then the nudges near the base, which do not open the far edge either.
+  EXPECT_THAT(planned.message, HasSubstr("pushing objects aside did not help (tried blue0 to "));
+  EXPECT_THAT(planned.message, ::testing::ContainsRegex("no free spot to push [a-z0-9, ]*green4"));
+  EXPECT_THAT(planned.message, HasSubstr("nudging objects outwards did not help"));
   EXPECT_TRUE(planned.phases.empty());
 }
 
@@ -303,20 +305,33 @@ TEST_F(Relocating, AFarCornerPastACrowdedRowIsReachedByNudgingAPieceOutwards) {
   ASSERT_EQ(planned.relocations.size(), 2u);
   const Relocation& nudged = planned.relocations[0];
   EXPECT_NE(nudged.object, corner_request.object);
+  EXPECT_TRUE(nudged.nudged);
   EXPECT_FALSE(nudged.restored);
+  EXPECT_FALSE(planned.relocations[1].nudged);
   // Outwards, away from the base, by at most the nudge distance: within a restore's 5 mm.
   const Eigen::Vector2d from(nudged.from.x, nudged.from.y), to(nudged.to.x, nudged.to.y);
   EXPECT_GT((to - from).norm(), 0.004);
   EXPECT_LE((to - from).norm(), 0.005 + 1e-9);
   EXPECT_GT(to.norm(), from.norm());
   EXPECT_EQ(planned.relocations[1].object, corner_request.object);  // then set down
-  // The nudge is one straight push along the fingers.
+  // The nudge is one straight push along the fingers, not searched for: every waypoint's tool
+  // on the line from its start to its end, at the start's heading.
   ASSERT_GE(planned.phases.size(), 3u);
+  const Phase& push = planned.phases[1];
   EXPECT_EQ(planned.phases[0].object, nudged.object);
-  EXPECT_EQ(planned.phases[1].name, "deliver");
-  const PlanarPose push_start = robot->arm().toolPose(planned.phases[1].path.front());
-  const PlanarPose push_end = robot->arm().toolPose(planned.phases[1].path.back());
-  EXPECT_NEAR(push_start.heading, push_end.heading, 1e-6);
+  EXPECT_EQ(push.name, "deliver");
+  EXPECT_EQ(push.object, nudged.object);
+  EXPECT_EQ(push.planning_time, 0.0);
+  const PlanarPose push_start = robot->arm().toolPose(push.path.front());
+  const PlanarPose push_end = robot->arm().toolPose(push.path.back());
+  const Eigen::Vector2d a(push_start.x, push_start.y), b(push_end.x, push_end.y);
+  EXPECT_NEAR((b - a).norm(), (to - from).norm(), 1e-4);
+  for (const JointVector& q : push.path) {
+    const PlanarPose tool = robot->arm().toolPose(q);
+    const Eigen::Vector2d p(tool.x, tool.y), along = (b - a).normalized();
+    EXPECT_LT(std::abs(along.x() * (p - a).y() - along.y() * (p - a).x()), 1e-4);
+    EXPECT_NEAR(tool.heading, push_start.heading, 1e-6);
+  }
   test::recheckResult(*robot, corner, corner_request, planned);
 
   Scene table = corner;
@@ -324,6 +339,12 @@ TEST_F(Relocating, AFarCornerPastACrowdedRowIsReachedByNudgingAPieceOutwards) {
   const GraspResult ran = grasper.execute(table, corner_request, planned);
   ASSERT_TRUE(ran.ok) << toString(ran.error) << ": " << ran.message;
   expectEveryPieceWhereItBelongs(corner, corner_request, ran);
+  // The nudge moved the piece, outwards: what the corner needed.
+  for (const ObjectState& seen : ran.objects) {
+    if (seen.name == nudged.object) {
+      EXPECT_GT(std::hypot(seen.pose.x, seen.pose.y) - from.norm(), 0.003);
+    }
+  }
 }
 
 }  // namespace

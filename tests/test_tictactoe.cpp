@@ -225,6 +225,27 @@ TEST_F(SimulatedGame, AWalledInCornerIsReachedBySettingThePieceDownOnTheWay) {
   EXPECT_THAT(said.str(), ::testing::HasSubstr("Sorry! I cannot reach square 2."));
 }
 
+// Game 63 of the 1000-game run, which stopped with square 2 left: the set-down's way to the far
+// corner passes between the base and the row nearest it, and the pieces there, seen a few
+// millimetres nearer the base than their squares' centres, closed it. Now one is nudged 5 mm
+// outwards first, and green fills the corner: a draw.
+TEST_F(SimulatedGame, TheFarCornerIsFilledAfterANudge) {
+  std::unique_ptr<BoardSource> camera = cameraBoard(*robot->camera(), Layout{}, "", progress);
+  const GameReport report = play(Supply::spawn, 62011, 30.0, camera.get(),
+                                 scripted({8, 6, 5, 1, 4}), scripted({0, 3, 7, 2}));
+  if (std::getenv("DUMP_PROGRESS")) std::cerr << progress.str() << said.str();
+  ASSERT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_EQ(report.squares_refused, 0) << progress.str();
+  EXPECT_EQ(report.board, board("gbggbbbgb"));
+  for (const auto& move : report.moves) {
+    EXPECT_TRUE(move.ok);
+    EXPECT_LT(move.placement_error, 0.010) << "square " << move.square;
+  }
+  EXPECT_THAT(said.str(), ::testing::ContainsRegex("I nudged [a-z]+[0-9] a few millimetres"));
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("I set the piece down on the way"));
+  EXPECT_EQ(moves_rechecked, 9);
+}
+
 // Square 1, on the far edge, walled in by its neighbours: blue 5 is pushed into it, blue 8 into
 // square 5, and the new piece put on square 8, a chain of two pushes (the squares and seed of
 // game 65 of a 1000-game run, read from the camera with the config's seed as that run did

@@ -30,7 +30,8 @@ nlohmann::json relocationsJson(const std::vector<Relocation>& relocations) {
     list.push_back({{"object", r.object},
                     {"from", {r.from.x, r.from.y}},
                     {"to", {r.to.x, r.to.y}},
-                    {"restored", r.restored}});
+                    {"restored", r.restored},
+                    {"nudged", r.nudged}});
   return list;
 }
 

@@ -319,15 +319,12 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
   }
   scene_.arm = robot_.actuator()->jointState();
   move.relocations += static_cast<int>(result.relocations.size());
-  for (const manip::Relocation& pushed : result.relocations) {
-    const bool nudged = std::hypot(pushed.to.x - pushed.from.x, pushed.to.y - pushed.from.y) <=
-                        grasper_.options().relocation.nudge_distance + 1e-3;
+  for (const manip::Relocation& pushed : result.relocations)
     announce(pushed.object == piece
                  ? "I set the piece down on the way and took it from another side."
-             : nudged ? "I nudged " + pushed.object + " a few millimetres to make room."
-                      : "I pushed " + pushed.object + " out of the way" +
-                            (pushed.restored ? " and back." : "."));
-  }
+             : pushed.nudged ? "I nudged " + pushed.object + " a few millimetres to make room."
+                             : "I pushed " + pushed.object + " out of the way" +
+                                   (pushed.restored ? " and back." : "."));
   return true;
 }
 

@@ -60,9 +60,9 @@ struct RelocationOptions {
   int staging_directions = 16;                              // points on each ring
   // Last, nudging one of the `max_nudges` movable objects nearest the arm's base outwards by
   // `nudge_distance`, then the move, directly or with a set-down: a few millimetres there
-  // widen the room the arm folds through. A nudge is within a restore's 5 mm: not pushed back.
+  // widen the room the arm folds through. A nudge is within a restore's margin: not pushed back.
   int max_nudges = 3;
-  double nudge_distance = 0.005;  // m; above 0, at most 0.005
+  double nudge_distance = 0.005;  // m; above 0, at most half of placement_tolerance
 };
 
 struct GrasperOptions {
@@ -91,11 +91,13 @@ struct Phase {
 };
 
 // An object a move pushed out of its way: from where to where, and whether it was put back. An
-// entry naming the moved object itself is where it was set down on the way and taken again.
+// entry naming the moved object itself is where it was set down on the way and taken again;
+// `nudged`, an object near the arm's base pushed a few millimetres outwards (not put back).
 struct Relocation {
   std::string object;
   PlanarPose from, to;
   bool restored = false;
+  bool nudged = false;
 };
 
 struct GraspResult {

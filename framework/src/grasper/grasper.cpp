@@ -65,7 +65,8 @@ std::string doneMessage(const Request& request, const GraspResult& result, const
     else
       message += ", pushing " + r.object + " from (" + std::to_string(r.from.x) + ", " +
                  std::to_string(r.from.y) + ") to (" + std::to_string(r.to.x) + ", " +
-                 std::to_string(r.to.y) + ")" + (r.restored ? " and back" : "") + " on the way";
+                 std::to_string(r.to.y) + ")" + (r.restored ? " and back" : "") +
+                 (r.nudged ? " (a nudge, to make room)" : "") + " on the way";
   return message;
 }
 

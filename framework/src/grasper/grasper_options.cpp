@@ -1,5 +1,8 @@
 // The robot config's optional `grasper` section: the Grasper's own parameters, read by name
 // like a plugin's, so a misspelt or out-of-range key is an error at its file:line.
+#include <algorithm>
+#include <string>
+
 #include "manip/grasper.hpp"
 #include "manip/plugin_params.hpp"
 
@@ -17,7 +20,7 @@ void readPlanning(PluginParams& p, PlanningParameters& planning) {
   if (planning.max_iterations < 1) p.fail("max_iterations", "'max_iterations' must be at least 1");
 }
 
-void readRelocation(PluginParams& p, RelocationOptions& relocation) {
+void readRelocation(PluginParams& p, RelocationOptions& relocation, double placement_tolerance) {
   relocation.direct_share = p.number("direct_share", relocation.direct_share);
   relocation.max_blockers = p.integer("max_blockers", relocation.max_blockers);
   relocation.max_spots = p.integer("max_spots", relocation.max_spots);
@@ -53,9 +56,12 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation) {
   if (relocation.staging_directions < 1)
     p.fail("staging_directions", "'staging_directions' must be at least 1");
   if (relocation.max_nudges < 0) p.fail("max_nudges", "'max_nudges' must not be negative");
-  // A restore puts a blocker back within 5 mm in the plan: a nudge stays within that.
-  if (!(relocation.nudge_distance > 0.0 && relocation.nudge_distance <= 0.005))
-    p.fail("nudge_distance", "'nudge_distance' must be above 0 and at most 0.005 m");
+  // A restore puts a blocker back within half the placement tolerance in the plan (5 mm by
+  // default): a nudge, not put back, stays within that.
+  if (!(relocation.nudge_distance > 0.0 && relocation.nudge_distance <= placement_tolerance / 2))
+    p.fail("nudge_distance",
+           "'nudge_distance' must be above 0 and at most half of placement_tolerance (" +
+               std::to_string(placement_tolerance / 2) + " m)");
 }
 
 }  // namespace
@@ -89,9 +95,11 @@ GrasperOptions GrasperOptions::fromConfig(const RobotConfig& config) {
     readPlanning(sub, options.planning);
     sub.rejectUnknown();
   }
+  options.relocation.nudge_distance =
+      std::min(options.relocation.nudge_distance, options.placement_tolerance / 2);
   if (const YAML::Node relocation = p.node("relocation")) {
     PluginParams sub(relocation, config.file, "grasper.relocation");
-    readRelocation(sub, options.relocation);
+    readRelocation(sub, options.relocation, options.placement_tolerance);
     sub.rejectUnknown();
   }
   p.rejectUnknown();

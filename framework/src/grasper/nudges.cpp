@@ -49,14 +49,18 @@ std::optional<GraspResult> RelocationPlanner::tryNudges() {
       continue;
     }
     const Scene nudged = tableAfter(robot_.arm(), scene_, name, nudge.phases);
-    std::optional<GraspResult> then = directOrStaged(nudged, " after nudging " + name);
-    if (!then) continue;
+    std::string failure;
+    std::optional<GraspResult> then = directOrStaged(nudged, " after nudging " + name, failure);
+    if (!then) {
+      nudged_.back() += " (then " + failure + ")";
+      continue;
+    }
     GraspResult combined = *then;
     combined.phases = nudge.phases;
     combined.phases.insert(combined.phases.end(), then->phases.begin(), then->phases.end());
     combined.relocations.insert(
         combined.relocations.begin(),
-        Relocation{name, object->spec.pose, nudged.find(name)->spec.pose, false});
+        Relocation{name, object->spec.pose, nudged.find(name)->spec.pose, false, true});
     combined.planning_time = planning_time_;
     return combined;
   }
@@ -64,13 +68,15 @@ std::optional<GraspResult> RelocationPlanner::tryNudges() {
 }
 
 std::optional<GraspResult> RelocationPlanner::directOrStaged(const Scene& table,
-                                                             const std::string& after) {
+                                                             const std::string& after,
+                                                             std::string& failure) {
   // Nothing is pushed back after it: the move ends as the request asks.
   SubMove last;
   last.rest = request_.rest;
   GraspResult direct =
       move(table, request_.object, *request_.target, options_.relocation.attempt_share, last);
   if (direct.ok) return direct;
+  failure = toString(direct.error);
   for (const Eigen::Vector2d& spot : stagingSpots(table)) {
     if (remaining() <= 0.0) break;
     char text[96];

@@ -63,8 +63,9 @@ class RelocationPlanner {
   // nullopt.
   std::optional<GraspResult> tryNudges();
   // The move on `table`, directly or else with a set-down (each named with `after` in the
-  // message when nothing works), or nullopt.
-  std::optional<GraspResult> directOrStaged(const Scene& table, const std::string& after);
+  // message when nothing works), or nullopt and how the direct move failed.
+  std::optional<GraspResult> directOrStaged(const Scene& table, const std::string& after,
+                                            std::string& failure);
   double remaining() const;
 
   Robot& robot_;

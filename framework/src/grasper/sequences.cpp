@@ -135,7 +135,11 @@ std::optional<std::vector<Phase>> Session::tryBranch(int branch,
   std::optional<Phase> grasp;
   if (!straight.empty() && straight.size() < held.size()) {
     grasp = graspPhase(straight, 0, share);
-    if (grasp) clearError();
+    if (!grasp && result_.error == ErrorKind::timeout) return std::nullopt;
+    if (!grasp) {  // the other holds may still do: this failure is not the branch's
+      clearError();
+      timed_out_ = false;
+    }
   }
   if (!grasp) grasp = graspPhase(held, 0, share);
   if (grasp) {
