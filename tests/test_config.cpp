@@ -84,22 +84,17 @@ TEST_F(ConfigTest, GrasperSectionErrorsPointAtTheKey) {
   expectError(good + "grasper:\n  padding: -1\n", 11, "'padding' must not be negative");
   expectError(good + "grasper:\n  relocation:\n    direct_share: 2\n", 12,
               "'direct_share' is a share of the time");
-  // The set-down's options, each at the line of its own key.
-  expectError(good + "grasper:\n  relocation:\n    max_staging_spots: -1\n", 12,
-              "'max_staging_spots' must not be negative");
-  expectError(good + "grasper:\n  relocation:\n    staging_distances: [0.1, 0]\n", 12,
-              "every staging distance must be positive");
-  expectError(good + "grasper:\n  relocation:\n    staging_directions: 0\n", 12,
-              "'staging_directions' must be at least 1");
-  expectError(good + "grasper:\n  relocation:\n    staging_distances: near\n", 12,
-              "staging_distances");
-  // And the nudge's: within half the placement tolerance, a restore's margin.
-  expectError(good + "grasper:\n  relocation:\n    max_nudges: -1\n", 12,
-              "'max_nudges' must not be negative");
-  expectError(good + "grasper:\n  relocation:\n    nudge_distance: 0\n", 12,
-              "'nudge_distance' must be above 0 and at most half of placement_tolerance");
-  expectError(good + "grasper:\n  relocation:\n    nudge_distance: 0.006\n", 12,
-              "'nudge_distance' must be above 0 and at most half of placement_tolerance");
+  // The set-down's options and the nudge's (within half the placement tolerance, a restore's
+  // margin), each at the line of its own key.
+  for (const auto& [line, why] : std::vector<std::pair<std::string, std::string>>{
+           {"max_staging_spots: -1", "'max_staging_spots' must not be negative"},
+           {"staging_distances: [0.1, 0]", "every staging distance must be positive"},
+           {"staging_directions: 0", "'staging_directions' must be at least 1"},
+           {"staging_distances: near", "staging_distances"},
+           {"max_nudges: -1", "'max_nudges' must not be negative"},
+           {"nudge_distance: 0", "'nudge_distance' must be above 0 and at most half of"},
+           {"nudge_distance: 0.006", "'nudge_distance' must be above 0 and at most half of"}})
+    expectError(good + "grasper:\n  relocation:\n    " + line + "\n", 12, why);
   expectError(good +
                   "grasper:\n  placement_tolerance: 0.004\n  relocation:\n"
                   "    nudge_distance: 0.003\n",
