@@ -2,7 +2,6 @@
 // arm folds through (relocation.hpp).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "relocation.hpp"
@@ -77,14 +76,7 @@ std::optional<GraspResult> RelocationPlanner::directOrStaged(const Scene& table,
       move(table, request_.object, *request_.target, options_.relocation.attempt_share, last);
   if (direct.ok) return direct;
   failure = toString(direct.error);
-  for (const Eigen::Vector2d& spot : stagingSpots(table)) {
-    if (remaining() <= 0.0) break;
-    char text[96];
-    std::snprintf(text, sizeof text, "(%.3f, %.3f)%s", spot.x(), spot.y(), after.c_str());
-    set_downs_.push_back(text);
-    if (auto staged = tryStaging(table, spot)) return staged;
-  }
-  return std::nullopt;
+  return setDownAtOne(table, stagingSpots(table), after);
 }
 
 }  // namespace manip::grasper_detail

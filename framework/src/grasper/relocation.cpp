@@ -20,12 +20,6 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (p - (a + t * ab)).norm();
 }
 
-std::string at(const Eigen::Vector2d& p) {
-  char text[48];
-  std::snprintf(text, sizeof text, "(%.3f, %.3f)", p.x(), p.y());
-  return text;
-}
-
 // Whether the bracket can hold a piece at `p` with its fingers along `heading`, and stand back
 // from it along them, without touching anything in `world`.
 bool freeHold(const CollisionWorld& world, const Eigen::Vector2d& p, double heading,
@@ -45,6 +39,12 @@ bool freeHold(const CollisionWorld& world, const Eigen::Vector2d& p, double head
 double footprintRadius(const ObjectSpec& spec) {
   if (spec.shape.kind == Shape::Kind::box) return spec.shape.box_size.head<2>().norm() / 2;
   return spec.shape.radius;
+}
+
+std::string pointText(const Eigen::Vector2d& p) {
+  char text[48];
+  std::snprintf(text, sizeof text, "(%.3f, %.3f)", p.x(), p.y());
+  return text;
 }
 
 Eigen::Vector2d positionOf(const SceneObject& object) {
@@ -147,18 +147,14 @@ GraspResult RelocationPlanner::plan() {
     if (spots.empty()) without_spot += (without_spot.empty() ? "" : ", ") + blocker->spec.name;
     for (const Eigen::Vector2d& spot : spots) {
       if (remaining() <= 0.0) break;
-      tried_.push_back(blocker->spec.name + " to " + at(spot));
+      tried_.push_back(blocker->spec.name + " to " + pointText(spot));
       bool graspable = true;
       if (auto planned = tryRelocation(*blocker, spot, graspable)) return *planned;
       if (!graspable) break;  // no other spot makes the blocker itself easier to take
     }
   }
   const std::vector<Eigen::Vector2d> staging = stagingSpots(scene_);
-  for (const Eigen::Vector2d& spot : staging) {
-    if (remaining() <= 0.0) break;
-    set_downs_.push_back(at(spot));
-    if (auto planned = tryStaging(scene_, spot)) return *planned;
-  }
+  if (auto planned = setDownAtOne(scene_, staging, "")) return *planned;
   if (auto planned = tryNudges()) return *planned;
   direct.planning_time = planning_time_;
   std::string tried;

@@ -59,6 +59,11 @@ class RelocationPlanner {
   // The move on `table` with the piece set down at `spot` and taken again from another side,
   // or nullopt.
   std::optional<GraspResult> tryStaging(const Scene& table, const Eigen::Vector2d& spot);
+  // The first of `spots` the move on `table` works with a set-down at, each listed for the
+  // message (with `after`), or nullopt; stops when the time is spent.
+  std::optional<GraspResult> setDownAtOne(const Scene& table,
+                                          const std::vector<Eigen::Vector2d>& spots,
+                                          const std::string& after);
   // The move with one object nearest the arm's base nudged outwards first (nudges.cpp), or
   // nullopt.
   std::optional<GraspResult> tryNudges();
@@ -80,6 +85,8 @@ class RelocationPlanner {
   std::vector<std::string> nudged_;     // and objects nudged
 };
 
+// "(x, y)" in metres, for messages.
+std::string pointText(const Eigen::Vector2d& p);
 // The radius of a circle around the object's footprint.
 double footprintRadius(const ObjectSpec& spec);
 Eigen::Vector2d positionOf(const SceneObject& object);

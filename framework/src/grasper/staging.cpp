@@ -105,4 +105,14 @@ std::optional<GraspResult> RelocationPlanner::tryStaging(const Scene& table,
   return combined;
 }
 
+std::optional<GraspResult> RelocationPlanner::setDownAtOne(
+    const Scene& table, const std::vector<Eigen::Vector2d>& spots, const std::string& after) {
+  for (const Eigen::Vector2d& spot : spots) {
+    if (remaining() <= 0.0) break;
+    set_downs_.push_back(pointText(spot) + after);
+    if (auto staged = tryStaging(table, spot)) return staged;
+  }
+  return std::nullopt;
+}
+
 }  // namespace manip::grasper_detail
