@@ -51,11 +51,11 @@ std::unique_ptr<CollisionWorld> recheckWorld(const Robot& robot) {
 
 // The data sheet's carrying rule where the setup has the c-bracket constraint, with the bound
 // the config gives it (a config may tighten or loosen it; its paths are judged by that).
-std::optional<test::BracketRule> recheckRule(const Robot& robot) {
+std::optional<check::PushRule> recheckRule(const Robot& robot) {
   if (robot.pluginName("motion_constraint") != "cbracket") return std::nullopt;
-  test::BracketRule rule;
+  check::PushRule rule;
   const YAML::Node& entry = robot.config().roles.at("motion_constraint").node;
-  if (const YAML::Node bound = entry["max_deviation"]) rule.push.max_deviation = bound.as<double>();
+  if (const YAML::Node bound = entry["max_deviation"]) rule.max_deviation = bound.as<double>();
   return rule;
 }
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "manip/check/push_rule.hpp"
 #include "manip/config.hpp"
 #include "manip/grasper.hpp"
-#include "path_check.hpp"
 
 namespace manip::bench {
 
@@ -38,7 +38,7 @@ struct Setup {
   // The independent re-check: an empty world of its own, and the carrying rule if the setup
   // has the c-bracket constraint.
   std::unique_ptr<CollisionWorld> recheck_world;
-  std::optional<test::BracketRule> recheck_rule;
+  std::optional<check::PushRule> recheck_rule;
 };
 
 // Every collision world (the config's own when `collisions` is empty) with every planner.

@@ -20,8 +20,8 @@
 #include "bench_report.hpp"
 #include "bench_setup.hpp"
 #include "cli.hpp"
+#include "manip/check/path_recheck.hpp"
 #include "manip/grasper.hpp"
-#include "path_check.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -45,10 +45,6 @@ bench::Run measure(const bench::Setup& setup, const Scene& scene, Request reques
   run.planning_time = request_time;
   run.planner_time = result.planning_time;
   if (!result.ok) return run;
-  // The independent re-check: the unpadded scene, 10x the planner's resolution.
-  const auto world = setup.recheck_world->clone();
-  for (const auto& o : scene.objects) world->addObject(o.spec);
-  run.recheck_passed = true;
   for (const Phase& phase : result.phases) {
     run.smoothing_time += phase.statistics.smoothing_time;
     run.collision_checks += phase.statistics.collision_checks;
@@ -60,26 +56,15 @@ bench::Run measure(const bench::Setup& setup, const Scene& scene, Request reques
                              .head<2>()
                              .norm();
     }
-    if (phase.name == "sweep") {  // pushes the movable pieces away on purpose: they no longer count
-      for (const auto& o : scene.objects)
-        if (o.movable) world->setObjectMode(o.spec.name, ObjectMode::ignored, phase.path.back());
-      continue;
-    }
-    std::optional<test::BracketRule> rule;
-    if (phase.name == "deliver") {
-      world->setObjectMode(request.object, ObjectMode::attached, phase.path.front());
-      rule = setup.recheck_rule;
-    }
-    if (const auto problem =
-            test::recheckPath(robot.arm(), *world, phase.path,
-                              grasper.options().planning.check_resolution / 10, rule)) {
-      run.recheck_passed = false;
-      std::cerr << "manip-bench: re-check failed (seed " << seed << ", " << phase.name
-                << "): " << *problem << "\n";
-    }
-    if (phase.name == "deliver")
-      world->setObjectMode(request.object, ObjectMode::obstacle, phase.path.back());
   }
+  // The independent re-check: the unpadded scene, 10x the planner's resolution, every phase
+  // where the objects then stand (with relocations, each blocker carried in its own phases).
+  const std::vector<std::string> problems =
+      check::recheckResult(robot.arm(), *setup.recheck_world, scene, request, result,
+                           grasper.options().planning.check_resolution / 10, setup.recheck_rule);
+  run.recheck_passed = problems.empty();
+  for (const std::string& problem : problems)
+    std::cerr << "manip-bench: re-check failed (seed " << seed << "): " << problem << "\n";
   return run;
 }
 

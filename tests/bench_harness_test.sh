@@ -20,6 +20,14 @@ python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$w
 "$bench" --config "$source_dir/tests/config/handeye_bullet_rrt.yaml" --scenarios "$work/scenarios" --planners native --runs 1 > "$work/config.txt"
 grep -q "^native/bullet  *ALL " "$work/config.txt"
 ! grep -q "sat2d" "$work/config.txt"
+# A request that pushes blockers aside and back: each blocker's own phases are re-checked with
+# that blocker carried, where the others then stand (a walk that attached only the request's
+# object failed every such run).
+mkdir "$work/relocating"
+cp "$source_dir/config/scenes/blocked_centre.yaml" "$work/relocating/"
+"$bench" --scenarios "$work/relocating" --planners native --collision sat2d --runs 1 > "$work/relocating.txt"
+grep -q "re-check failures: 0 of 1 runs" "$work/relocating.txt"
+grep -Eq "^native/sat2d +blocked_centre .* 100%" "$work/relocating.txt"
 # Two shards make the same runs as one, split in two.
 "$bench" --scenarios "$work/scenarios" --planners native --runs 2 --shard 1/2 --out "$work/s1" > /dev/null
 "$bench" --scenarios "$work/scenarios" --planners native --runs 2 --shard 2/2 --out "$work/s2" > /dev/null

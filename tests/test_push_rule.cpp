@@ -357,47 +357,64 @@ TEST_F(RealArm, RecheckPathJudgesTheWholePath) {
   EXPECT_EQ(test::recheckPath(robot_->arm(), world, sideways, 0.0005), std::nullopt);
 }
 
-// The re-check of a whole result, as `tictactoe --recheck` and the game tests use it: a carry
-// judged by the push rule with its piece attached, a phase that only moves the arm judged by
-// collisions with the pieces where they stand.
+// The re-check of a whole result, as `tictactoe --recheck`, manip-bench and the game tests use
+// it: a carry judged by the push rule with its piece attached, a phase that only moves the arm
+// judged by collisions with the pieces where they stand.
 TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
   const Path push = ikPath(line(kStart, 0.0, 20 * kMm), 40);
-  const Path sideways = ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45);
+  const Path sideways = ikPath(line(kStart, 30 * kDeg, 10 * kMm), 45);
   const PlanarPose held = fk(push.front());
-  const auto judged = [&](const Phase& phase) {
-    auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot_->arm());
-    world->addObject({"piece", Shape::cylinder(0.0185, 0.030), {held.x, held.y, 0.0}, 0.0});
+  const auto empty =
+      test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot_->arm());
+  Scene table;
+  table.objects.push_back(
+      {{"piece", Shape::cylinder(0.0185, 0.030), {held.x, held.y, 0.0}, 0.0}, true});
+  const Request request = Request::moveTo("piece", {0.0, 0.0});
+  const auto judged = [&](const std::vector<Phase>& phases,
+                          const std::optional<check::PushRule>& rule = check::PushRule{}) {
     GraspResult result;
-    result.phases = {phase};
-    return check::recheckResult(robot_->arm(), *world, Request::moveTo("piece", {0.0, 0.0}), result,
-                                0.0005);
+    result.phases = phases;
+    return check::recheckResult(robot_->arm(), *empty, table, request, result, 0.0005, rule);
   };
-  EXPECT_EQ(judged({"deliver", "piece", push, 0.0, {}}), std::vector<std::string>{});
-  const auto pushed_off = judged({"deliver", "piece", sideways, 0.0, {}});
+  EXPECT_EQ(judged({{"deliver", "piece", push, 0.0, {}}}), std::vector<std::string>{});
+  // 30 deg off the fingers keeps the data sheet's 40 deg; a rule of 20 deg (a config's
+  // tighter bound, as manip-bench passes it) rejects it.
+  EXPECT_EQ(judged({{"deliver", "piece", sideways, 0.0, {}}}), std::vector<std::string>{});
+  const auto pushed_off =
+      judged({{"deliver", "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}});
   ASSERT_EQ(pushed_off.size(), 1u);
   EXPECT_EQ(pushed_off[0].rfind("piece deliver: c-bracket rule broken", 0), 0u) << pushed_off[0];
+  check::PushRule tight;
+  tight.max_deviation = 20 * kDeg;
+  const auto too_far_off = judged({{"deliver", "piece", sideways, 0.0, {}}}, tight);
+  ASSERT_EQ(too_far_off.size(), 1u);
+  EXPECT_EQ(too_far_off[0].rfind("piece deliver: c-bracket rule broken", 0), 0u) << too_far_off[0];
   // The same straight push without the piece attached: the back plate runs into it.
-  const auto not_carried = judged({"rest", "piece", push, 0.0, {}});
+  const auto not_carried = judged({{"rest", "piece", push, 0.0, {}}});
   ASSERT_EQ(not_carried.size(), 1u);
   EXPECT_EQ(not_carried[0].rfind("piece rest: collision", 0), 0u) << not_carried[0];
+  // After a sweep the movable piece no longer counts (the sweep pushed it away); a fixed one
+  // still does.
+  const Path parked = {push.front(), push.front()};
+  EXPECT_EQ(judged({{"sweep", "", parked, 0.0, {}}, {"disengage", "", push, 0.0, {}}}),
+            std::vector<std::string>{});
+  table.objects.front().movable = false;
+  EXPECT_EQ(judged({{"sweep", "", parked, 0.0, {}}, {"disengage", "", push, 0.0, {}}}).size(), 1u);
+  table.objects.front().movable = true;
   // A phase without waypoints is named, not read past its end.
-  EXPECT_EQ(judged({"deliver", "piece", {}, 0.0, {}}),
+  EXPECT_EQ(judged({{"deliver", "piece", {}, 0.0, {}}}),
             std::vector<std::string>{"piece deliver: the phase has no waypoints"});
   // Two phases that do not meet: the arm would jump between them.
-  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot_->arm());
-  GraspResult apart;
+  table.objects.clear();
   Path away = {push.back(), push.back() + JointVector::Constant(3, 0.01)};
   Path elsewhere = {push.back() + JointVector::Constant(3, 0.02), push.back()};
-  apart.phases = {{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}};
-  const auto jumped = check::recheckResult(robot_->arm(), *world,
-                                           Request::moveTo("piece", {0.0, 0.0}), apart, 0.0005);
+  const auto jumped = judged({{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}});
   ASSERT_EQ(jumped.size(), 1u);
   EXPECT_NE(jumped[0].find("rest: starts 0.010000 rad from where the phase before ended"),
             std::string::npos)
       << jumped[0];
-  apart.phases[1].path.front() = away.back();
-  EXPECT_EQ(check::recheckResult(robot_->arm(), *world, Request::moveTo("piece", {0.0, 0.0}), apart,
-                                 0.0005),
+  elsewhere.front() = away.back();
+  EXPECT_EQ(judged({{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}}),
             std::vector<std::string>{});
 }
 

@@ -15,9 +15,7 @@ std::unique_ptr<manip::CollisionWorld> recheckWorld(const manip::Robot& robot) {
 std::vector<std::string> recheckMove(const manip::ArmModel& arm, const manip::CollisionWorld& empty,
                                      const manip::Scene& table, const manip::Request& request,
                                      const manip::GraspResult& result) {
-  const std::unique_ptr<manip::CollisionWorld> world = empty.clone();
-  for (const auto& object : table.objects) world->addObject(object.spec);
-  return manip::check::recheckResult(arm, *world, request, result, 0.0005);
+  return manip::check::recheckResult(arm, empty, table, request, result, 0.0005);
 }
 
 }  // namespace tictactoe

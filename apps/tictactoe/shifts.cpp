@@ -86,7 +86,10 @@ bool Match::runShifts(MoveRecord& move, GameReport& report) {
         continue;
       }
     }
-    announce(pushed + "; the new piece goes to square " + std::to_string(vacated) + ".");
+    // When the new piece has no way there either, runMove says so next.
+    announce(pushed + (planned_.result.ok
+                           ? "; the new piece goes to square " + std::to_string(vacated) + "."
+                           : "."));
   }
   return true;
 }
@@ -146,7 +149,12 @@ void Match::replanAfterShift(MoveRecord& move) {
     move.planning_time += planned.planning_time;
     // A failure is kept too: runMove then reports it instead of planning it once more.
     planned_ = {scene_, planned};
-    if (!planned.ok) continue;
+    if (!planned.ok) {
+      progress_ << "  square " << to << ", " << name
+                << " on the table as it is: " << manip::toString(planned.error) << ": "
+                << planned.message << "\n";
+      continue;
+    }
     piece_ = name;
     return;
   }

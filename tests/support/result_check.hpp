@@ -14,10 +14,9 @@ namespace manip::test {
 
 inline void recheckResult(const Robot& robot, const Scene& scene, const Request& request,
                           const GraspResult& result) {
-  auto world = makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
-  for (const auto& o : scene.objects) world->addObject(o.spec);
+  const auto empty = makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
   for (const std::string& problem :
-       check::recheckResult(robot.arm(), *world, request, result, 0.0005))
+       check::recheckResult(robot.arm(), *empty, scene, request, result, 0.0005))
     ADD_FAILURE() << problem;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 namespace manip::check {
@@ -48,9 +49,12 @@ std::optional<std::string> recheckPath(const ArmModel& arm, const CollisionWorld
   return std::nullopt;
 }
 
-std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& world,
-                                       const Request& request, const GraspResult& result,
-                                       double resolution) {
+std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld& empty,
+                                       const Scene& table, const Request& request,
+                                       const GraspResult& result, double resolution,
+                                       const std::optional<PushRule>& rule) {
+  const std::unique_ptr<CollisionWorld> world = empty.clone();
+  for (const SceneObject& object : table.objects) world->addObject(object.spec);
   std::vector<std::string> problems;
   const JointVector* previous_end = nullptr;  // where the phase before left the arm
   for (const Phase& phase : result.phases) {
@@ -67,15 +71,19 @@ std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& worl
       problems.push_back(object + " " + phase.name + gap);
     }
     previous_end = &phase.path.back();
-    if (phase.name == "sweep") continue;
+    if (phase.name == "sweep") {
+      for (const SceneObject& swept : table.objects)
+        if (swept.movable)
+          world->setObjectMode(swept.spec.name, ObjectMode::ignored, phase.path.back());
+      continue;
+    }
     const bool carries = phase.name == "deliver";
-    if (carries) world.setObjectMode(object, ObjectMode::attached, phase.path.front());
+    if (carries) world->setObjectMode(object, ObjectMode::attached, phase.path.front());
     if (const auto problem =
-            recheckPath(arm, world, phase.path, resolution,
-                        carries ? std::optional<PushRule>(PushRule{}) : std::nullopt))
+            recheckPath(arm, *world, phase.path, resolution, carries ? rule : std::nullopt))
       problems.push_back(object + " " + phase.name + ": " + *problem);
     // Released where it was carried to: the next phases see it there.
-    if (carries) world.setObjectMode(object, ObjectMode::obstacle, phase.path.back());
+    if (carries) world->setObjectMode(object, ObjectMode::obstacle, phase.path.back());
   }
   return problems;
 }

@@ -26,14 +26,16 @@ MANIP_API std::optional<std::string> recheckPath(const ArmModel& arm, const Coll
                                                  const Path& path, double resolution,
                                                  const std::optional<PushRule>& rule = {});
 
-// Every phase of `result` re-checked in `world`, which must hold the request's table as it was
-// before, unpadded: a deliver phase with its object attached and judged by the push rule,
-// every other phase collision-free among the objects where they then stand. A sweep is left
-// out (it pushes pieces on purpose), and the objects stay where they were: judge what follows a
-// sweep elsewhere. Each phase must start where the one before it ended. One line per phase
-// that fails ("blue1 deliver: ...").
-MANIP_API std::vector<std::string> recheckResult(const ArmModel& arm, CollisionWorld& world,
-                                                 const Request& request, const GraspResult& result,
-                                                 double resolution);
+// Every phase of `result`, a request played from `table`, re-checked in a copy of `empty` (a
+// world holding no objects, unpadded) that holds the table's objects: a deliver phase with its
+// object attached and judged by `rule` (none: a hand that may carry any way, only collisions
+// count), every other phase collision-free among the objects
+// where they then stand. A sweep itself is left out, and after it the movable objects no
+// longer count (it pushes them on purpose). Each phase must start where the one before it
+// ended. One line per phase that fails ("blue1 deliver: ...").
+MANIP_API std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld& empty,
+                                                 const Scene& table, const Request& request,
+                                                 const GraspResult& result, double resolution,
+                                                 const std::optional<PushRule>& rule = PushRule{});
 
 }  // namespace manip::check
