@@ -25,7 +25,7 @@ grep -q "^native/bullet  *ALL " "$work/config.txt"
 # object failed every such run).
 mkdir "$work/relocating"
 cp "$source_dir/config/scenes/blocked_centre.yaml" "$work/relocating/"
-"$bench" --scenarios "$work/relocating" --planners native --collision sat2d --runs 1 > "$work/relocating.txt"
+"$bench" --scenarios "$work/relocating" --planners native --collision sat2d --runs 1 --time-limit 90 > "$work/relocating.txt"
 grep -q "re-check failures: 0 of 1 runs" "$work/relocating.txt"
 grep -Eq "^native/sat2d +blocked_centre .* 100%" "$work/relocating.txt"
 # Two shards make the same runs as one, split in two.

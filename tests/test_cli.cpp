@@ -93,9 +93,9 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
   // The paths as printed, re-checked in the unpadded scene at 10x the planner's resolution.
   const Scene scene = Scene::load(sampleScene());
   const auto arm = test::loadArm();
-  auto world = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
-  for (const auto& o : scene.objects) world->addObject(o.spec);
+  const auto empty = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
   const std::vector<std::string> names = {"grasp", "deliver", "disengage"};
+  GraspResult printed;
   for (size_t p = 0; p < 3; ++p) {
     const auto& phase = json["phases"][p];
     EXPECT_EQ(phase["name"], names[p]);
@@ -103,15 +103,11 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
     Path path;
     for (const auto& point : phase["path"])
       path.push_back((JointVector(3) << point[0], point[1], point[2]).finished());
-    std::optional<test::BracketRule> rule;
-    if (names[p] == "deliver") {
-      world->setObjectMode("blue1", ObjectMode::attached, path.front());
-      rule = test::BracketRule{};
-    }
-    const auto problem = test::recheckPath(*arm, *world, path, 0.0005, rule);
-    EXPECT_FALSE(problem.has_value()) << names[p] << ": " << *problem;
-    if (names[p] == "deliver") world->setObjectMode("blue1", ObjectMode::obstacle, path.back());
+    printed.phases.push_back({names[p], phase.value("object", ""), path, 0.0, {}});
   }
+  for (const std::string& problem :
+       check::recheckResult(*arm, *empty, scene, *scene.request, printed, 0.0005))
+    ADD_FAILURE() << problem;
 }
 
 TEST(Cli, RunReportsWhereObjectsEndedAndRecordsAReplay) {

@@ -393,14 +393,24 @@ TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
   const auto not_carried = judged({{"rest", "piece", push, 0.0, {}}});
   ASSERT_EQ(not_carried.size(), 1u);
   EXPECT_EQ(not_carried[0].rfind("piece rest: collision", 0), 0u) << not_carried[0];
-  // After a sweep the movable piece no longer counts (the sweep pushed it away); a fixed one
-  // still does.
-  const Path parked = {push.front(), push.front()};
-  EXPECT_EQ(judged({{"sweep", "", parked, 0.0, {}}, {"disengage", "", push, 0.0, {}}}),
+  // A hand that may carry any way (no rule): only collisions count.
+  EXPECT_EQ(judged({{"deliver", "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}},
+                   std::nullopt),
             std::vector<std::string>{});
+  // A sweep pushes the movable piece on purpose: neither it nor the way back counts it. A fixed
+  // piece in the way is reported in both.
+  const Path back(push.rbegin(), push.rend());
+  const std::vector<Phase> swept = {{"sweep", "", push, 0.0, {}}, {"disengage", "", back, 0.0, {}}};
+  EXPECT_EQ(judged(swept), std::vector<std::string>{});
   table.objects.front().movable = false;
-  EXPECT_EQ(judged({{"sweep", "", parked, 0.0, {}}, {"disengage", "", push, 0.0, {}}}).size(), 1u);
+  const auto fixed = judged(swept);
+  ASSERT_EQ(fixed.size(), 2u);
+  EXPECT_EQ(fixed[0].rfind("piece sweep: collision", 0), 0u) << fixed[0];
+  EXPECT_EQ(fixed[1].rfind("piece disengage: collision", 0), 0u) << fixed[1];
   table.objects.front().movable = true;
+  // A carry of an object the table does not hold is named, not thrown over.
+  EXPECT_EQ(judged({{"deliver", "ghost", push, 0.0, {}}}),
+            std::vector<std::string>{"ghost deliver: the table has no object 'ghost'"});
   // A phase without waypoints is named, not read past its end.
   EXPECT_EQ(judged({{"deliver", "piece", {}, 0.0, {}}}),
             std::vector<std::string>{"piece deliver: the phase has no waypoints"});

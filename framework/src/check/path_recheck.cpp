@@ -71,13 +71,15 @@ std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld
       problems.push_back(object + " " + phase.name + gap);
     }
     previous_end = &phase.path.back();
-    if (phase.name == "sweep") {
+    if (phase.name == "sweep")
       for (const SceneObject& swept : table.objects)
         if (swept.movable)
-          world->setObjectMode(swept.spec.name, ObjectMode::ignored, phase.path.back());
+          world->setObjectMode(swept.spec.name, ObjectMode::ignored, phase.path.front());
+    const bool carries = phase.name == "deliver";
+    if (carries && !table.find(object)) {
+      problems.push_back(object + " " + phase.name + ": the table has no object '" + object + "'");
       continue;
     }
-    const bool carries = phase.name == "deliver";
     if (carries) world->setObjectMode(object, ObjectMode::attached, phase.path.front());
     if (const auto problem =
             recheckPath(arm, *world, phase.path, resolution, carries ? rule : std::nullopt))

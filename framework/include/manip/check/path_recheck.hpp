@@ -1,8 +1,9 @@
 // An independent re-check of returned paths, written without the planners' code: every
 // straight joint-space segment walked at a finer resolution than a planner uses, each
-// configuration checked for joint limits and collisions, and a carrying path judged by the
-// data sheet's push rule (push_rule.hpp) on its continuous motion. The tests re-check every
-// path they are given with it, and `tictactoe --recheck` every move it plays.
+// configuration checked for joint limits and collisions, and a carrying path judged by a push
+// rule (push_rule.hpp; the data sheet's unless told otherwise) on its continuous motion. The
+// tests re-check every path they are given with it, manip-bench every run, and
+// `tictactoe --recheck` every move it plays.
 #pragma once
 
 #include <optional>
@@ -29,10 +30,10 @@ MANIP_API std::optional<std::string> recheckPath(const ArmModel& arm, const Coll
 // Every phase of `result`, a request played from `table`, re-checked in a copy of `empty` (a
 // world holding no objects, unpadded) that holds the table's objects: a deliver phase with its
 // object attached and judged by `rule` (none: a hand that may carry any way, only collisions
-// count), every other phase collision-free among the objects
-// where they then stand. A sweep itself is left out, and after it the movable objects no
-// longer count (it pushes them on purpose). Each phase must start where the one before it
-// ended. One line per phase that fails ("blue1 deliver: ...").
+// count), every other phase collision-free among the objects where they then stand. A sweep
+// pushes the movable objects on purpose: from its start they no longer count, and it is
+// checked against the fixed ones. Each phase must start where the one before it ended. One
+// line per phase that fails ("blue1 deliver: ...").
 MANIP_API std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld& empty,
                                                  const Scene& table, const Request& request,
                                                  const GraspResult& result, double resolution,
