@@ -4,6 +4,8 @@
 #include <cmath>
 #include <istream>
 
+#include "manip/check/path_recheck.hpp"
+
 namespace tictactoe {
 namespace {
 
@@ -277,8 +279,9 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
   // A re-plan after a slip started from a table the game did not see.
   if (options_.recheck && result.ok && result.replans == 0) {
     ++report.requests_rechecked;
-    for (const std::string& problem :
-         recheckMove(robot_.arm(), *recheck_world_, scene_, request, result)) {
+    // Every phase at 0.5 mrad, a carry by the data sheet's push rule.
+    for (const std::string& problem : manip::check::recheckResult(
+             robot_.arm(), *recheck_world_, scene_, request, result, 0.0005)) {
       progress_ << "  re-check: " << problem << "\n";
       report.recheck_problems.push_back(request.object + " to square " + std::to_string(square) +
                                         ", " + problem);

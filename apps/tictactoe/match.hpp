@@ -24,7 +24,7 @@ struct MatchOptions {
   int supply_pieces_tried = 2;    // laid out: pieces tried for a square, in the order taken
   int max_shifts = 2;  // a walled-in square filled by a chain of up to this many same-colour pushes
   BoardSource* board = nullptr;  // where the board is read from; null: the world (worldBoard)
-  // Every request that succeeded without a re-plan re-checked independently (recheckMove), its
+  // Every request that succeeded without a re-plan re-checked independently (recheckWorld), its
   // problems in the report.
   bool recheck = false;
   // The Grasper's options for every move; unset: those of the robot's config.
@@ -59,15 +59,10 @@ struct GameReport {
   std::vector<std::string> recheck_problems;
 };
 
-// The world recheckMove copies: the plane checker with no padding and no objects, whatever the
-// robot plans with (a path that touches nothing passes). Loaded once a game, not per request.
+// The empty world a move is re-checked in (manip::check::recheckResult, independent of the
+// planners): the plane checker with no padding and no objects, whatever the robot plans with
+// (a path that touches nothing passes). Loaded once a game, not per request.
 std::unique_ptr<manip::CollisionWorld> recheckWorld(const manip::Robot& robot);
-// Every phase of a request played from `table` re-checked independently of the planners
-// (manip/check/path_recheck.hpp) in a copy of `empty` (recheckWorld) holding the table, at
-// 0.5 mrad, and a carrying phase by the data sheet's push rule. One line per phase that fails.
-std::vector<std::string> recheckMove(const manip::ArmModel& arm, const manip::CollisionWorld& empty,
-                                     const manip::Scene& table, const manip::Request& request,
-                                     const manip::GraspResult& result);
 
 // A movable game piece named `name`, standing at (x, y).
 manip::SceneObject makePiece(const Layout& layout, const std::string& name, double x, double y);
