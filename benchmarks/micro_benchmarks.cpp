@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <random>
 
+#include "manip/check/path_recheck.hpp"
 #include "manip/collision_world.hpp"
 #include "manip/motion_constraint.hpp"
 #include "manip/planner.hpp"
@@ -247,8 +248,22 @@ void planPhase(benchmark::State& state, const std::string& plugin, const std::st
   int solved = 0, runs = 0;
   for (auto _ : state) {
     problem.parameters.seed = ++seed;
-    solved += planner->plan(problem).solved();
+    const PlanningResult result = planner->plan(problem);
     ++runs;
+    if (!result.solved()) continue;
+    ++solved;
+    // Every solved path re-checked independently, untimed: at 0.5 mrad among the pieces, and a
+    // carry by the data sheet's push rule.
+    state.PauseTiming();
+    const auto problem_found = check::recheckPath(
+        handEye(), *problem.world, result.path, 0.0005,
+        deliver ? std::optional<check::PushRule>(check::PushRule{}) : std::nullopt);
+    state.ResumeTiming();
+    if (problem_found) {
+      state.SkipWithError(
+          ("re-check failed (seed " + std::to_string(seed) + "): " + *problem_found).c_str());
+      break;
+    }
   }
   state.counters["solved"] = benchmark::Counter(static_cast<double>(solved) / runs);
 }
