@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "manip/carrying.hpp"
 #include "manip/check/push_rule.hpp"
 #include "manip/dubins.hpp"
 #include "manip/motion_constraint.hpp"
@@ -166,6 +167,54 @@ TEST(Dubins, EndsAtTheGoalPoseAlongAContinuousPath) {
   // Aligned and ahead: the straight line.
   const DubinsPath straight({0, 0, 0}, {0.1, 0, 0}, 0.004);
   EXPECT_NEAR(straight.length(), 0.1, 1e-12);
+}
+
+// The hand model the constraint offers planners comes from its own parameters, and the moves
+// it describes, followed by the framework's IK follower, keep the data sheet's rule as the
+// independent checker judges it.
+TEST_F(CBracketTest, OffersItsMovesAsAHandModel) {
+  const CarryingModel* model = constraint->carrying();
+  ASSERT_NE(model, nullptr);
+  ASSERT_EQ(model->push_offsets.size(), 5u);
+  EXPECT_EQ(model->push_offsets[0], 0.0);
+  EXPECT_NEAR(model->push_offsets[3], 25 * kDeg, 1e-12);
+  EXPECT_NEAR(model->push_offsets[4], -25 * kDeg, 1e-12);
+  EXPECT_GT(model->turn_radius, 0.008);  // room over the steering's own arcs
+  const auto narrow = test::makePlugin<MotionConstraint>(
+      "cbracket", "{max_push_offset: 0, turn_radius: 0.02, max_joint_jump: 0.2}", nullptr,
+      arm.get(), ik.get());
+  EXPECT_EQ(narrow->carrying()->push_offsets, std::vector<double>{0.0});
+  EXPECT_GT(narrow->carrying()->turn_radius, 0.02);
+  EXPECT_EQ(narrow->carrying()->max_joint_jump, 0.2);
+
+  const JointVector start = at(0.20, 0.20, -M_PI / 2);
+  const PlanarPose from = bracket(start);
+  for (const double offset : model->push_offsets)
+    for (const double curvature : {0.0, 1.0 / model->turn_radius, -1.0 / model->turn_radius}) {
+      // A lattice's move: 1 cm pushing `offset` off the fingers, or a 15 deg arc.
+      const double length = curvature == 0.0 ? 0.01 : 15 * kDeg / std::abs(curvature);
+      const auto pose_at = [&](double d) {
+        const double direction = from.heading + offset;
+        if (curvature == 0.0)
+          return PlanarPose{from.x + d * std::cos(direction), from.y + d * std::sin(direction),
+                            from.heading};
+        return PlanarPose{
+            from.x + (std::sin(direction + curvature * d) - std::sin(direction)) / curvature,
+            from.y + (std::cos(direction) - std::cos(direction + curvature * d)) / curvature,
+            wrapAngle(from.heading + curvature * d)};
+      };
+      JointVector q = start;
+      Path path{start};
+      for (int k = 1; k <= 4; ++k)
+        ASSERT_TRUE(followCurve(*ik, *constraint, pose_at, length * (k - 1) / 4, length * k / 4,
+                                Motion::forward, model->max_joint_jump, 6, q, path))
+            << "offset " << offset << " curvature " << curvature;
+      const check::PushReport report = check::checkPushRule(path, check::toolPoseOf(*arm));
+      EXPECT_TRUE(report.ok()) << report.violation->describe();
+      const PlanarPose end = bracket(path.back());
+      EXPECT_NEAR(end.x, pose_at(length).x, 1e-9);
+      EXPECT_NEAR(end.y, pose_at(length).y, 1e-9);
+    }
 }
 
 TEST_F(CBracketTest, ParametersAreValidated) {

@@ -162,6 +162,46 @@ TEST_P(PlannerTest, ConstrainedDeliveryObeysTheBracketRule) {
   solveAndCheck(problem(start, goals, true));
 }
 
+// A constraint that judges and steers but describes no moves of a hand (carrying() is null):
+// a planner holds none of its own, so it plans in joint space along the steered motions, and
+// the path keeps the rule all the same.
+class JudgeOnly : public MotionConstraint {
+ public:
+  explicit JudgeOnly(const MotionConstraint& inner) : inner_(inner) {}
+  bool admissible(const JointVector& a, const JointVector& b) const override {
+    return inner_.admissible(a, b);
+  }
+  bool steer(const JointVector& a, const JointVector& b, Motion m, Path& out) const override {
+    return inner_.steer(a, b, m, out);
+  }
+  bool steerToward(const JointVector& a, const JointVector& b, Motion m, Path& out) const override {
+    return inner_.steerToward(a, b, m, out);
+  }
+  std::unique_ptr<MotionConstraint> clone() const override {
+    return std::make_unique<JudgeOnly>(inner_);
+  }
+
+ private:
+  const MotionConstraint& inner_;
+};
+
+TEST_P(PlannerTest, AConstraintWithoutAHandModelIsPlannedInJointSpace) {
+  ASSERT_NE(constraint->carrying(), nullptr);
+  const JudgeOnly judge(*constraint);
+  ASSERT_EQ(judge.carrying(), nullptr);
+  // 4 cm on from the spawn point, the fingers any way.
+  const JointVector start = ikNear(test::kSpawnX, test::kSpawnY, -M_PI / 2);
+  std::vector<JointVector> goals;
+  for (int k = 0; k < 72; ++k) {
+    IkSolutions solutions;
+    ik->solve({test::kSpawnX, test::kSpawnY - 0.04, -M_PI + k * 5 * M_PI / 180}, solutions);
+    for (int s = 0; s < solutions.count; ++s) goals.push_back(solutions.q[s]);
+  }
+  PlanningProblem p = problem(start, goals, true);
+  p.constraint = &judge;
+  solveAndCheck(p);
+}
+
 TEST_P(PlannerTest, ImpossibleProblemsReportTheirStatus) {
   addPiece("on_goal", 0.30, 0.0);
   const JointVector in_collision = JointVector::Zero(3);
@@ -272,7 +312,9 @@ TEST(RrtConnectPlugin, BadCarryingSearchParametersNameTheKey) {
            {"constrained_search: sideways\n", "'constrained_search' must be 'lattice' or 'rrt'"},
            {"lattice_cell: 0\n", "'lattice_cell' must be positive"},
            {"lattice_weight: 0.5\n", "'lattice_weight' must be at least 1"},
-           {"lattice_push_offsets: [0, 2.0]\n", "'lattice_push_offsets' must lie within"}}) {
+           // The moves are the constraint's: a planner has no key for them.
+           {"lattice_push_offsets: [0, 0.2]\n", "unknown parameter 'lattice_push_offsets'"},
+           {"lattice_turn_radius: 0.01\n", "unknown parameter 'lattice_turn_radius'"}}) {
     try {
       test::makePlugin<Planner>("rrt_connect", yaml, nullptr, arm.get());
       ADD_FAILURE() << yaml;

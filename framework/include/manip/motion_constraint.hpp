@@ -12,6 +12,8 @@
 
 namespace manip {
 
+struct CarryingModel;  // manip/carrying.hpp
+
 // Which way a motion will be executed. A planner's tree grown from the goal adds motions that
 // the robot will later run backwards, from the new node to the node it grew from.
 enum class Motion { forward, backward };
@@ -40,6 +42,12 @@ class MANIP_API MotionConstraint : public Plugin {
   // the detours an exact arrival needs. The last waypoint is where the motion ends.
   virtual bool steerToward(const JointVector& from, const JointVector& target, Motion motion,
                            Path& waypoints) const = 0;
+
+  // How a carried object may move in the plane (push offsets, tightest turn, branch jumps), for
+  // planners that search over the tool's plane pose; null for a constraint that does not
+  // describe its moves (planners then grow in joint space along steer()). The constraint stays
+  // the judge: a planner's move is admissible only if admissible() says so.
+  virtual const CarryingModel* carrying() const { return nullptr; }
 
   // An independent copy, for planning on another thread.
   virtual std::unique_ptr<MotionConstraint> clone() const = 0;

@@ -36,7 +36,7 @@
 #include <numbers>
 
 #include "manip/arm_model.hpp"
-#include "manip/dubins.hpp"
+#include "manip/carrying.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_constraint.hpp"
 
@@ -45,6 +45,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kMaxHalvings = 6;
+constexpr double kPlannerArcMargin = 1.25;
 // The longest chord the data sheet's walk judges: 1 mm, plus one walk step of 0.2 deg of the
 // shoulder with the arm stretched (0.48 m * 3.5 mrad = 1.7 mm).
 constexpr double kLongestJudgedChord = 0.0027;
@@ -95,7 +96,20 @@ class CBracket : public MotionConstraint {
     if (!(max_joint_jump_ > 0.0))
       params.fail("max_joint_jump", "'max_joint_jump' must be positive");
     cos_push_deviation_ = std::cos(push_deviation_);
+    // The pushes a planner may try, straight along the fingers first.
+    model_.push_offsets = {0.0};
+    if (max_push_offset_ > 0.0)
+      model_.push_offsets.insert(
+          model_.push_offsets.end(),
+          {max_push_offset_ / 2, -max_push_offset_ / 2, max_push_offset_, -max_push_offset_});
+    // Planners follow their arcs by IK a few millimetres apart, whose joint interpolation
+    // turns faster than the arc in places: they get a quarter more room than the steering,
+    // which follows its arcs every waypoint_turn (10 mm with the default 8 mm).
+    model_.turn_radius = kPlannerArcMargin * turn_radius_;
+    model_.max_joint_jump = max_joint_jump_;
   }
+
+  const CarryingModel* carrying() const override { return &model_; }
 
   std::unique_ptr<MotionConstraint> clone() const override {
     return std::make_unique<CBracket>(*this);
@@ -158,29 +172,24 @@ class CBracket : public MotionConstraint {
   bool steerTo(const JointVector& from, const Eigen::Vector2d& centre, double heading,
                bool car_heading, const JointVector* to, Motion motion, Path& waypoints) const {
     const Bracket a = bracket(from);
+    const PlanarPose start{a.centre.x(), a.centre.y(), a.heading()};
     const double flip = motion == Motion::backward ? std::numbers::pi : 0.0;
     const size_t first = waypoints.size();
-    // The car's heading is the direction of motion: the fingers plus the offset (turned round
-    // for backward motions).
-    auto word = [&](double offset, int rank) {
-      return DubinsPath(
-          {a.centre.x(), a.centre.y(), wrapAngle(a.heading() + flip + offset)},
-          {centre.x(), centre.y(), car_heading ? heading : wrapAngle(heading + flip + offset)},
-          turn_radius_, rank);
-    };
-    const double offsets[] = {0.0, max_push_offset_ / 2, -max_push_offset_ / 2, max_push_offset_,
-                              -max_push_offset_};
     Path shortest_start;  // what the shortest word got through, should none get there
-    for (const double offset : offsets) {
+    for (const double offset : model_.push_offsets) {
+      // The car's heading is the direction of motion: the fingers plus the offset (turned
+      // round for backward motions).
+      const double turn = flip + offset;
+      const PlanarPose car_to{centre.x(), centre.y(),
+                              car_heading ? heading : wrapAngle(heading + turn)};
       for (int rank = 0; rank < 6; ++rank) {
-        const DubinsPath path = word(offset, rank);
+        const FingerDubins path(start, car_to, model_.turn_radius, turn, rank);
         if (!path.valid()) break;
         waypoints.resize(first);
-        if (followPath(path, flip + offset, from, to, motion, waypoints)) return true;
+        if (followPath(path, from, to, motion, waypoints)) return true;
         if (offset == 0.0 && rank == 0)
           shortest_start.assign(waypoints.begin() + static_cast<long>(first), waypoints.end());
       }
-      if (max_push_offset_ == 0.0) break;
     }
     // None gets there: leave the shortest word's start, which a planner can still grow along.
     waypoints.resize(first);
@@ -191,19 +200,21 @@ class CBracket : public MotionConstraint {
   // The waypoints of one Dubins path from `from`, ending exactly at `to` if given. A coarse
   // pass (IK alone, every few centimetres) first: most paths that fail leave the joint limits
   // or the branch, and that is found at a fraction of the cost of the full walk.
-  bool followPath(const DubinsPath& path, double flip, const JointVector& from,
-                  const JointVector* to, Motion motion, Path& waypoints) const {
-    if (!reachable(path, flip, from)) return false;
+  bool followPath(const FingerDubins& path, const JointVector& from, const JointVector* to,
+                  Motion motion, Path& waypoints) const {
+    if (!reachable(path, from)) return false;
     JointVector previous = from;
     const size_t first = waypoints.size();
+    const auto pose_at = [&path](double distance) { return path.at(distance); };
     double done = 0.0;
     for (int segment = 0; segment < 3; ++segment) {
-      const double length = path.segmentLength(segment);
+      const double length = path.path().segmentLength(segment);
       if (length <= 1e-12) continue;
-      const int pieces = pieceCount(path, segment, 1.0);
+      const int pieces = pieceCount(path.path(), segment, 1.0);
       for (int k = 1; k <= pieces; ++k)
-        if (!follow(path, flip, done + length * (k - 1) / pieces, done + length * k / pieces,
-                    motion, previous, waypoints, 0))
+        if (!followCurve(*ik_, *this, pose_at, done + length * (k - 1) / pieces,
+                         done + length * k / pieces, motion, model_.max_joint_jump, kMaxHalvings,
+                         previous, waypoints))
           return false;
       done += length;
     }
@@ -221,49 +232,25 @@ class CBracket : public MotionConstraint {
   int pieceCount(const DubinsPath& path, int segment, double coarseness) const {
     const double length = path.segmentLength(segment);
     const bool straight = path.turn(segment) == DubinsPath::Turn::straight;
-    return std::max(1, static_cast<int>(std::ceil(
-                           straight ? length / (waypoint_spacing_ * coarseness)
-                                    : length / turn_radius_ / (waypoint_turn_ * coarseness))));
+    return std::max(
+        1, static_cast<int>(
+               std::ceil(straight ? length / (waypoint_spacing_ * coarseness)
+                                  : length / model_.turn_radius / (waypoint_turn_ * coarseness))));
   }
 
   // IK along the path every 8 waypoints' worth, each solution near the one before.
-  bool reachable(const DubinsPath& path, double flip, JointVector q) const {
+  bool reachable(const FingerDubins& path, JointVector q) const {
     double done = 0.0;
     for (int segment = 0; segment < 3; ++segment) {
-      const double length = path.segmentLength(segment);
+      const double length = path.path().segmentLength(segment);
       if (length <= 1e-12) continue;
-      const int pieces = pieceCount(path, segment, 8.0);
-      for (int k = 1; k <= pieces; ++k) {
-        const PlanarPose point = path.at(done + length * k / pieces);
-        if (!ik_->nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)},
-                                  4.0 * max_joint_jump_, q))
+      const int pieces = pieceCount(path.path(), segment, 8.0);
+      for (int k = 1; k <= pieces; ++k)
+        if (!ik_->nearestSolution(path.at(done + length * k / pieces), 4.0 * model_.max_joint_jump,
+                                  q))
           return false;
-      }
       done += length;
     }
-    return true;
-  }
-
-  // Appends the IK point at `to_distance` along `path` after `previous` (which sits at
-  // `from_distance`), halving the piece where the straight joint motion between the two would
-  // not be admissible: near a stretched or folded arm a few IK points are not dense enough.
-  bool follow(const DubinsPath& path, double flip, double from_distance, double to_distance,
-              Motion motion, JointVector& previous, Path& waypoints, int depth) const {
-    const PlanarPose point = path.at(to_distance);
-    JointVector next = previous;
-    if (!ik_->nearestSolution({point.x, point.y, wrapAngle(point.heading - flip)}, max_joint_jump_,
-                              next))
-      return false;
-    const bool ok =
-        motion == Motion::forward ? admissible(previous, next) : admissible(next, previous);
-    if (!ok) {
-      if (depth >= kMaxHalvings) return false;
-      const double middle = (from_distance + to_distance) / 2;
-      return follow(path, flip, from_distance, middle, motion, previous, waypoints, depth + 1) &&
-             follow(path, flip, middle, to_distance, motion, previous, waypoints, depth + 1);
-    }
-    waypoints.push_back(next);
-    previous = next;
     return true;
   }
 
@@ -301,6 +288,7 @@ class CBracket : public MotionConstraint {
   double max_deviation_, push_deviation_, max_push_offset_, turn_radius_, max_turn_rate_;
   double walk_step_;
   double waypoint_spacing_, waypoint_turn_, max_joint_jump_, cos_push_deviation_;
+  CarryingModel model_;
 };
 
 }  // namespace

@@ -236,7 +236,7 @@ class OmplPlanner : public Planner {
       throw Error("ompl: carrying: plane needs an ik_solver (or set carrying: joint_space)");
     current_.emplace(*arm_, *problem.world, problem.constraint, parameters.check_resolution);
     const MotionValidator& validator = *current_;
-    if (problem.constraint && plane_carry_) {
+    if (problem.constraint && plane_carry_ && problem.constraint->carrying()) {
       result = plane_carry_->plan(problem, validator);
       current_.reset();
       return result;

@@ -14,7 +14,7 @@
 #include <numbers>
 
 #include "budget.hpp"
-#include "manip/dubins.hpp"
+#include "manip/carrying.hpp"
 
 namespace manip::ompl_planner {
 namespace {
@@ -35,34 +35,28 @@ void setPose(const PlanarPose& pose, ob::State* state) {
 }
 
 // A push with the fingers a fixed `offset` off the direction of travel (fingers = travel -
-// offset, as the cbracket plugin has it): the forward Dubins path of a car whose heading is the
-// direction of travel (the bracket's heading plus the offset), the bracket turned back by
-// `offset` from it all along. Offset 0 is the plain Dubins car; 20-30 deg
-// off, the same push often keeps the wrist inside its limits where one along the fingers
-// cannot (the cbracket plugin steers the same way).
+// offset, as the constraint's CarryingModel has it): the forward Dubins path of a car whose
+// heading is the direction of travel, the bracket turned back by `offset` from it all along.
+// Offset 0 is the plain Dubins car; 20-30 deg off, the same push often keeps the wrist inside
+// its limits where one along the fingers cannot.
 class OffsetPush {
  public:
   OffsetPush(const PlanarPose& from, const PlanarPose& to, double radius, double offset)
-      : path_(turned(from, offset), turned(to, offset), radius), offset_(offset) {}
+      : path_(from, FingerDubins::turned(to, offset), radius, offset) {}
   bool valid() const { return path_.valid(); }
   double length() const { return path_.length(); }
-  PlanarPose at(double distance) const { return turned(path_.at(distance), -offset_); }
+  PlanarPose at(double distance) const { return path_.at(distance); }
 
  private:
-  static PlanarPose turned(PlanarPose pose, double by) {
-    pose.heading = wrapAngle(pose.heading + by);
-    return pose;
-  }
-  DubinsPath path_;
-  double offset_;
+  FingerDubins path_;
 };
 
 // The pushes from `from` to `to`, one per offset, valid ones only, shortest first.
 std::vector<OffsetPush> pushesBetween(const PlanarPose& from, const PlanarPose& to,
-                                      const PlaneCarryParameters& parameters) {
+                                      const CarryingModel& model) {
   std::vector<OffsetPush> pushes;
-  for (const double offset : parameters.push_offsets) {
-    OffsetPush push(from, to, parameters.turning_radius, offset);
+  for (const double offset : model.push_offsets) {
+    OffsetPush push(from, to, model.turn_radius, offset);
     if (push.valid()) pushes.push_back(push);
   }
   std::stable_sort(pushes.begin(), pushes.end(), [](const OffsetPush& a, const OffsetPush& b) {
@@ -76,7 +70,7 @@ std::vector<OffsetPush> pushesBetween(const PlanarPose& from, const PlanarPose& 
 // radii apart).
 class PushSpace : public ob::SE2StateSpace {
  public:
-  explicit PushSpace(const PlaneCarryParameters& parameters) : parameters_(parameters) {
+  explicit PushSpace(const CarryingModel& model) : model_(model) {
     setName("PushSpace" + getName());
   }
   bool isMetricSpace() const override { return false; }
@@ -84,15 +78,15 @@ class PushSpace : public ob::SE2StateSpace {
   bool hasSymmetricInterpolate() const override { return false; }
   double distance(const ob::State* a, const ob::State* b) const override {
     double shortest = std::numeric_limits<double>::infinity();
-    for (const double offset : parameters_.push_offsets) {
-      const OffsetPush push(poseOf(a), poseOf(b), parameters_.turning_radius, offset);
+    for (const double offset : model_.push_offsets) {
+      const OffsetPush push(poseOf(a), poseOf(b), model_.turn_radius, offset);
       if (push.valid()) shortest = std::min(shortest, push.length());
     }
     return shortest;
   }
   void interpolate(const ob::State* from, const ob::State* to, double t,
                    ob::State* state) const override {
-    const std::vector<OffsetPush> pushes = pushesBetween(poseOf(from), poseOf(to), parameters_);
+    const std::vector<OffsetPush> pushes = pushesBetween(poseOf(from), poseOf(to), model_);
     if (pushes.empty()) {
       copyState(state, t < 1.0 ? from : to);
       return;
@@ -101,7 +95,7 @@ class PushSpace : public ob::SE2StateSpace {
   }
 
  private:
-  PlaneCarryParameters parameters_;
+  CarryingModel model_;
 };
 
 // OMPL's RRT with its goal-bias generator seeded per query, so that the same seed gives the
@@ -151,18 +145,10 @@ PlaneCarryParameters PlaneCarryParameters::read(PluginParams& params) {
     if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
     return value;
   };
-  p.turning_radius = positive("carrying_turning_radius", p.turning_radius);
   p.waypoint_spacing = positive("carrying_waypoint_spacing", p.waypoint_spacing);
-  p.max_joint_jump = positive("carrying_max_joint_jump", p.max_joint_jump);
   p.range = positive("carrying_range", p.range);
   p.margin = positive("carrying_margin", p.margin);
   p.goal_bias = params.number("carrying_goal_bias", p.goal_bias);
-  p.push_offsets = params.numbers("carrying_push_offsets", p.push_offsets);
-  if (p.push_offsets.empty())
-    params.fail("carrying_push_offsets", "'carrying_push_offsets' needs at least one offset");
-  for (const double offset : p.push_offsets)
-    if (!(std::abs(offset) < std::numbers::pi / 2))
-      params.fail("carrying_push_offsets", "'carrying_push_offsets' must lie within +-pi/2");
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     params.fail("carrying_goal_bias", "'carrying_goal_bias' must be between 0 and 1");
   return p;
@@ -197,7 +183,7 @@ class PlaneCarry::Query : public ob::MotionValidator {
   // admissible, within limits and collision-free. The same poses always give the same motion.
   bool follow(const ob::State* s1, const ob::State* s2, const JointVector& from,
               Path& waypoints) const {
-    for (const OffsetPush& push : pushesBetween(poseOf(s1), poseOf(s2), owner_.parameters_))
+    for (const OffsetPush& push : pushesBetween(poseOf(s1), poseOf(s2), owner_.model_))
       if (followPush(push, from, waypoints)) return true;
     return false;
   }
@@ -208,9 +194,12 @@ class PlaneCarry::Query : public ob::MotionValidator {
     const size_t first = waypoints.size();
     JointVector previous = from;
     bool ok = true;
+    const auto pose_at = [&push](double distance) { return push.at(distance); };
+    // A joint-space line bends off a tight arc: each piece may be halved a few times.
     for (int k = 1; k <= steps && ok; ++k)
-      ok = followPiece(push, push.length() * (k - 1) / steps, push.length() * k / steps, previous,
-                       waypoints, 0);
+      ok = followCurve(owner_.ik_, *validator_.constraint(), pose_at,
+                       push.length() * (k - 1) / steps, push.length() * k / steps, Motion::forward,
+                       owner_.model_.max_joint_jump, 4, previous, waypoints);
     ok = ok &&
          validator_.checkPieces(from, std::span<const JointVector>(waypoints).subspan(first)) ==
              MotionCheck::valid;
@@ -238,25 +227,7 @@ class PlaneCarry::Query : public ob::MotionValidator {
   }
 
  private:
-  // The piece of `path` between two distances along it, from `previous` (updated): the IK point
-  // at its end, the nearest solution, when the straight joint motion there is admissible; else
-  // the piece halved, a few times at most (a joint-space line bends off a tight arc).
-  bool followPiece(const OffsetPush& path, double from_distance, double to_distance,
-                   JointVector& previous, Path& waypoints, int depth) const {
-    const PlanarPose point = path.at(to_distance);
-    JointVector next = previous;
-    if (!owner_.ik_.nearestSolution(point, owner_.parameters_.max_joint_jump, next)) return false;
-    if (!validator_.constraint()->admissible(previous, next)) {
-      if (depth >= 4) return false;
-      const double middle = (from_distance + to_distance) / 2;
-      return followPiece(path, from_distance, middle, previous, waypoints, depth + 1) &&
-             followPiece(path, middle, to_distance, previous, waypoints, depth + 1);
-    }
-    waypoints.push_back(next);
-    previous = next;
-    return true;
-  }
-
+ private:
   const PlaneCarry& owner_;
   const manip::MotionValidator& validator_;
   int branch_;
@@ -275,6 +246,9 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
   auto finish = [&](PlanStatus status, std::string message) {
     return finishResult(result, validator, started, status, std::move(message));
   };
+  if (!problem.constraint || !problem.constraint->carrying())
+    throw Error("ompl: the plane carrying search needs a constraint that describes its moves");
+  model_ = *problem.constraint->carrying();
   if (!validator.stateValid(problem.start))
     return finish(PlanStatus::start_invalid,
                   "the start configuration is outside the limits or in collision");
@@ -319,7 +293,7 @@ PlanningResult PlaneCarry::plan(const PlanningProblem& problem, const MotionVali
                   "none of the " + std::to_string(problem.goals.size()) +
                       " goals is valid and on the IK branch the piece is carried on");
 
-  auto space = std::make_shared<PushSpace>(parameters_);
+  auto space = std::make_shared<PushSpace>(model_);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, low_x - parameters_.margin);
   bounds.setHigh(0, high_x + parameters_.margin);

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "manip/arm_model.hpp"
+#include "manip/carrying.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_validator.hpp"
 #include "manip/planner.hpp"
@@ -32,16 +33,13 @@
 
 namespace manip::ompl_planner {
 
+// The search's own settings; the moves (push offsets, the tightest arc, what is a change of
+// branch) are the motion constraint's CarryingModel.
 struct PlaneCarryParameters {
-  double turning_radius = 0.010;    // m, the tightest arc
   double waypoint_spacing = 0.002;  // m of travel between IK points on a Dubins path
-  double max_joint_jump = 0.3;      // rad between neighbouring IK points: more is a branch change
   double range = 0.05;              // m, the longest motion RRT adds at once
   double goal_bias = 0.2;           // of RRT's samples, a goal pose
   double margin = 0.15;             // m, the sampled area around the start and goal positions
-  // rad, the fingers' offsets off the direction of travel a motion may keep (0, +-12.5, +-25 deg)
-  std::vector<double> push_offsets{0.0, 0.2181661564992912, -0.2181661564992912, 0.4363323129985824,
-                                   -0.4363323129985824};
 
   // From the plugin's `carrying_*` parameters (docs/formats.md); errors at the key.
   static PlaneCarryParameters read(PluginParams& params);
@@ -53,7 +51,8 @@ class PlaneCarry {
   ~PlaneCarry();
 
   // A carrying path from problem.start to one of problem.goals (those on the start's branch),
-  // every straight joint piece admissible and valid in `validator`'s world.
+  // every straight joint piece admissible and valid in `validator`'s world, along the moves of
+  // problem.constraint's CarryingModel (which it must have).
   PlanningResult plan(const PlanningProblem& problem, const MotionValidator& validator);
 
  private:
@@ -62,6 +61,7 @@ class PlaneCarry {
   const ArmModel& arm_;
   const IkSolver& ik_;
   PlaneCarryParameters parameters_;
+  CarryingModel model_;  // the constraint's, for the query being planned
 };
 
 }  // namespace manip::ompl_planner

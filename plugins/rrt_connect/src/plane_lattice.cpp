@@ -36,13 +36,9 @@ CarryingSearch readCarryingSearch(PluginParams& params) {
   l.max_states = params.integer("lattice_max_states", l.max_states);
   PlaneMoveParameters& m = search.moves;
   m.push_length = params.number("lattice_push_length", m.push_length);
-  m.push_offsets = params.numbers(
-      "lattice_push_offsets", {0.0, 12.5 * kDegree, -12.5 * kDegree, 25 * kDegree, -25 * kDegree});
-  m.turn_radius = params.number("lattice_turn_radius", m.turn_radius);
   m.turn_angle = params.number("lattice_turn_angle", m.turn_angle);
   m.waypoint_spacing = params.number("lattice_waypoint_spacing", m.waypoint_spacing);
   m.waypoint_turn = params.number("lattice_waypoint_turn", m.waypoint_turn);
-  m.max_joint_jump = params.number("lattice_max_joint_jump", m.max_joint_jump);
   auto positive = [&](const char* key, double value) {
     if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
   };
@@ -50,19 +46,14 @@ CarryingSearch readCarryingSearch(PluginParams& params) {
   positive("lattice_heading_cell", l.heading_cell);
   positive("lattice_goal_reach", l.goal_reach);
   positive("lattice_push_length", m.push_length);
-  positive("lattice_turn_radius", m.turn_radius);
   positive("lattice_turn_angle", m.turn_angle);
   positive("lattice_waypoint_spacing", m.waypoint_spacing);
   positive("lattice_waypoint_turn", m.waypoint_turn);
-  positive("lattice_max_joint_jump", m.max_joint_jump);
   if (l.heading_cell > std::numbers::pi)
     params.fail("lattice_heading_cell", "'lattice_heading_cell' must be at most pi");
   if (l.weight < 1.0) params.fail("lattice_weight", "'lattice_weight' must be at least 1");
   if (l.meet_tries < 1) params.fail("lattice_meet_tries", "'lattice_meet_tries' must be >= 1");
   if (l.max_states < 16) params.fail("lattice_max_states", "'lattice_max_states' must be >= 16");
-  for (const double offset : m.push_offsets)
-    if (std::abs(offset) >= std::numbers::pi / 2)
-      params.fail("lattice_push_offsets", "'lattice_push_offsets' must lie within +-pi/2");
   return search;
 }
 
@@ -75,18 +66,19 @@ LatticeFront::LatticeFront(const PlaneMoves& moves, const MotionValidator& valid
       heading_cells_(std::max<std::int64_t>(
           1, std::llround(2 * std::numbers::pi / parameters.heading_cell))) {}
 
-LatticeFront::Cell LatticeFront::cellOf(const PlanarPose& pose) const {
+LatticeFront::Cell LatticeFront::cellOf(const PlanarPose& pose, int branch) const {
   const double turn = (pose.heading + std::numbers::pi) / (2 * std::numbers::pi);
   return {static_cast<std::int64_t>(std::floor(pose.x / parameters_.cell_size)),
           static_cast<std::int64_t>(std::floor(pose.y / parameters_.cell_size)),
-          static_cast<std::int64_t>(std::floor(turn * static_cast<double>(heading_cells_)))};
+          static_cast<std::int64_t>(std::floor(turn * static_cast<double>(heading_cells_))),
+          branch};
 }
 
 std::uint64_t LatticeFront::keyOf(const Cell& cell) const {
   const std::int64_t heading = ((cell.heading % heading_cells_) + heading_cells_) % heading_cells_;
   return (static_cast<std::uint64_t>(cell.x + kCellBias) << 42) |
          (static_cast<std::uint64_t>(cell.y + kCellBias) << 20) |
-         static_cast<std::uint64_t>(heading);
+         (static_cast<std::uint64_t>(cell.branch) << 19) | static_cast<std::uint64_t>(heading);
 }
 
 double LatticeFront::heuristic(const PlanarPose& pose) const {
@@ -115,8 +107,9 @@ void LatticeFront::reset(Tree& tree, const std::vector<PlanarPose>& aims) {
   open_.clear();
   JointVector q;
   for (int root = 0; root < roots_; ++root) {
-    states_.push_back({moves_.toolPose(tree.get(root, q)), 0.0, false});
-    cells_.emplace(keyOf(cellOf(states_.back().pose)), root);
+    tree.get(root, q);
+    states_.push_back({moves_.toolPose(q), 0.0, false, branchOf(q)});
+    cells_.emplace(keyOf(cellOf(states_.back().pose, states_.back().branch)), root);
     push(root);  // every root is grown, whatever shares its cell
   }
 }
@@ -130,7 +123,8 @@ void LatticeFront::expandNext(std::vector<int>& added) {
     const State& state = states_[static_cast<size_t>(candidate)];
     // Skipped: a state already expanded, or one a cheaper state replaced in its cell.
     if (state.expanded) continue;
-    if (candidate >= roots_ && cells_[keyOf(cellOf(state.pose))] != candidate) continue;
+    if (candidate >= roots_ && cells_[keyOf(cellOf(state.pose, state.branch))] != candidate)
+      continue;
     node = candidate;
   }
   if (node < 0) return;
@@ -143,7 +137,7 @@ void LatticeFront::expandNext(std::vector<int>& added) {
   for (const PlaneMove& move : moves_.moves()) {
     const PlanarPose end = PlaneMoves::along(from.pose, move, sense * move.length);
     const double cost = from.cost + move.length;
-    const std::uint64_t key = keyOf(cellOf(end));
+    std::uint64_t key = keyOf(cellOf(end, from.branch));
     // The end pose is known before any IK: a cell that holds a cheaper state costs nothing.
     const auto known = cells_.find(key);
     if (known != cells_.end()) {
@@ -153,8 +147,16 @@ void LatticeFront::expandNext(std::vector<int>& added) {
     waypoints_.clear();
     if (!moves_.follow(q, from.pose, move, motion_, waypoints_)) continue;
     if (validator_.checkPieces(q, waypoints_) != MotionCheck::valid) continue;
+    const int branch = branchOf(waypoints_.back());
+    if (branch != from.branch) {
+      key = keyOf(cellOf(end, branch));
+      const auto taken = cells_.find(key);
+      if (taken != cells_.end() && (states_[static_cast<size_t>(taken->second)].expanded ||
+                                    states_[static_cast<size_t>(taken->second)].cost <= cost))
+        continue;
+    }
     const int child = tree_->add(waypoints_.back(), node, waypoints_);
-    states_.push_back({end, cost, false});
+    states_.push_back({end, cost, false, branch});
     cells_[key] = child;
     push(child);
     added.push_back(child);
@@ -162,13 +164,15 @@ void LatticeFront::expandNext(std::vector<int>& added) {
 }
 
 void LatticeFront::near(const PlanarPose& pose, std::vector<int>& out) const {
-  const Cell centre = cellOf(pose);
-  for (std::int64_t dx = -1; dx <= 1; ++dx)
-    for (std::int64_t dy = -1; dy <= 1; ++dy)
-      for (std::int64_t dh = -1; dh <= 1; ++dh) {
-        const auto found = cells_.find(keyOf({centre.x + dx, centre.y + dy, centre.heading + dh}));
-        if (found != cells_.end()) out.push_back(found->second);
-      }
+  const Cell centre = cellOf(pose, 0);
+  for (int branch = 0; branch <= 1; ++branch)
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dh = -1; dh <= 1; ++dh) {
+          const auto found =
+              cells_.find(keyOf({centre.x + dx, centre.y + dy, centre.heading + dh, branch}));
+          if (found != cells_.end()) out.push_back(found->second);
+        }
 }
 
 std::string describeFailure(const LatticeResult& result, int goals,

@@ -79,12 +79,17 @@ class LatticeFront {
     PlanarPose pose;
     double cost = 0.0;  // metres the tool travelled from a root
     bool expanded = false;
+    int branch = 0;  // the arm's elbow side: a pose held on the other side is another state
   };
   struct Cell {
     std::int64_t x, y, heading;
+    int branch;
   };
 
-  Cell cellOf(const PlanarPose& pose) const;
+  // 1 with the elbow bent one way (or straight), 0 the other: the two IK branches of a 3R arm
+  // reach different states from the same pose (the wrist's limits differ), so each keeps its own.
+  static int branchOf(const JointVector& q) { return q.size() > 1 && q[1] < 0.0 ? 0 : 1; }
+  Cell cellOf(const PlanarPose& pose, int branch) const;
   std::uint64_t keyOf(const Cell& cell) const;
   double heuristic(const PlanarPose& pose) const;
   void push(int node);

@@ -15,17 +15,18 @@ constexpr int kMaxHalvings = 6;
 }  // namespace
 
 PlaneMoves::PlaneMoves(const ArmModel& arm, const IkSolver& ik, const MotionConstraint& constraint,
-                       const PlaneMoveParameters& parameters)
+                       const CarryingModel& model, const PlaneMoveParameters& parameters)
     : arm_(arm),
       ik_(ik),
       constraint_(constraint),
       planar_(arm.planarChain()),
+      model_(model),
       parameters_(parameters) {
-  for (const double offset : parameters_.push_offsets)
+  for (const double offset : model_.push_offsets)
     moves_.push_back({parameters_.push_length, offset, 0.0});
-  const double arc = parameters_.turn_radius * parameters_.turn_angle;
-  moves_.push_back({arc, 0.0, 1.0 / parameters_.turn_radius});
-  moves_.push_back({arc, 0.0, -1.0 / parameters_.turn_radius});
+  const double arc = model_.turn_radius * parameters_.turn_angle;
+  moves_.push_back({arc, 0.0, 1.0 / model_.turn_radius});
+  moves_.push_back({arc, 0.0, -1.0 / model_.turn_radius});
 }
 
 PlanarPose PlaneMoves::toolPose(const JointVector& q) const {
@@ -51,34 +52,18 @@ bool PlaneMoves::follow(const JointVector& q, const PlanarPose& from, const Plan
   const int pieces =
       std::max({1, static_cast<int>(std::ceil(move.length / parameters_.waypoint_spacing)),
                 static_cast<int>(std::ceil(turning / parameters_.waypoint_turn))});
+  // Backward: the move traced back from `from`, so the tool ends where it would have started.
+  const double sense = motion == Motion::forward ? 1.0 : -1.0;
+  const auto pose_at = [&](double distance) { return along(from, move, sense * distance); };
   JointVector previous = q;
   for (int k = 1; k <= pieces; ++k) {
-    if (!followPiece(from, move, motion, move.length * (k - 1) / pieces, move.length * k / pieces,
-                     previous, waypoints, 0)) {
+    if (!followCurve(ik_, constraint_, pose_at, move.length * (k - 1) / pieces,
+                     move.length * k / pieces, motion, model_.max_joint_jump, kMaxHalvings,
+                     previous, waypoints)) {
       waypoints.resize(first);
       return false;
     }
   }
-  return true;
-}
-
-bool PlaneMoves::followPiece(const PlanarPose& from, const PlaneMove& move, Motion motion,
-                             double from_distance, double to_distance, JointVector& previous,
-                             Path& waypoints, int depth) const {
-  const bool forward = motion == Motion::forward;
-  JointVector next = previous;
-  if (!ik_.nearestSolution(along(from, move, forward ? to_distance : -to_distance),
-                           parameters_.max_joint_jump, next))
-    return false;
-  if (!(forward ? constraint_.admissible(previous, next)
-                : constraint_.admissible(next, previous))) {
-    if (depth >= kMaxHalvings) return false;
-    const double middle = (from_distance + to_distance) / 2;
-    return followPiece(from, move, motion, from_distance, middle, previous, waypoints, depth + 1) &&
-           followPiece(from, move, motion, middle, to_distance, previous, waypoints, depth + 1);
-  }
-  waypoints.push_back(next);
-  previous = next;
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "manip/arm_model.hpp"
+#include "manip/carrying.hpp"
 #include "manip/ik_solver.hpp"
 #include "manip/motion_constraint.hpp"
 #include "manip/types.hpp"
@@ -24,20 +25,19 @@ struct PlaneMove {
   double curvature = 0.0;
 };
 
+// The search's resolution; the moves themselves (push offsets, the turning radius, what is a
+// change of branch) are the motion constraint's (CarryingModel).
 struct PlaneMoveParameters {
   double push_length = 0.010;                  // m, of one push
-  std::vector<double> push_offsets;            // rad, directions of the pushes off the heading
-  double turn_radius = 0.010;                  // m, of the turning arcs
   double turn_angle = 0.2617993877991494;      // rad (15 deg), heading change of one arc
   double waypoint_spacing = 0.005;             // m of travel between IK points
   double waypoint_turn = 0.08726646259971647;  // rad (5 deg) of turning between IK points
-  double max_joint_jump = 0.3;  // rad between neighbouring IK points: more is a branch change
 };
 
 class PlaneMoves {
  public:
   PlaneMoves(const ArmModel& arm, const IkSolver& ik, const MotionConstraint& constraint,
-             const PlaneMoveParameters& parameters);
+             const CarryingModel& model, const PlaneMoveParameters& parameters);
 
   const std::vector<PlaneMove>& moves() const { return moves_; }
   PlanarPose toolPose(const JointVector& q) const;
@@ -55,14 +55,11 @@ class PlaneMoves {
               Path& waypoints) const;
 
  private:
-  bool followPiece(const PlanarPose& from, const PlaneMove& move, Motion motion,
-                   double from_distance, double to_distance, JointVector& previous, Path& waypoints,
-                   int depth) const;
-
   const ArmModel& arm_;
   const IkSolver& ik_;
   const MotionConstraint& constraint_;
   const PlanarChain* planar_;
+  CarryingModel model_;
   PlaneMoveParameters parameters_;
   std::vector<PlaneMove> moves_;
 };

@@ -124,7 +124,7 @@ class RrtConnect : public Planner {
     }
 
     const int roots = goal_tree_.size();
-    if (constraint_ && carrying_.lattice && ik_) {
+    if (constraint_ && constraint_->carrying() && carrying_.lattice && ik_) {
       // The lattice's states are the trees' nodes from the roots on.
       start_tree_.truncate(1);
       goal_tree_.truncate(roots);
@@ -173,7 +173,7 @@ class RrtConnect : public Planner {
   // was spent and the rest of the time goes to RRT-Connect (`lattice_fallback`).
   std::optional<PlanStatus> searchLattice(const PlanningProblem& problem, Clock::time_point started,
                                           std::string& message) {
-    const PlaneMoves moves(*arm_, *ik_, *constraint_, carrying_.moves);
+    const PlaneMoves moves(*arm_, *ik_, *constraint_, *constraint_->carrying(), carrying_.moves);
     PlaneLattice lattice(moves, *validator_, *constraint_, carrying_.lattice_parameters);
     const auto deadline =
         started + std::chrono::duration_cast<Clock::duration>(
