@@ -12,10 +12,3 @@ plugins:
   motion_constraint: { plugin: cbracket, max_deviation: 0.6981 }
   actuator:          { plugin: sim }
   camera:            { plugin: sim_camera, calibration: handeye_camera.yaml, seed: 1 }
-# A joint-space search (grasp, way home) that has not connected in 30,000 iterations, about
-# 0.1 s, is in a pocket it will not leave. Without this cap such a search spends its whole time
-# budget, and a move that pushes pieces aside tries many: three games of
-# `tictactoe --seed 11 --board world` took 80 s with the default cap (1,000,000) and 12 s with
-# this one, with the same moves and results.
-grasper:
-  planning: { max_iterations: 30000 }

@@ -223,6 +223,11 @@ TEST_P(PlannerTest, UnreachableGoalRunsOutOfIterationsAndTime) {
   p.parameters.max_iterations = 3000;
   const PlanningResult by_iterations = planner->plan(p);
   EXPECT_EQ(by_iterations.status, PlanStatus::iteration_limit) << by_iterations.message;
+  if (GetParam().plugin == "rrt_connect") {
+    // The free search says why: the caged goal's own tree never grew towards the start.
+    EXPECT_THAT(by_iterations.message, ::testing::HasSubstr("never met"));
+    EXPECT_THAT(by_iterations.message, ::testing::HasSubstr("goal 1 of 1"));
+  }
   p.parameters.max_iterations = 1000000000;
   p.parameters.time_limit = 0.05;
   const PlanningResult by_time = planner->plan(p);

@@ -74,7 +74,9 @@ struct GrasperOptions {
   int max_replans = 2;
   double max_joint_speed = 0.6;         // rad/s when executing
   double max_joint_acceleration = 2.0;  // rad/s^2 when executing
-  PlanningParameters planning{0.1, 0.005, 1000000, 5.0, 1, true};
+  // A joint-space search that has not connected in 30,000 iterations is in a pocket it will not
+  // leave (docs/formats.md): it says so instead of spending the time limit.
+  PlanningParameters planning{0.1, 0.005, 30000, 5.0, 1, true};
   RelocationOptions relocation;
 
   // The defaults, with what the robot config's `grasper` section sets (docs/formats.md).

@@ -183,7 +183,7 @@ class CBracket : public MotionConstraint {
       const PlanarPose car_to{centre.x(), centre.y(),
                               car_heading ? heading : wrapAngle(heading + turn)};
       for (int rank = 0; rank < 6; ++rank) {
-        const FingerDubins path(start, car_to, model_.turn_radius, turn, rank);
+        const FingerDubins path(start, car_to, turn_radius_, turn, rank);
         if (!path.valid()) break;
         waypoints.resize(first);
         if (followPath(path, from, to, motion, waypoints)) return true;
@@ -232,10 +232,9 @@ class CBracket : public MotionConstraint {
   int pieceCount(const DubinsPath& path, int segment, double coarseness) const {
     const double length = path.segmentLength(segment);
     const bool straight = path.turn(segment) == DubinsPath::Turn::straight;
-    return std::max(
-        1, static_cast<int>(
-               std::ceil(straight ? length / (waypoint_spacing_ * coarseness)
-                                  : length / model_.turn_radius / (waypoint_turn_ * coarseness))));
+    return std::max(1, static_cast<int>(std::ceil(
+                           straight ? length / (waypoint_spacing_ * coarseness)
+                                    : length / turn_radius_ / (waypoint_turn_ * coarseness))));
   }
 
   // IK along the path every 8 waypoints' worth, each solution near the one before.

@@ -21,6 +21,7 @@
 // trees are flat arrays kept between queries, joint vectors have fixed capacity.
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
@@ -165,8 +166,35 @@ class RrtConnect : public Planner {
       }
       std::swap(a, b);
     }
-    message = "no path within " + std::to_string(parameters.max_iterations) + " iterations";
+    message = "no path within " + std::to_string(parameters.max_iterations) +
+              " iterations: " + describeGap(roots);
     return PlanStatus::iteration_limit;
+  }
+
+  // Why two trees that never met did not: their sizes, and where they came closest (which goal
+  // the nearest goal-tree node grew from, and how far apart in the largest joint). A search
+  // cut off by its cap answers with this rather than with the time limit.
+  std::string describeGap(int goals) const {
+    double closest = std::numeric_limits<double>::infinity();
+    int goal_node = 0;
+    JointVector q, near;
+    for (int g = 0; g < goal_tree_.size(); ++g) {
+      goal_tree_.get(g, q);
+      start_tree_.get(start_tree_.nearest(q), near);
+      const double gap = (q - near).cwiseAbs().maxCoeff();
+      if (gap < closest) closest = gap, goal_node = g;
+    }
+    int goal = goal_node;
+    while (goal_tree_.parent(goal) >= 0) goal = goal_tree_.parent(goal);
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the start's tree (%d nodes) and the tree grown from the %d goals (%d nodes) "
+                  "never met; they came closest, %.3f rad apart in the largest joint, on the "
+                  "branch of goal %d of %d, %s",
+                  start_tree_.size(), goals, goal_tree_.size(), closest, goal + 1, goals,
+                  goal_node == goal ? "at the goal itself (nothing grown from it came nearer)"
+                                    : "away from the goal (a gap between two free regions)");
+    return text;
   }
 
   // The constrained search over the tool's plane pose (plane_lattice.hpp). nullopt: the lattice
