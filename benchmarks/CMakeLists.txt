@@ -2,7 +2,7 @@ add_executable(manip_benchmarks micro_benchmarks.cpp)
 target_link_libraries(manip_benchmarks PRIVATE manip benchmark::benchmark_main)
 target_include_directories(manip_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(manip_benchmarks PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
 set_target_properties(manip_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_executable(manip_bench manip_bench.cpp bench_setup.cpp bench_report.cpp)
@@ -25,5 +25,17 @@ target_link_libraries(manip_vision_bench PRIVATE manip_vision manip_apps_common 
 target_compile_definitions(manip_vision_bench PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}" MANIP_DATA_FROM_BINDIR="${MANIP_DATA_FROM_BINDIR}")
 set_target_properties(manip_vision_bench PROPERTIES OUTPUT_NAME manip-vision-bench
-  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS manip_vision_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The benchmark suite on a family of seeded random planar arms, product against the reference
+# planner (tests/reference): scenes solved by each, re-check failures and median time per arm.
+if(TARGET manip_reference)
+  add_executable(manip_arm_family arm_family_bench.cpp)
+  target_link_libraries(manip_arm_family PRIVATE manip manip_reference Boost::program_options)
+  target_include_directories(manip_arm_family PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(manip_arm_family PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(manip_arm_family PROPERTIES OUTPUT_NAME manip-arm-family
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

@@ -101,3 +101,14 @@ if(MANIP_AX12_FUZZER)
 endif()
 
 add_subdirectory(fuzz)
+
+# The reference planner (tests/reference/): an independent judge of which move_to scenes can be
+# solved, sharing no code with the product's planners; linked by the tests that compare them.
+add_library(manip_reference STATIC reference/reference_planner.cpp
+  reference/carry_search.cpp reference/reference_kinematics.cpp reference/free_rrt.cpp)
+target_include_directories(manip_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+target_link_libraries(manip_reference PUBLIC manip)
+manip_add_test(test_reference_planner SOURCES test_reference_planner.cpp LIBRARIES manip_reference)
+# A few arms of the random family against the reference planner (the whole family:
+# manip-arm-family in benchmarks/).
+manip_add_test(test_arm_family SOURCES test_arm_family.cpp LIBRARIES manip_reference)
