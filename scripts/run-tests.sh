@@ -25,10 +25,13 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   # minutes there; their planner, collision,
   # relocation, camera, shift and simulator code runs sanitized in the other tests. The chain
   # games also pin one game's course, and the app's planning budgets are seconds: several
-  # times slower, a search times out and the game takes another (valid) course.
+  # times slower, a search times out and the game takes another (valid) course. The arm family
+  # (reference planner against the product on random arms) runs its planners' code sanitized
+  # in test_reference_planner and the planner tests; under the sanitizers its time limits
+  # would decide what it compares.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
-    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge"
+    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge|ArmFamily"
 fi
 
 # Each fuzz target for a few seconds (scripts/fuzz.sh; longer runs by hand).

@@ -6,6 +6,7 @@
 // whole family runs in the manip-arm-family benchmark; this runs a few arms.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "family_run.hpp"
@@ -18,7 +19,10 @@ namespace fs = std::filesystem;
 // Scenes of the arms below that the reference solves and the product does not yet (issue
 // "Any planar arm by config alone"). Listed so that the test guards everything else; a scene
 // here that the product now solves fails the test too, so the list can only shrink.
-const std::map<unsigned, std::set<std::string>> kKnownMisses = {};
+// Arm 4 (links 285 / 176 mm, wrist +-110 deg): the reference turns the bracket in place where
+// the wrist has no room for the product's 10 mm arcs, and the product's plane search finds no
+// carry (manip-arm-family: 0 of the 11 scenes the reference solves, docs/results.md).
+const std::map<unsigned, std::set<std::string>> kKnownMisses = {{4u, {"square0", "square4"}}};
 
 class ArmFamily : public ::testing::TestWithParam<unsigned> {};
 
@@ -58,9 +62,10 @@ TEST_P(ArmFamily, SolvesWhatTheReferenceSolvesAndEveryAnswerRechecks) {
   EXPECT_GE(solvable, 2);
 }
 
-// Three arms of the family (each seed is one whose ring holds the board): long links with a
-// tight elbow, a short upper arm with a tight wrist, and one in between.
-INSTANTIATE_TEST_SUITE_P(Seeds, ArmFamily, ::testing::Values(1u, 3u, 10u),
+// Four arms of the family (each seed is one whose ring holds the board): long links with a
+// tight elbow, a short upper arm with a tight wrist, a long upper arm with a tight wrist, and
+// one in between.
+INSTANTIATE_TEST_SUITE_P(Seeds, ArmFamily, ::testing::Values(1u, 3u, 4u, 10u),
                          [](const auto& info) { return "arm" + std::to_string(info.param); });
 
 }  // namespace
