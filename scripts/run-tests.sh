@@ -20,9 +20,10 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DMANIP_SANITIZE=ON -DMANIP_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  # All but the push-aside-and-back run and the long games read from the camera (the laid-out
-  # one, the chains of pushes, and the corners reached by a set-down or a nudge), which take
-  # minutes there; their planner, collision,
+  # All but the push-aside-and-back run, the nudge past a crowded row (26 s in Release, its
+  # set-downs time out under the sanitizers) and the long games read from the camera (the
+  # laid-out one, the chains of pushes, and the corners reached by a set-down or a nudge),
+  # which take minutes there; their planner, collision,
   # relocation, camera, shift and simulator code runs sanitized in the other tests. The chain
   # games also pin one game's course, and the app's planning budgets are seconds: several
   # times slower, a search times out and the game takes another (valid) course. The arm family
@@ -31,7 +32,7 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   # would decide what it compares.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
-    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge|ArmFamily"
+    -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge|ReachedByNudgingAPiece|ArmFamily"
 fi
 
 # Each fuzz target for a few seconds (scripts/fuzz.sh; longer runs by hand).
