@@ -56,6 +56,9 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# libelf reads plugin manifests from library files without loading them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libelf REQUIRED IMPORTED_TARGET libelf)
 
 # Where plugins land: one folder for the build tree, one below the install prefix.
 set(MANIP_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins_out)

@@ -22,6 +22,7 @@ add_library(manip SHARED
   src/grasper/sequences.cpp
   src/grasper/trajectory_timing.cpp
   src/motion/motion_validator.cpp
+  src/plugins/plugin_file.cpp
   src/plugins/plugin_loader.cpp
   src/plugins/plugin_params.cpp
   src/scene/scene.cpp)
@@ -29,7 +30,7 @@ add_library(manip::manip ALIAS manip)
 target_include_directories(manip PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(manip PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(manip PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PkgConfig::libelf ${CMAKE_DL_LIBS})
 # Private headers are named from src/, by the stage they belong to ("config/yaml_reader.hpp").
 target_include_directories(manip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_precompile_headers(manip PRIVATE src/framework_pch.hpp)

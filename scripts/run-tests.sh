@@ -31,6 +31,7 @@ if [ "${MANIP_SKIP_SANITIZERS:-0}" != 1 ]; then
   # in test_reference_planner and the planner tests; under the sanitizers its time limits
   # would decide what it compares.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp" \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" \
     -E "RestorePutsTheBlockerBack|LaidOutGameReadFromTheCamera|AFarSquareIsFilledByAChainOfPushes|AChainGoesOn|AWalledInCornerIsReached|FilledAfterANudge|ReachedByNudgingAPiece|ArmFamily"
 fi

@@ -3,7 +3,7 @@ include(GoogleTest)
 # Test plugins go to their own folder, found through MANIP_PLUGIN_PATH, so that the real
 # plugin folder lists only real plugins.
 set(MANIP_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
-foreach(kind ARM IK WORLD PLANNER OLD_API NOT_A_PLUGIN)
+foreach(kind ARM IK WORLD PLANNER OLD_API NOT_A_PLUGIN BEFORE_MANIFESTS)
   string(TOLOWER ${kind} lower)
   add_library(test_${lower} MODULE plugins/test_plugins.cpp)
   target_link_libraries(test_${lower} PRIVATE manip)

@@ -1,6 +1,11 @@
 // The plugin loader: finding plugins by name, and every way a load can go wrong.
+#include <elf.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <set>
 
 #include "manip/arm_model.hpp"
 #include "manip/planner.hpp"
@@ -44,8 +49,8 @@ TEST_F(Fixture, ScanListsEveryPluginWithRoleAndVersion) {
   }
   EXPECT_TRUE(found_arm);
   EXPECT_TRUE(found_old);
-  ASSERT_FALSE(scan.not_plugins.empty());
-  EXPECT_THAT(scan.not_plugins.front(), HasSubstr("not_a_plugin"));
+  EXPECT_THAT(scan.not_plugins, ::testing::Contains(HasSubstr("not_a_plugin")));
+  EXPECT_THAT(scan.not_plugins, ::testing::Contains(HasSubstr("before_manifests")));
 }
 
 TEST_F(Fixture, UnknownNameListsSearchedPathsAndPluginsOfThatRole) {
@@ -107,7 +112,90 @@ TEST_F(Fixture, FileThatIsNotALibrary) {
     PluginLoader::inspect(path);
     FAIL() << "expected an error";
   } catch (const PluginError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("cannot load library"));
+    EXPECT_THAT(e.what(), HasSubstr(path + " is not a shared library"));
+  }
+}
+
+TEST_F(Fixture, APluginBuiltBeforeManifestsIsNotListedAndNamedIsRefused) {
+  const PluginScan scan = loader.scan();
+  for (const auto& p : scan.plugins) EXPECT_NE(p.name, "before_manifests_planner");
+  const std::string path = testPluginDir() + "/libmanip_plugin_test_before_manifests.so";
+  try {
+    loader.create<Planner>(path, context);
+    FAIL() << "expected an error";
+  } catch (const PluginError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("must be rebuilt"));
+  }
+}
+
+// Which of the test plugins this process has mapped, from the kernel's own list.
+std::vector<std::string> mappedTestPlugins() {
+  std::ifstream maps("/proc/self/maps");
+  std::set<std::string> found;
+  for (std::string line; std::getline(maps, line);)
+    if (const auto at = line.find("libmanip_plugin_test_"); at != std::string::npos)
+      found.insert(line.substr(at));
+  return {found.begin(), found.end()};
+}
+
+TEST_F(Fixture, ListingTheFoldersLoadsNoLibraryAndCreatingLoadsOnlyTheOneNamed) {
+  ASSERT_TRUE(mappedTestPlugins().empty());
+  const PluginScan scan = loader.scan();
+  EXPECT_GE(scan.plugins.size(), 5u);
+  EXPECT_TRUE(mappedTestPlugins().empty());
+  auto arm = loader.create<ArmModel>("test_arm", context);
+  EXPECT_EQ(mappedTestPlugins(), std::vector<std::string>{"libmanip_plugin_test_arm.so"});
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(Fixture, ALibraryCutShortInAFolderIsListedAsNotAPluginAndNamedIsRefused) {
+  test::TempDir dir;
+  const std::string whole = readFile(testPluginDir() + "/libmanip_plugin_test_arm.so");
+  ASSERT_GT(whole.size(), 4096u);
+  const std::string cut = dir.write("libmanip_plugin_cut.so", whole.substr(0, whole.size() / 2));
+  const PluginLoader with_cut({dir.path().string()});
+  const PluginScan scan = with_cut.scan();
+  EXPECT_THAT(scan.not_plugins, ::testing::Contains(cut));
+  EXPECT_NE(with_cut.create<ArmModel>("test_arm", context), nullptr);
+  try {
+    with_cut.create<ArmModel>(cut, context);
+    FAIL() << "expected an error";
+  } catch (const PluginError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(cut + " is cut short"));
+  }
+}
+
+// A whole section table but a loadable segment reaching past the end of the file: the manifest
+// reads, and loading would map pages the file does not have.
+TEST_F(Fixture, ALibraryWhoseSegmentsPassItsEndIsNotLoaded) {
+  test::TempDir dir;
+  std::string bytes = readFile(testPluginDir() + "/libmanip_plugin_test_arm.so");
+  Elf64_Ehdr header;
+  ASSERT_GT(bytes.size(), sizeof header);
+  std::memcpy(&header, bytes.data(), sizeof header);
+  bool grown = false;
+  for (int i = 0; i < header.e_phnum && !grown; ++i) {
+    Elf64_Phdr segment;
+    const std::size_t at = header.e_phoff + std::size_t(i) * header.e_phentsize;
+    std::memcpy(&segment, bytes.data() + at, sizeof segment);
+    if (segment.p_type != PT_LOAD) continue;
+    segment.p_filesz += 1 << 20;
+    segment.p_memsz += 1 << 20;
+    std::memcpy(bytes.data() + at, &segment, sizeof segment);
+    grown = true;
+  }
+  ASSERT_TRUE(grown);
+  const std::string path = dir.write("libmanip_plugin_long_segment.so", bytes);
+  EXPECT_EQ(PluginLoader::inspect(path).name, "test_arm");
+  try {
+    loader.create<ArmModel>(path, context);
+    FAIL() << "expected an error";
+  } catch (const PluginError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path + " is cut short"));
   }
 }
 

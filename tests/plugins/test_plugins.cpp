@@ -89,13 +89,23 @@ MANIP_PLUGIN(manip::CollisionWorld, "test_world", TestWorld)
 #elif defined(TEST_PLUGIN_PLANNER)
 MANIP_PLUGIN(manip::Planner, "test_planner", TestPlanner)
 #elif defined(TEST_PLUGIN_OLD_API)
-// Written by hand, as a plugin built against an older framework would look.
+// Written by hand, as a plugin built against another framework version would look.
+[[gnu::used,
+  gnu::section(MANIP_PLUGIN_SECTION)]] constinit const manip::PluginManifest manip_plugin_manifest =
+    manip::makePluginManifest(manip::kPluginApiVersion + 41, manip::Planner::kRole,
+                              "old_api_planner");
 extern "C" BOOST_SYMBOL_EXPORT const manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL;
 extern "C" BOOST_SYMBOL_EXPORT const manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL = {
     manip::kPluginApiVersion + 41, manip::Planner::kRole, "old_api_planner",
     [](manip::PluginContext& c) -> manip::Plugin* { return new TestPlanner(c); }};
 #elif defined(TEST_PLUGIN_NOT_A_PLUGIN)
 extern "C" BOOST_SYMBOL_EXPORT int not_a_plugin_answer() { return 42; }
+#elif defined(TEST_PLUGIN_BEFORE_MANIFESTS)
+// A plugin as MANIP_PLUGIN made them before manifests: a descriptor and nothing else.
+extern "C" BOOST_SYMBOL_EXPORT const manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL;
+extern "C" BOOST_SYMBOL_EXPORT const manip::PluginDescriptor MANIP_PLUGIN_DESCRIPTOR_SYMBOL = {
+    7, manip::Planner::kRole, "before_manifests_planner",
+    [](manip::PluginContext& c) -> manip::Plugin* { return new TestPlanner(c); }};
 #else
 #error "define one TEST_PLUGIN_* to choose the plugin"
 #endif

@@ -5,8 +5,10 @@
 // <prefix>/lib/manip/plugins next to the installed libmanip. The first match wins.
 //
 // Folders are listed once per process (a library copied into one later is seen by the next
-// process). Libraries are loaded once per process and never unloaded: an object a plugin created
-// can then outlive everything else (a static, a leaked handle) without its code disappearing.
+// process). Listing reads each library's manifest from its file and loads none of them: only
+// the plugins a config names are loaded, after a check that their file is whole. Libraries are
+// loaded once per process and never unloaded: an object a plugin created can then outlive
+// everything else (a static, a leaked handle) without its code disappearing.
 #pragma once
 
 #include <memory>
@@ -33,7 +35,7 @@ struct PluginRecord {
 
 struct PluginScan {
   std::vector<PluginRecord> plugins;
-  std::vector<std::string> not_plugins;  // libraries in the folders without a descriptor
+  std::vector<std::string> not_plugins;  // libraries in the folders without a manifest
 };
 
 class MANIP_API PluginLoader {
@@ -53,7 +55,7 @@ class MANIP_API PluginLoader {
     return std::unique_ptr<Role>(static_cast<Role*>(create(Role::kRole, name, context).release()));
   }
 
-  // The descriptor of one library file (loading it if needed); throws if it is not a plugin.
+  // The manifest of one library file, read without loading it; throws if it is not a plugin.
   static PluginRecord inspect(const std::string& library);
 
  private:

@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "plugins/plugin_file.hpp"
+
 namespace manip {
 namespace fs = std::filesystem;
 namespace {
@@ -50,12 +52,20 @@ boost::dll::shared_library& openLibrary(const std::string& path) {
   return *library;
 }
 
-const PluginDescriptor& descriptorOf(const std::string& path) {
-  boost::dll::shared_library& library = openLibrary(path);
+// Loads a library whose manifest has been read: only a config naming the plugin gets here.
+const PluginDescriptor& descriptorOf(const PluginRecord& record) {
+  plugin_file::checkLoadable(record.library);
+  boost::dll::shared_library& library = openLibrary(record.library);
   if (!library.has(kDescriptorSymbol))
-    throw PluginError(path + " is not a manip plugin: it exports no '" +
+    throw PluginError(record.library + " has a manifest but exports no '" +
                       std::string(kDescriptorSymbol) + "' (add a MANIP_PLUGIN line)");
-  return library.get<const PluginDescriptor>(kDescriptorSymbol);
+  const auto& descriptor = library.get<const PluginDescriptor>(kDescriptorSymbol);
+  const auto same = [](const char* a, const std::string& b) { return a != nullptr && a == b; };
+  if (descriptor.api_version != record.api_version || !same(descriptor.role, record.role) ||
+      !same(descriptor.name, record.name))
+    throw PluginError(record.library + ": its manifest says " + record.role + " '" + record.name +
+                      "' but its descriptor disagrees (a library not made by MANIP_PLUGIN)");
+  return descriptor;
 }
 
 bool looksLikeLibrary(const fs::path& path) {
@@ -103,13 +113,13 @@ PluginRecord PluginLoader::inspect(const std::string& library) {
   const std::string path = fs::weakly_canonical(library, ec).string();
   if (ec || !fs::is_regular_file(path, ec))
     throw PluginError("plugin library not found: " + (ec ? library : path));
-  const PluginDescriptor& d = descriptorOf(path);
-  return PluginRecord{d.role ? d.role : "", d.name ? d.name : "", d.api_version, path};
+  return plugin_file::readManifest(path);
 }
 
 namespace {
 
-// The libraries of one folder, in name order, read the first time the process asks.
+// The manifests of one folder's libraries, in name order, read the first time the process
+// asks; none of them is loaded.
 const PluginScan& scanFolder(const std::string& folder) {
   LibraryCache& c = cache();
   std::lock_guard lock(c.folders_mutex);
@@ -191,7 +201,7 @@ std::unique_ptr<Plugin> PluginLoader::create(const std::string& role, const std:
                       ") was built for plugin API version " + std::to_string(record.api_version) +
                       ", but this framework has version " + std::to_string(kPluginApiVersion) +
                       ": rebuild the plugin against this framework");
-  const PluginDescriptor& descriptor = descriptorOf(record.library);
+  const PluginDescriptor& descriptor = descriptorOf(record);
   std::unique_ptr<Plugin> instance(descriptor.create(context));
   context.params.rejectUnknown();
   return instance;
