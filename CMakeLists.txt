@@ -80,8 +80,9 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(vision)
 add_subdirectory(plugins)
-# The fuzz build (scripts/fuzz.sh) needs the loaders and the plugins, not the programs.
-if(NOT MANIP_FUZZ)
+# A fuzz-only build (scripts/fuzz.sh on its own) needs the loaders and the plugins, not the
+# programs; the CI's sanitizer tree (fuzz and tests in one, scripts/run-tests.sh) needs both.
+if(NOT MANIP_FUZZ OR MANIP_BUILD_TESTS)
   add_subdirectory(apps)
 endif()
 if(MANIP_BUILD_TESTS)

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
           {"frames_wrong", frames_wrong},
           {"confidence",
            {{"p5", percentile(confidence, 0.05)}, {"p50", percentile(confidence, 0.5)}}}};
-      std::cout << out.dump(2) << "\n";
+      std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       std::printf(
           "%d frames (seed %u): cells right %.2f%%, %d unreadable, %d frames with an error\n",

@@ -15,6 +15,7 @@ add_library(manip SHARED
   src/grasper/holds.cpp
   src/grasper/nudges.cpp
   src/grasper/phases.cpp
+  src/grasper/reach.cpp
   src/grasper/relocation.cpp
   src/grasper/staging.cpp
   src/grasper/request_checks.cpp

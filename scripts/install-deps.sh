@@ -8,7 +8,7 @@ packages=(
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev cmake g++ ninja-build pkg-config
   libtinyxml-dev libconsole-bridge-dev nlohmann-json3-dev chromium ompl-demos ccache parallel
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libopencv-calib3d-dev libelf-dev
+  libopencv-calib3d-dev libelf-dev clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

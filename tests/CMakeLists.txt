@@ -39,16 +39,29 @@ function(manip_add_test name)
 endfunction()
 
 manip_add_test(test_plugin_loader SOURCES test_plugin_loader.cpp)
+manip_add_test(test_reach SOURCES test_reach.cpp)
+manip_add_test(test_hostile_input SOURCES test_hostile_input.cpp)
 manip_add_test(test_config SOURCES test_config.cpp)
+manip_add_test(test_parameter_ranges SOURCES test_parameter_ranges.cpp)
 manip_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli manip_cli)
 
+# The sanitizer tree (MANIP_SANITIZE with gcc, or MANIP_FUZZ with clang, as CI builds it) runs
+# the tests that exercise memory. It leaves out the whole-program runs that only repeat the
+# plain build's: an install and an out-of-tree build, tic-tac-toe sessions on the command line,
+# the browser viewer and the arm family (whose time limits would decide what it compares).
+if(MANIP_SANITIZE OR MANIP_FUZZ)
+  set(MANIP_SANITIZED ON)
+endif()
+
 # Installs into a temporary prefix and builds an out-of-tree plugin with find_package(manip).
+if(NOT MANIP_SANITIZED)
 add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${PROJECT_BINARY_DIR}/out_of_tree -DWITH_BENCH=${MANIP_BUILD_BENCHMARKS}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run.cmake)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+endif()
 manip_add_test(test_urdf_arm SOURCES test_urdf_arm.cpp)
 manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)
 manip_add_test(test_collision SOURCES test_collision.cpp)
@@ -60,7 +73,7 @@ manip_add_test(test_planners SOURCES test_planners.cpp)
 manip_add_test(test_conformance SOURCES test_conformance.cpp)
 # Replacing the global operator new does not mix with the sanitizers' allocator: this test
 # runs in the plain build only.
-if(NOT MANIP_SANITIZE)
+if(NOT MANIP_SANITIZED)
   manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
 endif()
 manip_add_test(test_grasper SOURCES test_grasper.cpp)
@@ -71,6 +84,7 @@ manip_add_test(test_scene SOURCES test_scene.cpp)
 manip_add_test(test_docs SOURCES test_docs.cpp)
 manip_add_test(test_readme_snippet SOURCES test_readme_snippet.cpp)
 manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_core)
+if(NOT MANIP_SANITIZED)
 manip_add_test(test_tictactoe_cli SOURCES test_tictactoe_cli.cpp LIBRARIES tictactoe_core)
 add_dependencies(test_tictactoe_cli tictactoe)
 add_test(NAME tictactoe_cli_game COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 2 --seed 1 --json)
@@ -79,11 +93,14 @@ set_tests_properties(tictactoe_cli_game PROPERTIES PASS_REGULAR_EXPRESSION "\"co
 # from the simulator's poses, and a laid-out game from the camera.
 add_test(NAME tictactoe_cli_game_world COMMAND tictactoe --config ${PROJECT_SOURCE_DIR}/config/handeye_sim.yaml --games 1 --seed 1 --board world --json)
 set_tests_properties(tictactoe_cli_game_world PROPERTIES PASS_REGULAR_EXPRESSION "\"board_from\": \"world\"[^}]*\"completed\": 1|\"completed\": 1[^}]*\"board_from\": \"world\"")
+endif()
 # The board reader on rendered frames, and the camera plugins.
 manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
-manip_add_test(test_viewer SOURCES test_viewer.cpp)
-add_dependencies(test_viewer tictactoe)
+if(NOT MANIP_SANITIZED)
+  manip_add_test(test_viewer SOURCES test_viewer.cpp)
+  add_dependencies(test_viewer tictactoe)
+endif()
 if(MANIP_BUILD_BENCHMARKS)
   # The comparison harness: its outputs, its refusals, and campaigns sharded with
   # scripts/bench-campaign.sh (GNU parallel, Slurm) against one unsharded run.
@@ -96,11 +113,17 @@ manip_add_test(test_dynamixel SOURCES test_dynamixel.cpp LIBRARIES virtual_ax12)
 add_dependencies(test_dynamixel tictactoe manip_cli)
 manip_add_test(test_actuator_faults SOURCES test_actuator_faults.cpp LIBRARIES virtual_ax12)
 add_dependencies(test_actuator_faults tictactoe manip_cli virtual_ax12_bus)
+manip_add_test(test_ax12_timing SOURCES test_ax12_timing.cpp LIBRARIES virtual_ax12)
+add_dependencies(test_ax12_timing manip_cli)
 if(MANIP_AX12_FUZZER)
   add_test(NAME ax12_parser_fuzz COMMAND ${MANIP_AX12_FUZZER} -max_total_time=10 -seed=1)
 endif()
 
 add_subdirectory(fuzz)
+
+# Hostile input to the programs (tests/faults/cases.txt): each case's exit status and message.
+add_test(NAME fault_campaign
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/fault-campaign.sh ${PROJECT_BINARY_DIR})
 
 # The reference planner (tests/reference/): an independent judge of which move_to scenes can be
 # solved, sharing no code with the product's planners; linked by the tests that compare them.
@@ -111,4 +134,6 @@ target_link_libraries(manip_reference PUBLIC manip)
 manip_add_test(test_reference_planner SOURCES test_reference_planner.cpp LIBRARIES manip_reference)
 # A few arms of the random family against the reference planner (the whole family:
 # manip-arm-family in benchmarks/).
-manip_add_test(test_arm_family SOURCES test_arm_family.cpp LIBRARIES manip_reference)
+if(NOT MANIP_SANITIZED)
+  manip_add_test(test_arm_family SOURCES test_arm_family.cpp LIBRARIES manip_reference)
+endif()

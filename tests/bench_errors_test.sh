@@ -37,7 +37,7 @@ expect_run_error "--planners 'ompl:':1:6: a name is missing here" --planners 'om
 expect_run_error "--collision 'sat3d':1:1: collision_world: no collision_world plugin named 'sat3d'." --collision sat2d,sat3d
 expect_run_error "--collision 'bullet{margin: 1}':1:8: collision_world 'bullet_collision': unknown parameter 'margin'" --collision 'bullet{margin: 1}'
 expect_run_error "--planners: 'native' is listed twice" --planners native,native
-expect_run_error "cannot open file" --config "$source_dir/no_such_config.yaml"
+expect_run_error "no_such_config.yaml: no such file" --config "$source_dir/no_such_config.yaml"
 expect_error "runs.tsv: cannot open" --merge "$work" --out "$work/merged"
 expect_error "--merge takes only --out, not --planners" --merge "$work" --planners native
 [ "$failures" -eq 0 ] || { echo "$failures of the error checks failed"; exit 1; }

@@ -19,8 +19,8 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 
-// Start-up takes 18 packets (5 a servo, then a read of each); each waypoint then takes 4 (a
-// SYNC_WRITE and three reads). 60 is well inside the grasp phase.
+// Start-up takes 18 packets (5 a servo, then a read of each); each waypoint then takes 4 (three
+// reads, then a SYNC_WRITE). 60 is well inside the grasp phase.
 constexpr int kMidMotion = 60;
 
 std::string tool(const std::string& name) { return (test::binaryDir() / "bin" / name).string(); }

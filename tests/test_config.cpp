@@ -34,7 +34,9 @@ struct ConfigTest : ::testing::Test {
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_THAT(e.what(), HasSubstr(message));
-      EXPECT_THAT(e.what(), HasSubstr(file + ":" + std::to_string(line) + ":"));
+      // Line 0 is the whole file: "file: message", with no position.
+      EXPECT_THAT(e.what(), HasSubstr(line > 0 ? file + ":" + std::to_string(line) + ":"
+                                               : file + ": "));
     }
   }
   std::string replaced(const std::string& from, const std::string& to) {
@@ -116,7 +118,7 @@ TEST_F(ConfigTest, MissingFile) {
     Robot::load((dir.path() / "nope.yaml").string());
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("nope.yaml:0:0: cannot open file"));
+    EXPECT_THAT(e.what(), HasSubstr("nope.yaml: no such file"));
   }
 }
 

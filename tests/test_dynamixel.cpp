@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "dynamixel_config.hpp"
 #include "manip/actuator.hpp"
 #include "manip/grasper.hpp"
@@ -15,6 +18,8 @@ using ::testing::HasSubstr;
 namespace manip {
 namespace {
 using namespace ax12;
+using SyncData = std::vector<std::pair<std::uint8_t, Bytes>>;
+constexpr double kTick = 300.0 / 1023.0 * M_PI / 180.0;  // rad
 
 TEST(Ax12Protocol, GoldenBytes) {
   EXPECT_EQ(instructionPacket(1, ping), (Bytes{0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB}));
@@ -70,10 +75,9 @@ struct Ax12Driver : ::testing::Test {
   std::unique_ptr<ArmModel> arm = test::loadArm();
 
   std::unique_ptr<Actuator> driver(const std::string& extra = "") {
-    return test::makePlugin<Actuator>(
-        "dynamixel_ax12",
-        "{port: " + bus.port() + ", timeout: 0.01, time_scale: 0.05" + extra + "}", nullptr,
-        arm.get());
+    return test::makePlugin<Actuator>("dynamixel_ax12",
+                                      "{port: " + bus.port() + ", time_scale: 0.05" + extra + "}",
+                                      nullptr, arm.get());
   }
   static Trajectory line(const JointVector& from, const JointVector& to, int steps,
                          double seconds) {
@@ -167,13 +171,102 @@ TEST_F(Ax12Driver, OverloadLatchesAFaultNamingTheServoAndBit) {
 
 TEST_F(Ax12Driver, ASilentServoOrTheWrongModelIsAClearStartUpError) {
   bus.silence(3);
-  EXPECT_THAT(error([&] { driver(); }), HasSubstr("servo 3 (wrist) does not answer a ping on " +
-                                                  bus.port() + " at 1000000 baud (3 tries)"));
+  EXPECT_THAT(error([&] { driver(); }),
+              HasSubstr("servo 3 (wrist) does not answer a ping on " + bus.port() +
+                        " at 1000000 baud (3 tries over 242 ms)"));
 }
 
 TEST_F(Ax12Driver, WrongModel) {
   bus.setModel(2, 18);
   EXPECT_THAT(error([&] { driver(); }), HasSubstr("servo 2 reports model 18, not an AX-12"));
+}
+
+// A waypoint as execute() sends it: a SYNC_WRITE of goal position and speed (4 bytes a servo).
+bool isGoalSync(const Bytes& packet) {
+  return packet.size() > 7 && packet[4] == sync_write && packet[5] == goal_position &&
+         packet[6] == 4;
+}
+long countGoalSyncs(const std::vector<Bytes>& sent) {
+  return std::count_if(sent.begin(), sent.end(), isGoalSync);
+}
+// Where `packet` is among the packets the bus received from `from` on; -1 if it is not.
+long indexOf(const std::vector<Bytes>& sent, const Bytes& packet, long from = 0) {
+  const auto at = std::find(sent.begin() + from, sent.end(), packet);
+  return at == sent.end() ? -1 : at - sent.begin();
+}
+
+TEST_F(Ax12Driver, AStopRequestHoldsTurnsTorqueOffOnEveryServoAndReturnsStopped) {
+  const auto ax = driver();
+  // 101 waypoints over 10 s (time_scale 0.05): the stop comes long before the end.
+  const Trajectory slow =
+      line(JointVector::Zero(3), (JointVector(3) << 0.6, -0.5, 0.4).finished(), 100, 200.0);
+  ExecutionResult result;
+  std::thread run([&] { result = ax->execute(slow); });
+  // Once the motion is under way (no clock is asserted on: the wait only ends the test sooner).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (countGoalSyncs(bus.instructions()) < 3 && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ax->requestStop();  // from another thread, as a signal handler would
+  run.join();
+  EXPECT_FALSE(result.ok);
+  EXPECT_TRUE(result.stopped);
+  EXPECT_EQ(result.message, "stopped on request: torque off on servos 1, 2, 3");
+  EXPECT_EQ(result.servo, -1);
+  ASSERT_EQ(result.joint_state.size(), 3);
+
+  const std::vector<Bytes> sent = bus.instructions();
+  EXPECT_GE(countGoalSyncs(sent), 3);
+  EXPECT_LT(countGoalSyncs(sent), 101) << "the motion went on to its end";
+  // Hold at the last position read, then torque off: at once, then servo by servo.
+  SyncData hold, off;
+  for (std::uint8_t id : {1, 2, 3}) {
+    hold.emplace_back(
+        id,
+        word(static_cast<std::uint16_t>(512 + std::lround(result.joint_state[id - 1] / kTick))));
+    off.emplace_back(id, Bytes{0});
+  }
+  const long held = indexOf(sent, syncWritePacket(goal_position, 2, hold));
+  const long all_off = indexOf(sent, syncWritePacket(torque_enable, 1, off));
+  ASSERT_GE(held, 0) << "no SYNC_WRITE holding the last position read";
+  ASSERT_GT(all_off, held);
+  for (std::uint8_t id : {1, 2, 3}) {
+    EXPECT_GT(indexOf(sent, writePacket(id, torque_enable, {0}), all_off), all_off)
+        << "no Torque Enable = 0 written to servo " << int(id);
+    EXPECT_EQ(bus.table(id, torque_enable, 1), 0);
+  }
+  EXPECT_EQ(std::count_if(sent.begin() + held, sent.end(), isGoalSync), 0)
+      << "a goal was sent after the stop";
+
+  // Later motions return the same at once and send nothing: the next packets on the line are
+  // the reads of jointState().
+  const ExecutionResult again = ax->execute(slow);
+  EXPECT_TRUE(again.stopped);
+  EXPECT_FALSE(again.ok);
+  EXPECT_EQ(again.message, result.message);
+  ax->jointState();
+  const std::vector<Bytes> later = bus.instructions();
+  ASSERT_EQ(later.size(), sent.size() + 3);
+  for (std::uint8_t id : {1, 2, 3})
+    EXPECT_EQ(later[sent.size() + id - 1], readPacket(id, present_position, 2));
+}
+
+TEST_F(Ax12Driver, AStopBeforeAMotionSendsNoGoalAndNamesAServoThatDoesNotConfirm) {
+  const auto ax = driver();
+  const std::size_t before = bus.instructions().size();
+  bus.silence(2);  // it still hears, but does not answer
+  ax->requestStop();
+  const ExecutionResult result =
+      ax->execute(line(JointVector::Zero(3), (JointVector(3) << 0.3, 0, 0).finished(), 3, 0.5));
+  EXPECT_FALSE(result.ok);
+  EXPECT_TRUE(result.stopped);
+  EXPECT_EQ(result.message,
+            "stopped on request: torque off on servos 1, 3; servo 2 did not confirm torque off");
+  const std::vector<Bytes> sent = bus.instructions();
+  EXPECT_EQ(std::count_if(sent.begin() + static_cast<long>(before), sent.end(), isGoalSync), 0);
+  for (std::uint8_t id : {1, 2, 3}) {
+    EXPECT_GE(indexOf(sent, writePacket(id, torque_enable, {0}), static_cast<long>(before)), 0);
+    EXPECT_EQ(bus.table(id, torque_enable, 1), 0) << "servo " << int(id);
+  }
 }
 
 TEST_F(Ax12Driver, BadConfigAndMissingPort) {

@@ -39,7 +39,9 @@ struct SceneTest : ::testing::Test {
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_THAT(e.what(), HasSubstr(message));
-      EXPECT_THAT(e.what(), HasSubstr(file + ":" + std::to_string(line) + ":"));
+      // Line 0 is the whole file: "file: message", with no position.
+      EXPECT_THAT(e.what(), HasSubstr(line > 0 ? file + ":" + std::to_string(line) + ":"
+                                               : file + ": "));
     }
   }
   std::string replaced(const std::string& from, const std::string& to) {
@@ -235,7 +237,7 @@ TEST_F(SceneTest, MissingFile) {
     Scene::load((dir.path() / "none.yaml").string());
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("none.yaml:0:0: cannot open file"));
+    EXPECT_THAT(e.what(), HasSubstr("none.yaml: no such file"));
   }
 }
 

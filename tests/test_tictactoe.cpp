@@ -3,13 +3,29 @@
 #include <gtest/gtest.h>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "match.hpp"
 #include "result_check.hpp"
 #include "test_support.hpp"
+#include "workers.hpp"
 
 namespace tictactoe {
 namespace {
+
+// Each worker builds a whole robot: more than the games or the cores only queue (the issue's
+// --jobs 500 took the machine's load past 50).
+TEST(Workers, JobsAreCutToTheGamesAndTheCores) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::ostringstream notes;
+  EXPECT_EQ(workerCount(500, 2, notes), std::min(2, cores));
+  EXPECT_THAT(notes.str(), ::testing::HasSubstr("--jobs 500 cut to"));
+  std::ostringstream quiet;
+  EXPECT_EQ(workerCount(1, 5, quiet), 1);
+  EXPECT_EQ(workerCount(cores, 1000, quiet), cores);
+  EXPECT_TRUE(quiet.str().empty());
+  EXPECT_THROW(workerCount(0, 5, quiet), manip::Error);
+}
 
 Board board(const std::string& cells) {  // "bg.b..g.." : blue, green, empty
   Board b{};

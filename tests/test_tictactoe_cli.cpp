@@ -107,10 +107,10 @@ TEST(TicTacToeCli, RefusesWorkersWhereOneProcessIsNeeded) {
   const auto zero = manip::test::runCommand(game("--jobs 0"));
   EXPECT_EQ(zero.status, 2);
   EXPECT_THAT(zero.output, HasSubstr("--jobs must be at least 1"));
-  const auto record = manip::test::runCommand(game("--jobs 2 --record /dev/null"));
+  const auto record = manip::test::runCommand(game("--games 2 --jobs 2 --record /dev/null"));
   EXPECT_EQ(record.status, 2);
   EXPECT_THAT(record.output, HasSubstr("--record needs --jobs 1"));
-  const auto human = manip::test::runCommand(game("--jobs 2 --blue human"));
+  const auto human = manip::test::runCommand(game("--games 2 --jobs 2 --blue human"));
   EXPECT_EQ(human.status, 2);
   EXPECT_THAT(human.output, HasSubstr("needs --jobs 1"));
 }

@@ -126,6 +126,15 @@ std::string loadError(const std::string& urdf_text, const std::string& base = "b
   return "no error";
 }
 
+std::string loadErrorOfFile(const std::string& file) {
+  try {
+    test::loadArm(file, "base", "l2");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 // The closed form agrees with the general chain, for the Hand/Eye arm and for a bent planar
 // arm whose joints turn about -z with offsets and turns in every fixed transform.
 TEST(UrdfArm, PlanarClosedFormAgreesWithTheGeneralChain) {
@@ -458,6 +467,44 @@ TEST(UrdfArm, MeshBecomesHullPointsScaledAndPlaced) {
   for (const auto& p : body.shape.hull_points) high = high.cwiseMax(p);
   EXPECT_TRUE(high.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
   EXPECT_NEAR(body.origin.translation().x(), 0.5, 1e-12);
+}
+
+// Geometry no collision library should see: a vertex at infinity (Bullet's hull code spins on
+// it), a mesh without faces, a box of negative size, a zero scale, a name that is not UTF-8.
+TEST(UrdfArm, GeometryIsCheckedBeforeAnyLibrarySeesIt) {
+  test::TempDir dir;
+  std::string cube;
+  for (int i = 0; i < 8; ++i)
+    cube += "v " + std::string(i == 0 ? "inf" : std::to_string(i & 1)) + " " +
+            std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+  const std::string faces = "f 1 2 4 3\nf 5 6 8 7\nf 1 2 6 5\nf 3 4 8 7\nf 1 3 7 5\nf 2 4 8 6\n";
+  dir.write("inf.obj", cube + faces);
+  const auto meshUrdf = [&](const std::string& mesh, const std::string& scale) {
+    return dir.write("arm.urdf",
+                     smallUrdf("revolute", "<collision><geometry><mesh filename='" + mesh +
+                                               "' scale='" + scale + "'/></geometry></collision>"));
+  };
+  EXPECT_THAT(loadErrorOfFile(meshUrdf("inf.obj", "1 1 1")), HasSubstr("is not finite"));
+  std::string points;
+  for (int i = 0; i < 8; ++i)
+    points += "v " + std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " +
+              std::to_string((i >> 2) & 1) + "\n";
+  dir.write("points.obj", points);
+  EXPECT_THAT(loadErrorOfFile(meshUrdf("points.obj", "1 1 1")), HasSubstr("has no faces"));
+  dir.write("cube.obj", points + faces);
+  EXPECT_THAT(loadErrorOfFile(meshUrdf("cube.obj", "1 0 1")),
+              HasSubstr("mesh scale must be positive and finite (got 0.0"));
+  EXPECT_THAT(loadError(smallUrdf("revolute",
+                                  "<collision><geometry><box size='0.1 -0.02 0.03'/></geometry>"
+                                  "</collision>")),
+              HasSubstr("box size must be positive and finite (got -0.02"));
+  EXPECT_THAT(loadError(smallUrdf("revolute",
+                                  "<collision><geometry><sphere radius='0'/></geometry>"
+                                  "</collision>")),
+              HasSubstr("sphere radius must be positive"));
+  std::string latin1 = smallUrdf("revolute", "");
+  latin1.replace(latin1.find("name="), 5, "name='caf\xe9' x=");
+  EXPECT_THAT(loadError(latin1), HasSubstr("not valid UTF-8"));
 }
 
 TEST(UrdfArm, HandEyeUrdfPassesCheckUrdf) {

@@ -116,5 +116,46 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
                                    "y1=\"-0.06\" x2=\"0.21\" y2=\"-0.11\""));
 }
 
+// The message element of a page the viewer rendered: its text and whether it is styled an error.
+std::string messageOf(const std::string& dom) {
+  const std::regex message(R"re(<div id="message" data-ok="([a-z]+)">([^<]*)</div>)re");
+  std::smatch found;
+  if (!std::regex_search(dom, found, message)) return "(no message element)";
+  return found[1].str() + ": " + found[2].str();
+}
+
+TEST(Viewer, ADamagedOrForeignReplayIsNamedAsSuchInRed) {
+  ASSERT_EQ(test::runCommand("command -v chromium").status, 0)
+      << "chromium is missing: run scripts/install-deps.sh";
+  test::TempDir dir;
+  for (const char* file : {"index.html", "viewer.js", "viewer.css"})
+    std::filesystem::copy_file(test::sourceDir() / "apps/viewer" / file, dir.path() / file);
+  const nlohmann::json good = {
+      {"format", "manip-replay-1"},
+      {"links", {{{"name", "base"}, {"bodies", nlohmann::json::array()}}}},
+      {"objects", nlohmann::json::array()},
+      {"frames", {{{"t", 0.0}, {"links", {{0, 0, 0}}}, {"objects", nlohmann::json::array()}}}},
+      {"events", nlohmann::json::array()}};
+  nlohmann::json short_frame = good;
+  short_frame["frames"][0]["links"] = nlohmann::json::array();
+  const std::string text = good.dump();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"window.REPLAY_TEXT = " + nlohmann::json(text.substr(0, text.size() / 2)).dump() + ";",
+       "false: This file is not a replay: it is not JSON (cut short?)"},
+      {"window.REPLAY_DATA = {\"frames\": []};", "false: This is not a manip replay"},
+      {"window.REPLAY_DATA = " + short_frame.dump() + ";",
+       "false: This replay is damaged: frame 0 has 0 link poses, the arm has 1."},
+      {"window.REPLAY_DATA = " + good.dump() + ";", "true: "}};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string script = "case" + std::to_string(i) + ".js";
+    std::ofstream(dir.path() / script) << cases[i].first << "\n";
+    const auto page = test::runCommand(std::string(kChromium) + " --dump-dom 'file://" +
+                                       (dir.path() / "index.html").string() + "?script=" + script +
+                                       "' 2>/dev/null");
+    ASSERT_EQ(page.status, 0);
+    EXPECT_THAT(messageOf(page.output), ::testing::StartsWith(cases[i].second)) << cases[i].first;
+  }
+}
+
 }  // namespace
 }  // namespace manip

@@ -1,6 +1,8 @@
 #include "replay.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 namespace manip {
@@ -68,7 +70,7 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
   out["planning_time_s"] = result.planning_time;
   out["replans"] = result.replans;
   if (executed) out["objects"] = objectsJson(result.objects);
-  if (result.error == ErrorKind::actuator_fault) {
+  if (result.error == ErrorKind::actuator_fault || result.error == ErrorKind::interrupted) {
     const ExecutionResult& fault = result.fault;
     out["fault"] = {
         {"phase", result.fault_phase},
@@ -163,11 +165,21 @@ void Replay::addResult(const GraspResult& result) {
        {"paths", tool_paths}});
 }
 
+std::string jsonText(const nlohmann::json& json, int indent) {
+  return json.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+void requireWritable(const std::string& file) {
+  std::ofstream out(file, std::ios::app);
+  if (!out) throw Error("cannot write " + file + ": " + std::strerror(errno));
+}
+
 void Replay::write(const std::string& file) const {
   std::ofstream out(file);
-  if (!out) throw Error("cannot write the replay to " + file);
-  out << json_.dump() << "\n";
-  if (!out) throw Error("writing the replay to " + file + " failed");
+  if (!out) throw Error("cannot write the replay to " + file + ": " + std::strerror(errno));
+  out << jsonText(json_) << "\n";
+  out.close();
+  if (!out) throw Error("writing the replay to " + file + " failed: " + std::strerror(errno));
 }
 
 }  // namespace manip

@@ -13,6 +13,13 @@ namespace manip {
 
 nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool executed);
 
+// The JSON text of `json`: invalid UTF-8 in a string (a name from a source that was not
+// checked) becomes U+FFFD instead of an exception after the work is done.
+std::string jsonText(const nlohmann::json& json, int indent = -1);
+
+// Throws Error unless `file` can be written, before anything is moved: creates it (empty) now.
+void requireWritable(const std::string& file);
+
 class Replay {
  public:
   Replay(const ArmModel& arm, const Scene& scene);

@@ -1,7 +1,13 @@
 // The `manip` command line (spec/formats.md): plugins, check-config, plan, run.
-// Exit status: 0 success, 1 the request failed, 2 bad input.
+// Exit status: 0 success, 1 the request failed, 2 bad input, 3 output that could not be
+// written (stdout, a --record file) or an error the program did not expect.
+#include <algorithm>
+#include <atomic>
 #include <boost/program_options.hpp>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,6 +24,7 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kRequestFailed = 1;
 constexpr int kBadInput = 2;
+constexpr int kOutputOrInternal = 3;
 
 const char* kUsage =
     "usage: manip <command> [options]\n"
@@ -28,6 +35,27 @@ const char* kUsage =
     "nothing\n"
     "  run SCENE --config CFG [--json] [--record FILE]   plan and execute on the config's "
     "actuator\n";
+
+// SIGINT and SIGTERM during `run`: the actuator stops (a real arm turns its torque off), the
+// Grasper returns what happened, and that is printed in full; the status is 128 + the signal.
+// A second signal kills the process as usual (SA_RESETHAND).
+volatile std::sig_atomic_t stop_signal = 0;
+std::atomic<manip::Actuator*> stopping_actuator{nullptr};
+
+void onStopSignal(int signal) {
+  stop_signal = signal;
+  if (manip::Actuator* actuator = stopping_actuator.load()) actuator->requestStop();
+}
+
+void stopOnSignals(manip::Actuator& actuator) {
+  stopping_actuator = &actuator;
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 int listPlugins(const std::vector<std::string>& args) {
   po::options_description options("manip plugins");
@@ -96,6 +124,8 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
               << kUsage;
     return kBadInput;
   }
+  // Before anything moves: a replay that cannot be written is bad input, not a lost result.
+  if (vm.count("record")) manip::requireWritable(vm["record"].as<std::string>());
   const std::string scene_file = vm["scene"].as<std::string>();
   const manip::Scene scene = manip::Scene::load(scene_file);
   if (!scene.request)
@@ -117,14 +147,14 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
           });
     // The scene file is the truth: a simulator starts from it (a real robot from where it is).
     manip::resetSimulation(*robot, scene);
+    stopOnSignals(*actuator);
     result = grasper.run(scene, *scene.request);
   } else {
     result = grasper.plan(scene, *scene.request);
   }
   replay.addResult(result);
-  if (vm.count("record")) replay.write(vm["record"].as<std::string>());
   if (vm.count("json")) {
-    std::cout << manip::resultJson(robot->arm(), result, execute).dump(2) << "\n";
+    std::cout << manip::jsonText(manip::resultJson(robot->arm(), result, execute), 2) << "\n";
   } else {
     std::printf("%s: %s\n", result.ok ? "ok" : manip::toString(result.error),
                 result.message.c_str());
@@ -139,7 +169,55 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
       std::printf("  %-10s at (%.4f, %.4f), yaw %.3f\n", object.name.c_str(), object.pose.x,
                   object.pose.y, object.pose.heading);
   }
+  // After the result is out: a replay that fails to write (a full disk) loses only itself.
+  if (vm.count("record")) {
+    try {
+      replay.write(vm["record"].as<std::string>());
+    } catch (const manip::Error& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kOutputOrInternal;
+    }
+  }
+  if (stop_signal != 0) return 128 + stop_signal;
   return result.ok ? kOk : kRequestFailed;
+}
+
+bool wantsHelp(const std::vector<std::string>& args) {
+  return std::find_if(args.begin(), args.end(), [](const std::string& a) {
+           return a == "--help" || a == "-h";
+         }) != args.end();
+}
+
+// What a script parsing stdout gets when the input was bad: the result's shape, not nothing.
+void printInputError(const std::string& message) {
+  const nlohmann::json out = {
+      {"ok", false},        {"request", nullptr},     {"error", "invalid_input"},
+      {"message", message}, {"failed_step", "input"}, {"phases", nlohmann::json::array()}};
+  std::cout << manip::jsonText(out, 2) << "\n";
+}
+
+// Every write to stdout is checked once, at the end: a full disk or a closed stdout is an
+// error, not a silent success.
+int withCheckedOutput(int status) {
+  std::cout.flush();
+  if (std::cout.fail() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "error: cannot write to standard output: %s\n", std::strerror(errno));
+    return kOutputOrInternal;
+  }
+  return status;
+}
+
+int runCommand(const std::string& command, const std::vector<std::string>& args) {
+  if (wantsHelp(args)) {
+    std::cout << kUsage;
+    return kOk;
+  }
+  if (command == "plugins") return listPlugins(args);
+  if (command == "check-config") return checkConfig(args);
+  if (command == "plan") return planOrRun(args, false);
+  if (command == "run") return planOrRun(args, true);
+  std::cerr << "manip: unknown command '" << command << "'\n" << kUsage;
+  return kBadInput;
 }
 
 }  // namespace
@@ -151,18 +229,24 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
+  const bool json = (command == "plan" || command == "run") &&
+                    std::find(args.begin(), args.end(), "--json") != args.end();
+  const auto badInput = [&](const std::string& message) {
+    std::cerr << message << "\n";
+    if (json) printInputError(message);
+    return withCheckedOutput(kBadInput);
+  };
   try {
-    if (command == "plugins") return listPlugins(args);
-    if (command == "check-config") return checkConfig(args);
-    if (command == "plan") return planOrRun(args, false);
-    if (command == "run") return planOrRun(args, true);
-    std::cerr << "manip: unknown command '" << command << "'\n" << kUsage;
-    return kBadInput;
+    return withCheckedOutput(runCommand(command, args));
   } catch (const po::error& e) {
-    std::cerr << "manip " << command << ": " << e.what() << "\n";
-    return kBadInput;
+    return badInput("manip " + command + ": " + e.what());
   } catch (const manip::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
+    return badInput(std::string("error: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return kOutputOrInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << " (please report it, with the command)\n";
+    return kOutputOrInternal;
   }
 }

@@ -1,7 +1,10 @@
 // `tictactoe`: the robot plays tic-tac-toe against itself or a person, on any actuator config
 // (the simulator by default), and sweeps the board after each game.
 #include <boost/program_options.hpp>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <limits>
 
 #include "cli.hpp"
 #include "manip/config.hpp"
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
       "config", po::value<std::string>()->default_value("config/handeye_sim.yaml"), "robot config")(
       "layout", po::value<std::string>(), "board layout file (default: the data sheet's board)")(
       "games", po::value<int>()->default_value(1), "games to play")(
-      "seed", po::value<unsigned>()->default_value(1), "random seed")(
+      "seed", po::value<long long>()->default_value(1), "random seed, 0 to 4294967295")(
       "blue", po::value<std::string>()->default_value("random"),
       "blue player: random | perfect | human")("green",
                                                po::value<std::string>()->default_value("random"),
@@ -78,9 +81,9 @@ int main(int argc, char** argv) {
       throw manip::Error("--first must be blue, green or ask");
     if (supply != "spawn" && supply != "laid-out")
       throw manip::Error("--supply must be spawn or laid-out");
-    const int games = vm["games"].as<int>(), jobs = vm["jobs"].as<int>();
+    const int games = vm["games"].as<int>();
     if (games < 1) throw manip::Error("--games must be at least 1");
-    if (jobs < 1) throw manip::Error("--jobs must be at least 1");
+    const int jobs = workerCount(vm["jobs"].as<int>(), games, std::cerr);
     const int max_shifts = vm["max-shifts"].as<int>();
     if (max_shifts < 0) throw manip::Error("--max-shifts must not be negative");
     const bool json = vm.count("json") > 0;
@@ -89,7 +92,14 @@ int main(int argc, char** argv) {
     if (jobs > 1 && (vm["blue"].as<std::string>() == "human" ||
                      vm["green"].as<std::string>() == "human" || first == "ask"))
       throw manip::Error("a person plays (human or --first ask): that needs --jobs 1");
-    const unsigned seed = vm["seed"].as<unsigned>();
+    const long long seed_given = vm["seed"].as<long long>();
+    if (seed_given < 0 || seed_given > std::numeric_limits<unsigned>::max())
+      throw manip::Error("--seed must be from 0 to 4294967295 (got " + std::to_string(seed_given) +
+                         ")");
+    const auto seed = static_cast<unsigned>(seed_given);
+    // Before any game is played: a replay that cannot be written is bad input, not lost games.
+    if (vm.count("record")) manip::requireWritable(vm["record"].as<std::string>());
+    std::string replay_error;
     // Several workers each tell their own games; only the summary is printed then.
     std::ostream silent(nullptr);
     std::ostream& say = jobs > 1 ? silent : json ? std::cerr : std::cout;
@@ -179,7 +189,13 @@ int main(int argc, char** argv) {
           break;
         }
       }
-      if (recording) replay.write(vm["record"].as<std::string>());
+      if (recording) {
+        try {
+          replay.write(vm["record"].as<std::string>());
+        } catch (const manip::Error& e) {  // the summary still comes out
+          replay_error = e.what();
+        }
+      }
     };
 
     Tally tally(vm.count("recheck") > 0);
@@ -193,9 +209,18 @@ int main(int argc, char** argv) {
         if (reports[g]) tally.add(g + 1, *reports[g]);
     }
     if (json)
-      std::cout << tally.summary(games, board_from).dump(2) << "\n";
+      std::cout << manip::jsonText(tally.summary(games, board_from), 2) << "\n";
     else
       tally.print(std::cout, games);
+    std::cout.flush();
+    if (std::cout.fail() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      std::cerr << "error: cannot write to standard output: " << std::strerror(errno) << "\n";
+      return 3;
+    }
+    if (!replay_error.empty()) {
+      std::cerr << "error: " << replay_error << "\n";
+      return 3;
+    }
     return tally.completed() == games ? 0 : 1;
   } catch (const po::error& e) {
     std::cerr << "tictactoe: " << e.what() << "\n" << options << "\n";
@@ -203,8 +228,11 @@ int main(int argc, char** argv) {
   } catch (const manip::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    std::cerr << "internal error: " << e.what() << " (please report it, with the command)\n";
+    return 3;
   }
 }

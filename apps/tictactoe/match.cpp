@@ -118,7 +118,8 @@ bool Match::feasible(Colour colour, int square) {
 
 void Match::stopFor(GameReport& report, const manip::GraspResult& result,
                     const std::string& apology) {
-  report.arm_fault = result.error == manip::ErrorKind::actuator_fault;
+  report.arm_fault = result.error == manip::ErrorKind::actuator_fault ||
+                     result.error == manip::ErrorKind::interrupted;
   // The reason goes to the players, the progress log and the replay alike.
   announce(report.arm_fault ? "The game ends: the arm has a fault (" + result.message + ")."
                             : apology);

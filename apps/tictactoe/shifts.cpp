@@ -18,7 +18,10 @@ constexpr double kNeighbourDistance = 0.115;
 bool Match::fillByShifts(const manip::Scene& table, Colour colour, int square,
                          const std::vector<std::string>& pieces, int pushes) {
   const unsigned part = shiftPart(shifts_.size());
-  for (const auto& [from, neighbour] : sameColourNeighbours(table, colour, square)) {
+  for (const auto& candidate : sameColourNeighbours(table, colour, square)) {
+    // Named, not bound: clang 14 cannot capture a structured binding in a lambda.
+    const int from = candidate.first;
+    const std::string& neighbour = candidate.second;
     // Not a piece pushed already, nor one standing where an earlier push put it.
     const bool in_chain = std::any_of(shifts_.begin(), shifts_.end(), [&](const Shift& shift) {
       return shift.piece == neighbour || shift.into == from;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
@@ -27,12 +28,13 @@ namespace {
   };
   try {
     play(next, [&](int game, const GameReport& report) {
-      const std::string line = nlohmann::json{{"game", game}, {"report", toJson(report)}}.dump();
+      const std::string line =
+          manip::jsonText(nlohmann::json{{"game", game}, {"report", toJson(report)}});
       std::fprintf(out, "%s\n", line.c_str());
       std::fflush(out);
     });
   } catch (const std::exception& e) {
-    std::fprintf(out, "%s\n", nlohmann::json{{"error", e.what()}}.dump().c_str());
+    std::fprintf(out, "%s\n", manip::jsonText(nlohmann::json{{"error", e.what()}}).c_str());
     status = 2;
   }
   std::fclose(out);
@@ -63,6 +65,17 @@ class SharedCounter {
 };
 
 }  // namespace
+
+int workerCount(int requested, int games, std::ostream& notes) {
+  if (requested < 1) throw manip::Error("--jobs must be at least 1");
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int count = std::min({requested, games, cores});
+  if (count < requested)
+    notes << "tictactoe: --jobs " << requested << " cut to " << count << " (" << games
+          << (games == 1 ? " game, " : " games, ") << cores << (cores == 1 ? " core)" : " cores)")
+          << "\n";
+  return count;
+}
 
 std::vector<std::optional<GameReport>> playInWorkers(int games, int jobs, const GamePlayer& play) {
   SharedCounter taken;

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <vector>
 
 #include "match.hpp"
@@ -20,6 +21,11 @@ using GameSink = std::function<void(int game, const GameReport& report)>;
 using NextGame = std::function<int()>;
 // Plays the games `next` gives until it gives -1, handing each to the sink.
 using GamePlayer = std::function<void(const NextGame& next, const GameSink& sink)>;
+
+// The worker processes to start for `requested` jobs: at least 1, at most one per game and
+// one per core (each builds a whole robot; more than the cores only queue). A request cut
+// down is said on `notes`. Throws manip::Error below 1.
+int workerCount(int requested, int games, std::ostream& notes);
 
 // The report of each of `games` games, played by `jobs` worker processes; a game a worker
 // did not reach (it stopped on an arm fault) has none. Throws manip::Error when a worker

@@ -101,10 +101,46 @@ function render() {
   }
 }
 
+function showError(text) {
+  state.replay = null;
+  $("message").textContent = text;
+  $("message").dataset.ok = false;
+  document.body.dataset.loaded = "error";
+}
+
+// What is wrong with a parsed replay, or null: every part render() reads, checked before it
+// reads them, so a foreign or damaged file is named as such instead of drawing nothing.
+function replayProblem(replay) {
+  if (!replay || typeof replay !== "object" || replay.format !== "manip-replay-1")
+    return "This is not a manip replay (format manip-replay-1).";
+  for (const key of ["links", "objects", "frames", "events"])
+    if (!Array.isArray(replay[key])) return `This replay is damaged: it has no '${key}' list.`;
+  const links = replay.links.length;
+  for (const [i, f] of replay.frames.entries()) {
+    if (!f || typeof f.t !== "number" || !Array.isArray(f.links) || !Array.isArray(f.objects))
+      return `This replay is damaged: frame ${i} lacks its time, links or objects.`;
+    if (f.links.length !== links)
+      return `This replay is damaged: frame ${i} has ${f.links.length} link poses, the arm has ${links}.`;
+  }
+  return null;
+}
+
+// A replay as text, from a file: text that is not JSON (a file cut short) says so.
+function loadText(text) {
+  let replay;
+  try {
+    replay = JSON.parse(text);
+  } catch (e) {
+    showError(`This file is not a replay: it is not JSON (cut short?): ${e.message}`);
+    return;
+  }
+  load(replay);
+}
+
 function load(replay) {
-  if (!replay || replay.format !== "manip-replay-1") {
-    $("message").textContent = "This is not a manip replay (format manip-replay-1).";
-    $("message").dataset.ok = false;
+  const problem = replayProblem(replay);
+  if (problem) {
+    showError(problem);
     return;
   }
   state.replay = replay;
@@ -158,7 +194,7 @@ $("scrub").addEventListener("input", (e) => { state.frame = parseInt(e.target.va
 $("speed").addEventListener("change", (e) => { state.speed = parseFloat(e.target.value); });
 $("file").addEventListener("change", (e) => {
   const file = e.target.files[0];
-  if (file) file.text().then((text) => load(JSON.parse(text)));
+  if (file) file.text().then(loadText, (e) => showError(`Cannot read ${file.name}: ${e}`));
 });
 document.addEventListener("keydown", (e) => {
   if (e.key === " ") togglePlay();
@@ -167,12 +203,19 @@ document.addEventListener("keydown", (e) => {
 });
 
 const params = new URLSearchParams(location.search);
-if (window.REPLAY_DATA) load(window.REPLAY_DATA);
+// A replay given by a script (for file:// pages, which cannot fetch): as data in
+// window.REPLAY_DATA, or as the file's text in window.REPLAY_TEXT.
+const loadGiven = () => (window.REPLAY_TEXT !== undefined ? loadText(window.REPLAY_TEXT) : load(window.REPLAY_DATA));
+if (window.REPLAY_DATA || window.REPLAY_TEXT !== undefined) loadGiven();
 if (params.get("script")) {
   const script = document.createElement("script");
   script.src = params.get("script");
-  script.onload = () => load(window.REPLAY_DATA);
+  script.onload = loadGiven;
+  script.onerror = () => showError(`Cannot load the script ${params.get("script")}.`);
   document.body.appendChild(script);
 } else if (params.get("replay")) {
-  fetch(params.get("replay")).then((r) => r.json()).then(load).catch((e) => { $("message").textContent = `Cannot load the replay: ${e}`; });
+  fetch(params.get("replay"))
+    .then((r) => (r.ok ? r.text() : Promise.reject(new Error(`HTTP ${r.status}`))))
+    .then(loadText)
+    .catch((e) => showError(`Cannot load the replay ${params.get("replay")}: ${e.message}`));
 }

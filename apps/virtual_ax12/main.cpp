@@ -37,12 +37,17 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  manip::test::VirtualAx12Bus bus({1, 2, 3}, speed_scale);
-  bus.dieAfter(die_after);
-  bus.stopAnsweringAfter(silent_after);
-  std::signal(SIGINT, [](int) { stop = 1; });
-  std::signal(SIGTERM, [](int) { stop = 1; });
-  std::cout << bus.port() << std::endl;
-  while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  return 0;
+  try {
+    manip::test::VirtualAx12Bus bus({1, 2, 3}, speed_scale);
+    bus.dieAfter(die_after);
+    bus.stopAnsweringAfter(silent_after);
+    std::signal(SIGINT, [](int) { stop = 1; });
+    std::signal(SIGTERM, [](int) { stop = 1; });
+    std::cout << bus.port() << std::endl;
+    while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    return 0;
+  } catch (const std::exception& e) {  // a pseudo-terminal the system refuses, say
+    std::cerr << "virtual-ax12: " << e.what() << "\n";
+    return 2;
+  }
 }

@@ -1,6 +1,6 @@
 # The loaders' fuzz targets. With MANIP_FUZZ (clang, scripts/fuzz.sh) they are libFuzzer
-# programs; in every other build each is also a plain program that replays its seed corpus and
-# the regression inputs once, as a test (and so under the sanitizer pass too).
+# programs; in every other build each is a plain program. Either way each replays its seed
+# corpus and the regression inputs once, as a test (and so under the sanitizer pass too).
 set(MANIP_FUZZ_TARGETS scene config urdf)
 foreach(target ${MANIP_FUZZ_TARGETS})
   if(MANIP_FUZZ)
@@ -14,14 +14,16 @@ foreach(target ${MANIP_FUZZ_TARGETS})
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endforeach()
 
-if(NOT MANIP_FUZZ)
+if(MANIP_BUILD_TESTS)
+  # libFuzzer runs the inputs of the folders it is given and stops with -runs=0.
+  set(replay_only $<$<BOOL:${MANIP_FUZZ}>:-runs=0>)
   set(seeds_scene ${PROJECT_SOURCE_DIR}/config/scenes ${PROJECT_SOURCE_DIR}/benchmarks/scenarios)
   set(seeds_config ${PROJECT_SOURCE_DIR}/config ${PROJECT_SOURCE_DIR}/tests/config)
   set(seeds_urdf ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/tests/robots)
   foreach(target ${MANIP_FUZZ_TARGETS})
     set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
     add_test(NAME fuzz_replay_${target}
-             COMMAND fuzz_${target} ${seeds_${target}} ${regressions})
+             COMMAND fuzz_${target} ${replay_only} ${seeds_${target}} ${regressions})
     set_tests_properties(fuzz_replay_${target} PROPERTIES
       ENVIRONMENT "MANIP_PLUGIN_PATH=${MANIP_BUILD_PLUGIN_DIR}")
   endforeach()

@@ -2,6 +2,7 @@
 // that can see the table is also an ObjectObserver; a simulator is also a Simulation.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <utility>
@@ -27,6 +28,8 @@ struct ExecutionResult {
   int servo = -1;
   std::string joint;
   JointVector joint_state;
+  // The motion was stopped because Actuator::requestStop() asked (Ctrl-C), not by a fault.
+  bool stopped = false;
 
   static ExecutionResult failed(std::string message) {
     ExecutionResult result;
@@ -76,6 +79,16 @@ class MANIP_API Actuator : public Plugin {
   // Null unless the actuator can see the table; null unless it is a simulator.
   virtual ObjectObserver* observer() { return nullptr; }
   virtual Simulation* simulation() { return nullptr; }
+
+  // Asks a running execute() to stop as soon as it safely can (hardware: stop, then torque
+  // off, the data sheet's safe stop) and to return `stopped`; every later execute() returns at
+  // once the same way. Only stores a flag: a SIGINT or SIGTERM handler may call it.
+  void requestStop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+  bool stopRequested() const noexcept { return stop_requested_.load(std::memory_order_relaxed); }
+
+ private:
+  static_assert(std::atomic<bool>::is_always_lock_free, "requestStop() must be signal-safe");
+  std::atomic<bool> stop_requested_{false};
 };
 
 }  // namespace manip

@@ -58,4 +58,10 @@ class MANIP_API ArmModel : public Plugin {
   int dof() const { return static_cast<int>(joints().size()); }
 };
 
+// The radius about the base of a sphere that holds every collision body and the tool frame of
+// `arm` in every configuration. For revolute joints the distance between successive link
+// frames does not change with the joints, so the sum of those distances, plus each link's
+// farthest body, bounds it. Objects beyond it (and beyond a carried piece) cannot be touched.
+MANIP_API double armReach(const ArmModel& arm);
+
 }  // namespace manip

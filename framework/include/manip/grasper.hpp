@@ -37,9 +37,17 @@ enum class ErrorKind {
   dropoff_unreachable,
   start_in_collision,
   timeout,
-  actuator_fault
+  actuator_fault,
+  interrupted  // the run was asked to stop (Actuator::requestStop: Ctrl-C, SIGTERM)
 };
 const char* toString(ErrorKind kind);
+
+// The broad phase of every request: `scene` without the objects that no body of the arm (whose
+// reach is armReach()) nor a piece it carries can touch: farther from the base than `reach`
+// plus the largest movable object's footprint and twice `padding`. The object named `keep`
+// always stays (a request for a piece out of reach fails with its own reason).
+MANIP_API Scene objectsWithinReach(const Scene& scene, double reach, double padding,
+                                   const std::string& keep);
 
 // How a move looks for objects to push out of its way, or a place to set the moved piece down
 // on the way (Request::relocate).
@@ -166,6 +174,7 @@ class MANIP_API Grasper {
 
   Robot& robot_;
   GrasperOptions options_;
+  double reach_ = 0.0;  // m, about the base: objects beyond it (and a carried piece) are left out
 };
 
 // "moved blue1 to (x, y), pushing green3 from (..) to (..) and back on the way", or

@@ -49,6 +49,8 @@ struct Shape {
   static Shape sphere(double radius);
 };
 const char* toString(Shape::Kind kind);
+// The farthest any point of `shape` is from its own origin.
+MANIP_API double boundingRadius(const Shape& shape);
 
 // Every failure the framework reports is an Error with a message a user can act on.
 class MANIP_API Error : public std::runtime_error {
@@ -57,7 +59,8 @@ class MANIP_API Error : public std::runtime_error {
   ~Error() override;
 };
 
-// A problem in an input file; the message starts with "file:line:column: ".
+// A problem in an input file; the message starts with "file:line:column: ", or "file: " when
+// the problem is the whole file (line 0).
 class MANIP_API ConfigError : public Error {
  public:
   ConfigError(const std::string& file, int line, int column, const std::string& what);

@@ -36,7 +36,13 @@ RobotConfig RobotConfig::load(const std::string& path) {
       r.fail(paths, "'plugin_paths' must be a list of folders");
     for (const auto& item : paths) {
       if (!item.IsScalar()) r.fail(item, "'plugin_paths' entries must be strings");
-      config.plugin_paths.push_back(r.resolvePath(item.Scalar()));
+      const std::string folder = r.resolvePath(item.Scalar());
+      // A folder that is not one would be searched for nothing, and the plugin reported missing.
+      std::error_code error;
+      if (!std::filesystem::is_directory(folder, error))
+        r.fail(item, "plugin_paths entry '" + item.Scalar() + "' (" + folder + ") is not a folder" +
+                         (error ? ": " + error.message() : ""));
+      config.plugin_paths.push_back(folder);
     }
   }
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "manip/config.hpp"
 #include "manip/plugin_params.hpp"
 #include "manip/types.hpp"
+#include "manip/utf8.hpp"
 
 namespace manip {
 namespace {
@@ -118,16 +120,48 @@ class StructureGuard final : public YAML::EventHandler {
 };
 
 // Only after StructureGuard: the recursion is then at most kMaxDepth deep and finite.
-void rejectDuplicateKeys(const YamlReader& reader, const YAML::Node& node) {
+// Also the depth limit for text that had no guard (no aliases: the tree is what the text
+// says, and yaml-cpp's own recursion limit bounds the walk).
+void rejectDuplicateKeys(const YamlReader& reader, const YAML::Node& node, int depth) {
+  if ((node.IsMap() || node.IsSequence()) && depth >= YamlReader::kMaxDepth)
+    reader.fail(node, "mappings and lists are nested more than " +
+                          std::to_string(YamlReader::kMaxDepth) + " levels deep");
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& entry : node) {
       if (!seen.insert(entry.first.Scalar()).second)
         reader.fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
-      rejectDuplicateKeys(reader, entry.second);
+      rejectDuplicateKeys(reader, entry.second, depth + 1);
     }
   } else if (node.IsSequence()) {
-    for (const auto& item : node) rejectDuplicateKeys(reader, item);
+    for (const auto& item : node) rejectDuplicateKeys(reader, item, depth + 1);
+  }
+}
+
+// What a path that is not a readable regular file is instead, for the message.
+std::string whyNotAFile(const std::string& file) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(file, error);
+  if (error && error != std::errc::no_such_file_or_directory)
+    return "cannot read it: " + error.message();
+  switch (status.type()) {
+    case fs::file_type::not_found:
+      return "no such file";
+    case fs::file_type::directory:
+      return "is a directory, not a file";
+    case fs::file_type::character:
+      return "is a character device, not a file";
+    case fs::file_type::block:
+      return "is a block device, not a file";
+    case fs::file_type::fifo:
+      return "is a FIFO, not a file";
+    case fs::file_type::socket:
+      return "is a socket, not a file";
+    case fs::file_type::regular:
+      return "cannot open it for reading (permissions?)";
+    default:
+      return "is not a regular file";
   }
 }
 
@@ -136,7 +170,7 @@ std::string readLimited(const std::string& file) {
   std::error_code error;
   std::ifstream in(file, std::ios::binary);
   if (!std::filesystem::is_regular_file(file, error) || !in)
-    throw ConfigError(file, 0, 0, "cannot open file (does it exist and is it readable?)");
+    throw ConfigError(file, 0, 0, whyNotAFile(file));
   const auto tooLarge = [&] {
     return ConfigError(file, 0, 0,
                        "file is too large (more than " +
@@ -160,23 +194,50 @@ YamlReader::YamlReader(std::string file) : file_(std::move(file)) {}
 
 YAML::Node YamlReader::load() const { return parse(readLimited(file_)); }
 
+// YAML text is Unicode (YAML 1.2, 5.2), and every name read from it may end up in JSON.
+static void requireUtf8(const YamlReader& reader, const std::string& text) {
+  const auto bad = firstInvalidUtf8(text);
+  if (!bad) return;
+  YAML::Mark mark;
+  mark.line = 0;
+  std::size_t line_begin = 0;
+  for (std::size_t i = 0; i < *bad; ++i)
+    if (text[i] == '\n') {
+      ++mark.line;
+      line_begin = i + 1;
+    }
+  mark.column = static_cast<int>(*bad - line_begin);
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
+  reader.fail(
+      mark, std::string("the text is not valid UTF-8 (byte ") + byte + "); save the file as UTF-8");
+}
+
 YAML::Node YamlReader::parse(const std::string& text) const {
   if (text.size() > kMaxFileBytes)
     throw ConfigError(file_, 0, 0, "text is too large for a YAML input");
-  YAML::Node root;
+  requireUtf8(*this, text);
+  std::vector<YAML::Node> documents;
   try {
-    {
+    // Only aliases can make a tree that no walk finishes, or one far larger than its text: the
+    // guard reads the events of text that has anchors or aliases before any tree is built.
+    // Text without them is parsed once.
+    if (text.find_first_of("&*") != std::string::npos) {
       std::istringstream in(text);
       YAML::Parser parser(in);
-      StructureGuard guard(*this);
-      parser.HandleNextDocument(guard);
+      while (true) {
+        StructureGuard guard(*this);
+        if (!parser.HandleNextDocument(guard)) break;
+      }
     }
-    // Parsed a second time: the tree builder yaml-cpp uses is private, and only it sets marks.
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   }
-  rejectDuplicateKeys(*this, root);
+  if (documents.size() > 1)
+    fail(documents[1].Mark(), "a second YAML document ('---'): a file holds one document");
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  rejectDuplicateKeys(*this, root, 0);
   return root;
 }
 

@@ -38,8 +38,14 @@ bool Grasper::executePhases(GraspResult& result) {
       }
     }
     result.ok = false;
-    result.error = ErrorKind::actuator_fault;
+    result.error = done.stopped ? ErrorKind::interrupted : ErrorKind::actuator_fault;
     result.failed_step = "execute";
+    if (done.stopped && actuator->observer()) {  // what the stop left on the table
+      try {
+        result.objects = actuator->observer()->observeObjects();
+      } catch (const Error&) {
+      }
+    }
     result.message = phase.name + ": " + done.message;
     result.fault_phase = phase.name;
     result.fault = std::move(done);

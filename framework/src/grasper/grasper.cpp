@@ -34,6 +34,8 @@ const char* toString(ErrorKind kind) {
       return "timeout";
     case ErrorKind::actuator_fault:
       return "actuator_fault";
+    case ErrorKind::interrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -41,9 +43,10 @@ const char* toString(ErrorKind kind) {
 Grasper::Grasper(Robot& robot) : Grasper(robot, GrasperOptions::fromConfig(robot.config())) {}
 
 Grasper::Grasper(Robot& robot, GrasperOptions options)
-    : robot_(robot), options_(std::move(options)) {}
+    : robot_(robot), options_(std::move(options)), reach_(armReach(robot.arm())) {}
 
-GraspResult Grasper::plan(const Scene& scene, const Request& request) {
+GraspResult Grasper::plan(const Scene& whole_scene, const Request& request) {
+  const Scene scene = objectsWithinReach(whole_scene, reach_, options_.padding, request.object);
   const bool moves =
       request.type == RequestType::move_to || request.type == RequestType::check_movable;
   GraspResult result =

@@ -1,13 +1,50 @@
 // The robot config's optional `grasper` section: the Grasper's own parameters, read by name
 // like a plugin's, so a misspelt or out-of-range key is an error at its file:line.
+//
+// Every number has a range in which a request finishes in reasonable time and memory: the
+// Grasper samples holds every heading_step, follows tool lines every line_step, checks motions
+// every check_resolution, and tries blockers, spots, directions and set-downs in nested loops,
+// each of them a planner call. The bounds are about ten times finer (or more numerous) than the
+// defaults; the ranges are in docs/formats.md.
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "manip/grasper.hpp"
 #include "manip/plugin_params.hpp"
 
 namespace manip {
 namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// Per planner call; its trees (OMPL's have no restarts) grow with the iterations.
+constexpr int kMaxIterations = 1'000'000;
+constexpr size_t kMaxRings = 20;  // distances in spot_distances and staging_distances
+
+// A bound as a message shows it: whole numbers in full ("1000000", not "1e+06").
+std::string shown(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::abs(value) < 1e15)
+    std::snprintf(text, sizeof text, "%.0f", value);
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// Refuses `value` of `key` outside [low, high], saying the range; `why` ends the message.
+void within(const PluginParams& p, const std::string& key, double value, double low, double high,
+            const std::string& unit, const std::string& why = "") {
+  if (value >= low && value <= high) return;
+  const std::string range = low == 0.0
+                                ? "must not be negative or more than " + shown(high)
+                                : "must be at least " + shown(low) + " and at most " + shown(high);
+  p.fail(key, "'" + key + "' " + range + unit + " (got " + shown(value) + ")" +
+                  (why.empty() ? "" : ": " + why));
+}
 
 void readPlanning(PluginParams& p, PlanningParameters& planning) {
   planning.step_size = p.number("step_size", planning.step_size);
@@ -18,6 +55,56 @@ void readPlanning(PluginParams& p, PlanningParameters& planning) {
   if (!(planning.check_resolution > 0.0))
     p.fail("check_resolution", "'check_resolution' must be positive");
   if (planning.max_iterations < 1) p.fail("max_iterations", "'max_iterations' must be at least 1");
+  // A connect adds a node every step until it is trapped, with no look at the clock.
+  within(p, "step_size", planning.step_size, 0.01, std::numbers::pi, " rad");
+  // Every motion is checked at (its length / check_resolution) points; coarser, thin obstacles
+  // slip between them.
+  within(p, "check_resolution", planning.check_resolution, 0.0005, 0.05, " rad");
+  within(p, "max_iterations", planning.max_iterations, 1, kMaxIterations, " iterations",
+         "the planner's trees grow with them");
+}
+
+// Lists of ring distances: a few, each within the arm's reach.
+void checkRings(const PluginParams& p, const char* key, const std::vector<double>& distances,
+                const std::string& what) {
+  for (const double d : distances)
+    if (!(d > 0.0)) p.fail(key, "every " + what + " distance must be positive");
+  if (distances.size() > kMaxRings)
+    p.fail(key, std::string("'") + key + "' must have at most " + std::to_string(kMaxRings) +
+                    " distances (got " + std::to_string(distances.size()) + ")");
+  for (const double d : distances)
+    if (d < 0.001 || d > 0.5)
+      p.fail(key, "every " + what + " distance must be at least 0.001 and at most 0.5 m (got " +
+                      shown(d) + ")");
+}
+
+// The counts multiply: blockers x spots x sub-moves, each sub-move a few planner calls.
+void checkRelocation(const PluginParams& p, const RelocationOptions& r,
+                     double placement_tolerance) {
+  const auto share = [&](const char* key, double value) {
+    if (!(value > 0.0 && value <= 1.0))
+      p.fail(key, std::string("'") + key + "' is a share of the time: above 0, at most 1");
+  };
+  share("direct_share", r.direct_share);
+  share("attempt_share", r.attempt_share);
+  within(p, "max_blockers", r.max_blockers, 0, 20, " objects");
+  within(p, "max_spots", r.max_spots, 0, 50, " spots");
+  if (!(r.max_attempt_time > 0.0))
+    p.fail("max_attempt_time", "'max_attempt_time' must be positive");
+  within(p, "max_attempt_time", r.max_attempt_time, 0.01, 3600.0, " s");
+  within(p, "clearance", r.clearance, 0.0, 0.2, " m");
+  checkRings(p, "spot_distances", r.spot_distances, "spot");
+  within(p, "spot_directions", r.spot_directions, 1, 360, " points on a ring");
+  within(p, "max_staging_spots", r.max_staging_spots, 0, 50, " spots");
+  checkRings(p, "staging_distances", r.staging_distances, "staging");
+  within(p, "staging_directions", r.staging_directions, 1, 360, " points on a ring");
+  within(p, "max_nudges", r.max_nudges, 0, 20, " objects");
+  // A restore puts a blocker back within half the placement tolerance in the plan (5 mm by
+  // default): a nudge, not put back, stays within that.
+  if (!(r.nudge_distance > 0.0 && r.nudge_distance <= placement_tolerance / 2))
+    p.fail("nudge_distance",
+           "'nudge_distance' must be above 0 and at most half of placement_tolerance (" +
+               std::to_string(placement_tolerance / 2) + " m)");
 }
 
 void readRelocation(PluginParams& p, RelocationOptions& relocation, double placement_tolerance) {
@@ -34,34 +121,34 @@ void readRelocation(PluginParams& p, RelocationOptions& relocation, double place
   relocation.staging_directions = p.integer("staging_directions", relocation.staging_directions);
   relocation.max_nudges = p.integer("max_nudges", relocation.max_nudges);
   relocation.nudge_distance = p.number("nudge_distance", relocation.nudge_distance);
-  const auto share = [&](const char* key, double value) {
-    if (!(value > 0.0 && value <= 1.0))
-      p.fail(key, std::string("'") + key + "' is a share of the time: above 0, at most 1");
+  checkRelocation(p, relocation, placement_tolerance);
+}
+
+// Holds are sampled every heading_step (each an IK solve and collision checks, in several
+// loops per blocker), tool lines followed every line_step; an executed path is timed at the
+// joint speed and acceleration, and a simulator steps through all of it.
+void checkTopLevel(const PluginParams& p, const GrasperOptions& o) {
+  const auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0)) p.fail(key, std::string("'") + key + "' must be positive");
   };
-  share("direct_share", relocation.direct_share);
-  share("attempt_share", relocation.attempt_share);
-  if (relocation.max_blockers < 0) p.fail("max_blockers", "'max_blockers' must not be negative");
-  if (relocation.max_spots < 0) p.fail("max_spots", "'max_spots' must not be negative");
-  if (!(relocation.max_attempt_time > 0.0))
-    p.fail("max_attempt_time", "'max_attempt_time' must be positive");
-  if (!(relocation.clearance >= 0.0)) p.fail("clearance", "'clearance' must not be negative");
-  for (const double d : relocation.spot_distances)
-    if (!(d > 0.0)) p.fail("spot_distances", "every spot distance must be positive");
-  if (relocation.spot_directions < 1)
-    p.fail("spot_directions", "'spot_directions' must be at least 1");
-  if (relocation.max_staging_spots < 0)
-    p.fail("max_staging_spots", "'max_staging_spots' must not be negative");
-  for (const double d : relocation.staging_distances)
-    if (!(d > 0.0)) p.fail("staging_distances", "every staging distance must be positive");
-  if (relocation.staging_directions < 1)
-    p.fail("staging_directions", "'staging_directions' must be at least 1");
-  if (relocation.max_nudges < 0) p.fail("max_nudges", "'max_nudges' must not be negative");
-  // A restore puts a blocker back within half the placement tolerance in the plan (5 mm by
-  // default): a nudge, not put back, stays within that.
-  if (!(relocation.nudge_distance > 0.0 && relocation.nudge_distance <= placement_tolerance / 2))
-    p.fail("nudge_distance",
-           "'nudge_distance' must be above 0 and at most half of placement_tolerance (" +
-               std::to_string(placement_tolerance / 2) + " m)");
+  for (const auto& [key, value] : {std::pair{"heading_step", o.heading_step},
+                                   {"approach_distance", o.approach_distance},
+                                   {"line_step", o.line_step},
+                                   {"placement_tolerance", o.placement_tolerance},
+                                   {"max_joint_speed", o.max_joint_speed},
+                                   {"max_joint_acceleration", o.max_joint_acceleration}})
+    positive(key, value);
+  if (!(o.padding >= 0.0)) p.fail("padding", "'padding' must not be negative");
+  if (o.max_replans < 0) p.fail("max_replans", "'max_replans' must not be negative");
+  within(p, "heading_step", o.heading_step, 0.5 * kDegree, 45 * kDegree, " rad", "0.5 to 45 deg");
+  within(p, "approach_distance", o.approach_distance, 0.005, 0.2, " m");
+  within(p, "line_step", o.line_step, 0.0005, 0.05, " m");
+  within(p, "padding", o.padding, 0.0, 0.05, " m");
+  within(p, "placement_tolerance", o.placement_tolerance, 0.001, 0.1, " m");
+  within(p, "max_replans", o.max_replans, 0, 10, " re-plans");
+  within(p, "max_joint_speed", o.max_joint_speed, 0.05, 10.0, " rad/s",
+         "slower, a motion takes minutes to run");
+  within(p, "max_joint_acceleration", o.max_joint_acceleration, 0.05, 100.0, " rad/s^2");
 }
 
 }  // namespace
@@ -79,17 +166,7 @@ GrasperOptions GrasperOptions::fromConfig(const RobotConfig& config) {
   options.max_joint_speed = p.number("max_joint_speed", options.max_joint_speed);
   options.max_joint_acceleration =
       p.number("max_joint_acceleration", options.max_joint_acceleration);
-  const auto positive = [&](const char* key, double value) {
-    if (!(value > 0.0)) p.fail(key, std::string("'") + key + "' must be positive");
-  };
-  positive("heading_step", options.heading_step);
-  positive("approach_distance", options.approach_distance);
-  positive("line_step", options.line_step);
-  positive("placement_tolerance", options.placement_tolerance);
-  positive("max_joint_speed", options.max_joint_speed);
-  positive("max_joint_acceleration", options.max_joint_acceleration);
-  if (!(options.padding >= 0.0)) p.fail("padding", "'padding' must not be negative");
-  if (options.max_replans < 0) p.fail("max_replans", "'max_replans' must not be negative");
+  checkTopLevel(p, options);
   if (const YAML::Node planning = p.node("planning")) {
     PluginParams sub(planning, config.file, "grasper.planning");
     readPlanning(sub, options.planning);

@@ -32,6 +32,16 @@ bool Session::validate() {
   if (request_.rest_state && request_.rest_state->size() != arm_.dof())
     return fail(ErrorKind::invalid_request, step,
                 "rest_state: needs " + std::to_string(arm_.dof()) + " joint angles");
+  if (request_.rest_state)
+    for (int j = 0; j < arm_.dof(); ++j) {
+      const JointInfo& joint = arm_.joints()[j];
+      const double value = (*request_.rest_state)[j];
+      if (value < joint.lower || value > joint.upper)
+        return fail(ErrorKind::invalid_request, step,
+                    "rest_state: joint '" + joint.name + "' = " + std::to_string(value) +
+                        " is outside its limits [" + std::to_string(joint.lower) + ", " +
+                        std::to_string(joint.upper) + "]");
+    }
   return request_.type != RequestType::sweep || validateSweep(step);
 }
 

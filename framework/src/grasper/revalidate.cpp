@@ -18,8 +18,9 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
       (first.front() - start).cwiseAbs().maxCoeff() > 1e-9)
     return "the plan starts from another arm configuration than the table's";
 
-  std::unique_ptr<CollisionWorld> world =
-      grasper_detail::planningWorld(robot_.world(), scene, options_.padding);
+  std::unique_ptr<CollisionWorld> world = grasper_detail::planningWorld(
+      robot_.world(), objectsWithinReach(scene, reach_, options_.padding, request.object),
+      options_.padding);
   // Collisions only: whether a carrying motion obeys the push rule does not depend on where
   // the other pieces stand, and the planner made every piece of it admissible.
   const MotionValidator check(robot_.arm(), *world, nullptr, options_.planning.check_resolution);

@@ -10,25 +10,43 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <string_view>
 
 namespace manip::plugin_file {
 namespace {
 
+// A file descriptor that closes itself.
+class Descriptor {
+ public:
+  explicit Descriptor(int fd) : fd_(fd) {}
+  ~Descriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
 // One ELF file opened by libelf for reading (never mapped: ELF_C_READ reads with pread, so a
-// short file is an error from libelf, not a signal).
+// short file is an error from libelf, not a signal). Members own what they hold, so a throw
+// from the constructor leaks nothing.
 class ElfFile {
  public:
-  explicit ElfFile(const std::string& path) : path_(path) {
+  explicit ElfFile(const std::string& path)
+      : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)), elf_(nullptr, elf_end) {
     if (elf_version(EV_CURRENT) == EV_NONE)
       throw PluginError("cannot read " + path + ": libelf: " + elf_errmsg(-1));
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd_ < 0) throw PluginError("cannot open library " + path + ": " + std::strerror(errno));
+    if (fd_.get() < 0)
+      throw PluginError("cannot open library " + path + ": " + std::strerror(errno));
     struct stat info {};
-    if (::fstat(fd_, &info) == 0) size_ = static_cast<std::uint64_t>(info.st_size);
-    elf_ = elf_begin(fd_, ELF_C_READ, nullptr);
-    if (elf_ == nullptr || elf_kind(elf_) != ELF_K_ELF || gelf_getehdr(elf_, &header_) == nullptr)
+    if (::fstat(fd_.get(), &info) == 0) size_ = static_cast<std::uint64_t>(info.st_size);
+    elf_.reset(elf_begin(fd_.get(), ELF_C_READ, nullptr));
+    if (!elf_ || elf_kind(elf_.get()) != ELF_K_ELF || gelf_getehdr(elf_.get(), &header_) == nullptr)
       throw PluginError(path + " is not a shared library: not an ELF file");
     if (header_.e_type != ET_DYN)
       throw PluginError(path + " is not a shared library: an ELF file of type " +
@@ -38,14 +56,8 @@ class ElfFile {
         header_.e_shoff + std::uint64_t{header_.e_shnum} * header_.e_shentsize;
     if (table_end > size_) throwCutShort(table_end);
   }
-  ~ElfFile() {
-    if (elf_ != nullptr) elf_end(elf_);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  ElfFile(const ElfFile&) = delete;
-  ElfFile& operator=(const ElfFile&) = delete;
 
-  Elf* elf() const { return elf_; }
+  Elf* elf() const { return elf_.get(); }
   const GElf_Ehdr& header() const { return header_; }
   std::uint64_t size() const { return size_; }
   [[noreturn]] void throwCutShort(std::uint64_t needed) const {
@@ -59,8 +71,8 @@ class ElfFile {
 
  private:
   std::string path_;
-  int fd_ = -1;
-  Elf* elf_ = nullptr;
+  Descriptor fd_;
+  std::unique_ptr<Elf, decltype(&elf_end)> elf_;
   GElf_Ehdr header_{};
   std::uint64_t size_ = 0;
 };
@@ -99,10 +111,11 @@ PluginRecord readManifest(const std::string& path) {
     throw PluginError(path + " is not a manip plugin: it has no '" MANIP_PLUGIN_SECTION
                              "' manifest (add a MANIP_PLUGIN line; a plugin built before plugin "
                              "API version 8 must be rebuilt)");
+  // The manifest opens the section; AddressSanitizer builds pad it with a red zone after it.
   PluginManifest manifest;
-  if (bytes.size() != sizeof manifest)
+  if (bytes.size() < sizeof manifest)
     throw PluginError(path + " has a '" MANIP_PLUGIN_SECTION "' section of " +
-                      std::to_string(bytes.size()) + " bytes, not the manifest's " +
+                      std::to_string(bytes.size()) + " bytes, less than the manifest's " +
                       std::to_string(sizeof manifest));
   std::memcpy(&manifest, bytes.data(), sizeof manifest);
   const auto role = textField(manifest.role);

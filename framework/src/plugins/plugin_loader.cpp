@@ -111,8 +111,15 @@ PluginLoader::PluginLoader(std::vector<std::string> extra_paths)
 PluginRecord PluginLoader::inspect(const std::string& library) {
   std::error_code ec;
   const std::string path = fs::weakly_canonical(library, ec).string();
-  if (ec || !fs::is_regular_file(path, ec))
-    throw PluginError("plugin library not found: " + (ec ? library : path));
+  if (ec) throw PluginError("cannot read plugin library " + library + ": " + ec.message());
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found)
+    throw PluginError("plugin library not found: " + path);
+  if (ec) throw PluginError("cannot read plugin library " + path + ": " + ec.message());
+  if (status.type() != fs::file_type::regular)
+    throw PluginError(path + " is not a plugin library: it is " +
+                      (status.type() == fs::file_type::directory ? "a folder" : "not a file") +
+                      " (a library is a .so file made with MANIP_PLUGIN)");
   return plugin_file::readManifest(path);
 }
 

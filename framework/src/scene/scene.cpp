@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -13,7 +14,14 @@
 namespace manip {
 namespace {
 
-JointVector toJoints(const std::vector<double>& values) {
+constexpr double kMaxTimeLimit = 3600.0;  // s, a request's time_limit
+
+// A JointVector holds at most kMaxJoints values in place: more would be written past its end.
+JointVector toJoints(const YamlReader& r, const YAML::Node& node, const std::string& what) {
+  const std::vector<double> values = r.numbers(node, what);
+  if (values.size() > static_cast<size_t>(kMaxJoints))
+    r.fail(node, what + " has " + std::to_string(values.size()) +
+                     " joint values; an arm has at most " + std::to_string(kMaxJoints));
   JointVector q(static_cast<int>(values.size()));
   for (size_t j = 0; j < values.size(); ++j) q[static_cast<int>(j)] = values[j];
   return q;
@@ -118,6 +126,18 @@ SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
   return object;
 }
 
+// The budget the request's planner calls and relocation attempts share: an hour is far past
+// any move (the shipped scenes give 30 s), and far beyond it the deadline overflows the clock
+// (1e300 s wraps round to a time already past).
+double readTimeLimit(const YamlReader& r, const YAML::Node& node) {
+  const double limit = r.positive(node, "request time_limit");
+  if (limit > kMaxTimeLimit)
+    r.fail(node, "request time_limit must be at most " +
+                     std::to_string(static_cast<int>(kMaxTimeLimit)) + " s (got " + node.Scalar() +
+                     ")");
+  return limit;
+}
+
 Request readRequest(const YamlReader& r, const YAML::Node& node) {
   r.rejectUnknownKeys(node,
                       {"type", "object", "target", "target_heading", "rest", "rest_state",
@@ -160,7 +180,7 @@ Request readRequest(const YamlReader& r, const YAML::Node& node) {
     request.relocate = mode->second;
   }
   if (node["rest_state"])
-    request.rest_state = toJoints(r.numbers(node["rest_state"], "request rest_state"));
+    request.rest_state = toJoints(r, node["rest_state"], "request rest_state");
   if (node["sweep_start"])
     request.sweep_start = r.number(node["sweep_start"], "request sweep_start");
   if (node["sweep_angle"])
@@ -171,7 +191,7 @@ Request readRequest(const YamlReader& r, const YAML::Node& node) {
       r.fail(seed, "request seed must be a whole number >= 0");
     request.seed = static_cast<unsigned>(value);
   }
-  if (node["time_limit"]) request.time_limit = r.positive(node["time_limit"], "request time_limit");
+  if (const YAML::Node limit = node["time_limit"]) request.time_limit = readTimeLimit(r, limit);
   return request;
 }
 
@@ -229,7 +249,7 @@ Scene Scene::load(const std::string& path) {
   if (!root || root.IsNull()) throw ConfigError(path, 1, 1, "the scene file is empty");
   r.rejectUnknownKeys(root, {"arm", "objects", "request", "table"}, "the scene file");
   Scene scene;
-  if (root["arm"]) scene.arm = toJoints(r.numbers(root["arm"], "arm"));
+  if (root["arm"]) scene.arm = toJoints(r, root["arm"], "arm");
   if (const YAML::Node table = root["table"]) {
     r.rejectUnknownKeys(table, {"size"}, "'table'");
     const auto size = r.numbers(r.required(table, "size", "table"), "table size", 2);

@@ -32,8 +32,10 @@
 // wherever the anchor lies, and within a few millimetres it is the same manoeuvre.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
+#include <string>
 
 #include "manip/arm_model.hpp"
 #include "manip/carrying.hpp"
@@ -49,6 +51,13 @@ constexpr double kPlannerArcMargin = 1.25;
 // The longest chord the data sheet's walk judges: 1 mm, plus one walk step of 0.2 deg of the
 // shoulder with the arm stretched (0.48 m * 3.5 mrad = 1.7 mm).
 constexpr double kLongestJudgedChord = 0.0027;
+constexpr double kMaxTurnRadius = 0.1;  // m
+
+std::string shown(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 struct Bracket {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -76,6 +85,11 @@ class CBracket : public MotionConstraint {
     if (push_deviation_ < 0.0 || push_deviation_ >= max_deviation_)
       params.fail("push_deviation", "'push_deviation' must be between 0 and max_deviation");
     if (!(turn_radius_ > 0.0)) params.fail("turn_radius", "'turn_radius' must be positive");
+    // A Dubins path is a few turns of this radius, and every metre of it is walked and followed
+    // by IK: a radius beyond the arm's reach gives paths no arm can follow, kilometres long.
+    if (turn_radius_ > kMaxTurnRadius)
+      params.fail("turn_radius", "'turn_radius' must be at most " + shown(kMaxTurnRadius) +
+                                     " m (got " + shown(turn_radius_) + ")");
     if (max_push_offset_ < 0.0 || max_push_offset_ > push_deviation_ - 2.0 * kDegree)
       params.fail("max_push_offset",
                   "'max_push_offset' must be between 0 and push_deviation - 2 deg (the rest is "
@@ -87,14 +101,7 @@ class CBracket : public MotionConstraint {
                   "push_deviation + 2.7 mm * max_turn_rate / 2 must stay within max_deviation, "
                   "or chords of the rule's walk could leave the cone (raise turn_radius or lower "
                   "max_turn_rate or push_deviation)");
-    if (!(walk_step_ > 0.0) || walk_step_ > 0.2 * kDegree)
-      params.fail("walk_step", "'walk_step' must be positive and at most 0.2 deg");
-    if (!(waypoint_spacing_ > 0.0))
-      params.fail("waypoint_spacing", "'waypoint_spacing' must be positive");
-    if (!(waypoint_turn_ > 0.0) || waypoint_turn_ > 10.0 * kDegree)
-      params.fail("waypoint_turn", "'waypoint_turn' must be positive and at most 10 deg");
-    if (!(max_joint_jump_ > 0.0))
-      params.fail("max_joint_jump", "'max_joint_jump' must be positive");
+    checkEffortRanges(params);
     cos_push_deviation_ = std::cos(push_deviation_);
     // The pushes a planner may try, straight along the fingers first.
     model_.push_offsets = {0.0};
@@ -165,6 +172,24 @@ class CBracket : public MotionConstraint {
   }
 
  private:
+  // The effort of judging and steering a motion: walk steps per motion, waypoints per metre or
+  // radian. Finer than these bounds a single steer takes seconds; coarser, the judged points or
+  // the IK points lie too far apart to mean anything for the rule.
+  void checkEffortRanges(PluginParams& params) const {
+    auto within = [&](const char* key, double value, double low, double high, const char* unit,
+                      const std::string& note) {
+      if (value >= low && value <= high) return;
+      params.fail(key, std::string("'") + key + "' must be at least " + shown(low) +
+                           " and at most " + shown(high) + unit + note + " (got " + shown(value) +
+                           ")");
+    };
+    within("walk_step", walk_step_, 0.01 * kDegree, 0.2 * kDegree, " rad", " (0.01 to 0.2 deg)");
+    within("waypoint_spacing", waypoint_spacing_, 0.0005, 0.05, " m", "");
+    within("waypoint_turn", waypoint_turn_, 0.1 * kDegree, 10.0 * kDegree, " rad",
+           " (0.1 to 10 deg)");
+    within("max_joint_jump", max_joint_jump_, 0.05, std::numbers::pi, " rad", "");
+  }
+
   // The motion from `from` to `centre`, arriving with the fingers at `heading` (or, if
   // `car_heading`, moving that way), and at the joint configuration `to` if given. The
   // shortest Dubins word first; a longer one, or another push offset, when the shorter ones

@@ -2,8 +2,18 @@
 //   start-up   ping every ID, check the model is an AX-12, read its angle limits, set the
 //              return delay, enable torque
 //   execute    each waypoint as one SYNC_WRITE of goal position and moving speed (never speed
-//              0, which means "no limit"), at the trajectory's times; present positions are
-//              read back, and the motion ends when every joint is within tolerance
+//              0, which means "no limit"), at the trajectory's times, after a read of the
+//              present positions (the speed is from there); the motion ends when every joint
+//              is within tolerance of the last waypoint
+//   stop       Actuator::requestStop() is seen within a control tick: the servos are told to
+//              hold where they are and their torque goes off (the safe stop); that execute()
+//              and every later one return `stopped`
+//   timing     a reply is waited for as long as its bytes take at the baud rate, plus the
+//              servo's return delay, plus a host latency allowance (see protocol.hpp), twice
+//              that on each retry, unless `timeout` fixes it; requests are retried `retries`
+//              times before a servo counts as silent (only pings, reads and writes of a value
+//              go through request(), so a retry never repeats a step; goals are SYNC_WRITEs,
+//              which get no reply)
 //   faults     overload or overheating latch a fault for that servo; a servo that stops
 //              answering, a bus that fails (the adapter unplugged) or a goal not reached in
 //              time stop execution too: each is returned (never thrown) with the servo ID, the
@@ -12,9 +22,12 @@
 //   shut-down  torque off (best effort)
 // Radians <-> ticks: 0..1023 over 300 deg, 512 = 0 rad, per-joint offset and direction. No
 // goal outside the joint limits (the config's, the URDF's and the servo's own) is ever sent.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "manip/actuator.hpp"
@@ -27,6 +40,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kRadiansPerTick = 300.0 / 1023.0 * M_PI / 180.0;
 constexpr double kRadPerSecondPerSpeedUnit = 0.111 * 2 * M_PI / 60.0;  // 0.111 rpm a unit
+// The longest a stop request waits while the driver waits for a waypoint's time.
+constexpr auto kStopPollTick = std::chrono::milliseconds(5);
+using SyncData = std::vector<std::pair<std::uint8_t, Bytes>>;
 
 // Why a read of the servos failed: the joint (index) to blame and the words.
 struct Fault {
@@ -53,8 +69,15 @@ class Ax12Actuator : public Actuator {
     bus.port = p.text("port", "");
     if (bus.port.empty())
       p.fail("port", "missing required parameter 'port' (the serial device, such as /dev/ttyUSB0)");
-    bus.baud = static_cast<unsigned>(p.integer("baud", 1000000));
-    bus.timeout = p.number("timeout", 0.02);
+    const int baud = p.integer("baud", 1000000);
+    if (baud <= 0) p.fail("baud", "'baud' must be positive");
+    bus.baud = static_cast<unsigned>(baud);
+    if (p.node("timeout")) {  // else 0: computed for each packet
+      bus.timeout = p.number("timeout", 0.0);
+      if (bus.timeout <= 0)
+        p.fail("timeout", "'timeout' must be positive (leave it out to have it computed)");
+    }
+    bus.host_latency = p.number("host_latency", kDefaultHostLatency);
     bus.retries = p.integer("retries", 2);
     bus.echo = p.flag("echo", false);
     return_delay_ = p.integer("return_delay", 0);
@@ -62,8 +85,10 @@ class Ax12Actuator : public Actuator {
     tolerance_ = p.number("position_tolerance", 0.02);
     move_timeout_ = p.number("move_timeout", 5.0);
     time_scale_ = p.number("time_scale", 1.0);
-    if (bus.timeout <= 0 || bus.retries < 0)
-      p.fail("timeout", "'timeout' must be positive and 'retries' not negative");
+    if (bus.retries < 0) p.fail("retries", "'retries' must not be negative");
+    if (bus.host_latency < 0) p.fail("host_latency", "'host_latency' must not be negative");
+    if (return_delay_ < 0 || return_delay_ > kMaxReturnDelay)
+      p.fail("return_delay", "'return_delay' is a register value, 0..254 (2 us a unit)");
     if (speed_limit_ <= 0 || tolerance_ <= 0 || move_timeout_ <= 0 || time_scale_ <= 0)
       p.fail(
           "speed_limit",
@@ -73,14 +98,18 @@ class Ax12Actuator : public Actuator {
     try {
       startUp();
     } catch (...) {  // servos already enabled must not stay so
-      torqueOff();
+      torqueOff(true);
       throw;
     }
   }
 
-  ~Ax12Actuator() override { torqueOff(); }
+  // After a fault or a stop, torque off was already asked for one servo at a time: a bus that
+  // failed to answer then is not waited for again.
+  ~Ax12Actuator() override { torqueOff(stopped_.empty() && !stop_result_); }
 
   ExecutionResult execute(const Trajectory& trajectory) override {
+    if (stop_result_) return *stop_result_;
+    if (stopRequested()) return stopOnRequest();
     for (size_t j = 0; j < joints_.size(); ++j)
       if (joints_[j].faulted)
         return failure({j, servoName(joints_[j]) + " has a latched fault: " + joints_[j].fault});
@@ -88,56 +117,25 @@ class Ax12Actuator : public Actuator {
       return failure({joints_.size(), "dynamixel_ax12 stopped after a fault (" + stopped_ +
                                           "); torque is off: restart it to go on"});
     if (trajectory.points.empty()) return {};
-    const auto started = Clock::now();
-    for (size_t k = 0; k < trajectory.points.size(); ++k) {
-      const JointVector& q = trajectory.points[k];
+    for (const JointVector& q : trajectory.points)
       if (q.size() != static_cast<int>(joints_.size()))
         return ExecutionResult::failed("dynamixel_ax12: trajectory has the wrong number of joints");
-      const double dt = k == 0 ? 0.0 : trajectory.times[k] - trajectory.times[k - 1];
-      std::vector<std::pair<std::uint8_t, Bytes>> goals;
-      for (size_t j = 0; j < joints_.size(); ++j) {
-        const double previous =
-            k == 0 ? present_[j] : trajectory.points[k - 1][static_cast<int>(j)];
-        const double speed = dt > 0
-                                 ? std::abs(q[static_cast<int>(j)] - previous) / (dt * time_scale_)
-                                 : speed_limit_;
-        const std::uint16_t ticks = toTicks(joints_[j], q[static_cast<int>(j)]),
-                            units = speedUnits(speed);
-        const Bytes data{
-            static_cast<std::uint8_t>(ticks & 0xFF), static_cast<std::uint8_t>(ticks >> 8),
-            static_cast<std::uint8_t>(units & 0xFF), static_cast<std::uint8_t>(units >> 8)};
-        goals.emplace_back(joints_[j].id, data);
-      }
-      // Wait for this waypoint's time, then command it.
-      std::this_thread::sleep_until(
-          started + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(trajectory.times[k] * time_scale_)));
+    const auto started = Clock::now();
+    for (size_t k = 0; k < trajectory.points.size(); ++k) {
+      // Wait for this waypoint's time, see where the servos are, then command it.
+      if (!waitUntil(started +
+                     std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(trajectory.times[k] * time_scale_))))
+        return stopOnRequest();
+      if (auto fault = readPresent()) return failure(*fault);
       try {
-        bus_->send(syncWritePacket(goal_position, 4, goals));
+        bus_->send(syncWritePacket(goal_position, 4, goalsAt(trajectory, k)));
       } catch (const Error& e) {
         return failure(
             {joints_.size(), std::string("the bus failed commanding every servo: ") + e.what()});
       }
-      if (auto fault = readPresent()) return failure(*fault);
     }
-    // The last waypoint: wait until every joint is there.
-    const JointVector& goal = trajectory.points.back();
-    const auto deadline = Clock::now() + std::chrono::duration<double>(move_timeout_);
-    for (;;) {
-      bool there = true;
-      for (size_t j = 0; j < joints_.size(); ++j)
-        there = there &&
-                std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) <= tolerance_;
-      if (there) return {};
-      if (Clock::now() > deadline) {
-        for (size_t j = 0; j < joints_.size(); ++j)
-          if (std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) > tolerance_)
-            return failure({j, servoName(joints_[j]) + " did not reach its goal within " +
-                                   std::to_string(move_timeout_) + " s"});
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      if (auto fault = readPresent()) return failure(*fault);
-    }
+    return settle(trajectory.points.back());
   }
 
   // Never throws: after a fault this is the last state read.
@@ -151,6 +149,94 @@ class Ax12Actuator : public Actuator {
     JointVector q(static_cast<int>(joints_.size()));
     for (size_t j = 0; j < joints_.size(); ++j) q[static_cast<int>(j)] = present_[j];
     return q;
+  }
+
+  // Waypoint k for a SYNC_WRITE: each servo's goal, and the speed that gets it there from
+  // where it was just read to be within the segment's time. From the present position, not
+  // from the previous waypoint: a servo behind (the host was late with a waypoint, or the
+  // previous segment was longer than this one) catches up instead of carrying its lag to the
+  // end at this segment's speed, which, for a short last segment, missed `move_timeout`.
+  SyncData goalsAt(const Trajectory& trajectory, size_t k) const {
+    const JointVector& q = trajectory.points[k];
+    const double dt = k == 0 ? 0.0 : trajectory.times[k] - trajectory.times[k - 1];
+    SyncData goals;
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      const int i = static_cast<int>(j);
+      const double distance = std::abs(clamp(joints_[j], q[i]) - present_[j]);
+      const double speed = dt > 0 ? distance / (dt * time_scale_) : speed_limit_;
+      const Bytes goal = word(toTicks(joints_[j], q[i])), units = word(speedUnits(speed));
+      goals.emplace_back(joints_[j].id, Bytes{goal[0], goal[1], units[0], units[1]});
+    }
+    return goals;
+  }
+
+  // The last waypoint: waits until every joint is there.
+  ExecutionResult settle(const JointVector& goal) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(move_timeout_);
+    for (;;) {
+      if (stopRequested()) return stopOnRequest();
+      std::optional<size_t> away;  // the first joint not yet within tolerance
+      for (size_t j = 0; j < joints_.size() && !away; ++j)
+        if (std::abs(present_[j] - clamp(joints_[j], goal[static_cast<int>(j)])) > tolerance_)
+          away = j;
+      if (!away) return {};
+      if (Clock::now() > deadline)
+        return failure({*away, servoName(joints_[*away]) + " did not reach its goal within " +
+                                   std::to_string(move_timeout_) + " s"});
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (auto fault = readPresent()) return failure(*fault);
+    }
+  }
+
+  // Sleeps in short slices, so that a stop request is seen within a tick even between
+  // waypoints far apart; false when one came.
+  bool waitUntil(Clock::time_point when) const {
+    for (;;) {
+      if (stopRequested()) return false;
+      const auto now = Clock::now();
+      if (now >= when) return true;
+      std::this_thread::sleep_for(std::min<Clock::duration>(when - now, kStopPollTick));
+    }
+  }
+
+  // The data sheet's safe stop. Holding the last position read first means that a servo that
+  // misses the torque-off writes does not go on towards the old goal.
+  ExecutionResult stopOnRequest() {
+    SyncData hold;
+    for (size_t j = 0; j < joints_.size(); ++j)
+      hold.emplace_back(joints_[j].id, word(toTicks(joints_[j], present_[j])));
+    try {
+      bus_->send(syncWritePacket(goal_position, 2, hold));
+    } catch (const Error&) {  // the torque-off writes below say how far the bus still goes
+    }
+    const std::vector<std::uint8_t> off = torqueOff(true);
+    std::vector<std::uint8_t> unconfirmed;
+    for (const Joint& joint : joints_)
+      if (std::find(off.begin(), off.end(), joint.id) == off.end()) unconfirmed.push_back(joint.id);
+    std::string message = "stopped on request: ";
+    if (!off.empty()) message += "torque off on " + servoList(off);
+    if (!unconfirmed.empty())
+      message += (off.empty() ? "" : "; ") + servoList(unconfirmed) + " did not confirm torque off";
+    ExecutionResult result = ExecutionResult::failed(message);
+    result.stopped = true;
+    result.joint_state = lastState();
+    stop_result_ = result;
+    return result;
+  }
+
+  static std::string servoList(const std::vector<std::uint8_t>& ids) {
+    std::string text = ids.size() == 1 ? "servo " : "servos ";
+    for (size_t i = 0; i < ids.size(); ++i) text += (i ? ", " : "") + std::to_string(ids[i]);
+    return text;
+  }
+
+  // "3 tries over 239 ms", for the messages about a servo that does not answer.
+  std::string tries(const Bytes& packet) const {
+    const int count = bus_->options().retries + 1;
+    char text[64];
+    std::snprintf(text, sizeof text, "%d %s over %.0f ms", count, count == 1 ? "try" : "tries",
+                  bus_->silenceFor(packet) * 1000.0);
+    return text;
   }
 
   static std::string servoName(const Joint& joint) {
@@ -168,22 +254,27 @@ class Ax12Actuator : public Actuator {
     result.joint_state = lastState();
     if (stopped_.empty()) {
       stopped_ = fault.message;
-      torqueOff();
+      torqueOff(true);
     }
     return result;
   }
 
-  // Best effort, and quick on a bus that is gone: the first servo that cannot be reached
-  // because the port itself fails ends the attempt.
-  void torqueOff() noexcept {
-    if (!bus_) return;
-    for (const Joint& joint : joints_) {
-      try {
-        bus_->request(joint.id, writePacket(joint.id, torque_enable, {0}));
-      } catch (...) {
-        return;
-      }
+  // Best effort, and quick on a bus that is gone: one SYNC_WRITE reaches every servo at once,
+  // then (with `confirm`) each is written to on its own, which it acknowledges; a failure of
+  // the port itself ends the attempt. Returns the servos that acknowledged.
+  std::vector<std::uint8_t> torqueOff(bool confirm) noexcept {
+    std::vector<std::uint8_t> confirmed;
+    if (!bus_) return confirmed;
+    try {
+      SyncData off;
+      for (const Joint& joint : joints_) off.emplace_back(joint.id, Bytes{0});
+      bus_->send(syncWritePacket(torque_enable, 1, off));
+      for (const Joint& joint : joints_)
+        if (confirm && bus_->request(joint.id, writePacket(joint.id, torque_enable, {0})))
+          confirmed.push_back(joint.id);
+    } catch (...) {
     }
+    return confirmed;
   }
 
   void readJoints(PluginParams& p) {
@@ -221,8 +312,7 @@ class Ax12Actuator : public Actuator {
     if (!status)
       throw Error("dynamixel_ax12: servo " + std::to_string(joint.id) + " (" + joint.name +
                   ") does not answer " + what + " on " + bus_->options().port + " at " +
-                  std::to_string(bus_->options().baud) + " baud (" +
-                  std::to_string(bus_->options().retries + 1) + " tries)");
+                  std::to_string(bus_->options().baud) + " baud (" + tries(packet) + ")");
     return status;
   }
 
@@ -249,6 +339,7 @@ class Ax12Actuator : public Actuator {
               "a return-delay write");
       require(joint, writePacket(joint.id, torque_enable, {1}), "torque enable");
     }
+    bus_->setReturnDelay(return_delay_ * kReturnDelayUnit);
     if (auto fault = readPresent()) throw Error("dynamixel_ax12: at start-up: " + fault->message);
   }
 
@@ -257,15 +348,14 @@ class Ax12Actuator : public Actuator {
   std::optional<Fault> readPresent() {
     for (size_t j = 0; j < joints_.size(); ++j) {
       Joint& joint = joints_[j];
+      const Bytes packet = readPacket(joint.id, present_position, 2);
       std::optional<Status> status;
       try {
-        status = bus_->request(joint.id, readPacket(joint.id, present_position, 2));
+        status = bus_->request(joint.id, packet);
       } catch (const Error& e) {
         return Fault{j, servoName(joint) + " cannot be read: " + e.what()};
       }
-      if (!status)
-        return Fault{j, servoName(joint) + " stopped answering (" +
-                            std::to_string(bus_->options().retries + 1) + " tries)"};
+      if (!status) return Fault{j, servoName(joint) + " stopped answering (" + tries(packet) + ")"};
       if (status->error & (overload | overheating)) {
         joint.faulted = true;
         joint.fault = describeErrors(status->error & (overload | overheating));
@@ -301,7 +391,8 @@ class Ax12Actuator : public Actuator {
   std::unique_ptr<SerialBus> bus_;
   int return_delay_;
   double speed_limit_, tolerance_, move_timeout_, time_scale_;
-  std::string stopped_;  // the fault that stopped execution, if one did
+  std::string stopped_;                         // the fault that stopped execution, if one did
+  std::optional<ExecutionResult> stop_result_;  // what a stop on request returned
 };
 
 }  // namespace

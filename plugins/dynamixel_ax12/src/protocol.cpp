@@ -66,6 +66,17 @@ std::string describeErrors(std::uint8_t error) {
   return text.empty() ? "none" : text;
 }
 
+std::size_t statusSize(const Bytes& instruction) {
+  const bool is_read = instruction.size() == 8 && instruction[4] == read;
+  return 6 + (is_read ? instruction[6] : 0);
+}
+
+double replyTimeout(const Bytes& instruction, unsigned baud, double return_delay,
+                    double host_latency) {
+  const double bits = 10.0 * static_cast<double>(instruction.size() + statusSize(instruction));
+  return bits / baud + return_delay + host_latency;
+}
+
 void PacketParser::feed(const std::uint8_t* data, std::size_t size) {
   buffer_.insert(buffer_.end(), data, data + size);
 }

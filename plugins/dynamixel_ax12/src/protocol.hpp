@@ -69,6 +69,20 @@ enum ErrorBit : std::uint8_t {
 };
 std::string describeErrors(std::uint8_t error);  // "overload, overheating"
 
+// How long to wait for the status packet an instruction gets back. Every byte is 10 bits on
+// the line (start, 8 data, stop); the servo waits its return delay before answering; the host
+// adds its own latency (a USB adapter's buffering, the scheduler of a busy machine), which is
+// by far the largest term. DynamixelSDK allows twice a 16 ms USB latency timer plus 2 ms.
+inline constexpr double kReturnDelayUnit = 2e-6;  // s per unit of the return delay register
+inline constexpr int kMaxReturnDelay = 254;       // the register's largest value: 0.508 ms
+inline constexpr double kDefaultHostLatency = 2 * 0.016 + 0.002;
+// The bytes of the status packet `instruction` is answered with (6, plus the data a READ
+// asks for).
+std::size_t statusSize(const Bytes& instruction);
+// Seconds from handing `instruction` to the port until its whole status must have arrived.
+double replyTimeout(const Bytes& instruction, unsigned baud, double return_delay,
+                    double host_latency);
+
 // Feeds on a byte stream and yields whole, checksum-valid packets. Bytes before FF FF, frames
 // with a bad checksum and frames with an impossible length are dropped and counted.
 class PacketParser {

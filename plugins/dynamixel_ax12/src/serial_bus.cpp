@@ -1,11 +1,14 @@
 #include "serial_bus.hpp"
 
 #include <linux/serial.h>
+#include <poll.h>
 #include <sys/ioctl.h>
 #include <termios.h>
+#include <algorithm>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
 #include <chrono>
+#include <cmath>
 
 #include "manip/types.hpp"
 
@@ -68,16 +71,38 @@ bool SerialBus::readSome(double seconds) {
   return got > 0;
 }
 
+void SerialBus::readAvailable() {
+  pollfd fd{port_.native_handle(), POLLIN, 0};
+  if (::poll(&fd, 1, 0) != 1 || !(fd.revents & POLLIN)) return;
+  boost::system::error_code error;
+  const std::size_t n = port_.read_some(asio::buffer(scratch_), error);
+  if (!error && n > 0) parser_.feed(scratch_.data(), n);
+}
+
 void SerialBus::flushInput() {
   tcflush(port_.native_handle(), TCIFLUSH);
   parser_.clear();
+}
+
+double SerialBus::timeoutFor(const Bytes& packet, int attempt) const {
+  if (options_.timeout > 0) return options_.timeout;
+  const double first =
+      replyTimeout(packet, options_.baud, options_.return_delay, options_.host_latency);
+  return std::ldexp(first, std::min(attempt, kMaxDoublings));
+}
+
+double SerialBus::silenceFor(const Bytes& packet) const {
+  double total = 0.0;
+  for (int attempt = 0; attempt <= options_.retries; ++attempt)
+    total += timeoutFor(packet, attempt);
+  return total;
 }
 
 void SerialBus::send(const Bytes& packet) {
   flushInput();
   write(packet);
   if (options_.echo) {  // read back our own bytes so they are not taken for a reply
-    const auto deadline = Clock::now() + std::chrono::duration<double>(options_.timeout);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeoutFor(packet, 0));
     Bytes echoed;
     while (echoed.size() < packet.size() && Clock::now() < deadline) {
       boost::system::error_code error;
@@ -91,32 +116,48 @@ void SerialBus::send(const Bytes& packet) {
 }
 
 std::optional<Status> SerialBus::request(std::uint8_t id, const Bytes& packet) {
+  const std::size_t params = statusSize(packet) - 6;
   for (int attempt = 0; attempt <= options_.retries; ++attempt) {
     if (attempt > 0) ++counters_.retries;
     send(packet);
-    const auto deadline = Clock::now() + std::chrono::duration<double>(options_.timeout);
-    const long checksums_before = parser_.bad_checksums;
-    for (;;) {
-      while (const auto status = parser_.next()) {
-        if (status->id != id) {
-          ++counters_.wrong_ids;
-          continue;
-        }
-        // The servo saw a corrupted or unknown instruction: count it and send it again once.
-        if (status->error & (checksum_error | instruction_error)) {
-          status->error& checksum_error ? ++counters_.servo_checksum_errors
-                                        : ++counters_.servo_instruction_errors;
-          goto next_attempt;
-        }
-        return status;
-      }
-      const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-      if (left <= 0 || !readSome(left)) break;
-    }
-    counters_.bad_checksums += parser_.bad_checksums - checksums_before;
-    ++counters_.timeouts;
-  next_attempt:;
+    if (auto status = awaitStatus(id, params, timeoutFor(packet, attempt))) return status;
   }
+  return std::nullopt;
+}
+
+std::optional<Status> SerialBus::awaitStatus(std::uint8_t id, std::size_t params, double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  const long checksums_before = parser_.bad_checksums;
+  for (bool last_look = false;;) {
+    while (auto status = parser_.next()) {
+      if (status->id != id) {
+        ++counters_.wrong_ids;
+        continue;
+      }
+      // The servo saw a corrupted or unknown instruction: count it and send it again.
+      if (status->error & (checksum_error | instruction_error)) {
+        status->error& checksum_error ? ++counters_.servo_checksum_errors
+                                      : ++counters_.servo_instruction_errors;
+        return std::nullopt;
+      }
+      // A reply to an earlier request of this servo that a busy host delivered only now (a
+      // ping's, taken for a model-number read, would be a false "wrong model").
+      if (status->params.size() != params) {
+        ++counters_.stale_replies;
+        continue;
+      }
+      return status;
+    }
+    if (last_look) break;
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left > 0 && readSome(left)) continue;
+    // Past the deadline, a reply that has already arrived still counts: it may be the host,
+    // not the servo, that was slow (descheduled between two looks at the port).
+    last_look = true;
+    readAvailable();
+  }
+  counters_.bad_checksums += parser_.bad_checksums - checksums_before;
+  ++counters_.timeouts;
   return std::nullopt;
 }
 

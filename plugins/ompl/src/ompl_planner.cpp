@@ -39,6 +39,8 @@
 #include <ompl/util/RandomNumbers.h>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -91,6 +93,91 @@ class SeededSampler : public ob::RealVectorStateSampler {
     rng_.setLocalSeed(seed);
   }
 };
+
+// What an OMPL planner parameter may be set to. OMPL checks little itself: it reads an integer
+// from its leading digits ("1e300" is 1), wraps a negative one (PRM's max_nearest_neighbors -1
+// reserves until bad_alloc), takes any word but "0" and "false" for true, and throws a plain
+// std::runtime_error for a word (or "inf") given for a real.
+struct OmplRange {
+  enum class Kind { flag, whole, real };
+  Kind kind = Kind::real;
+  double low = 0.0, high = 0.0;
+  bool zero_is_default = false;  // `range` 0: OMPL picks a fifth of the space's extent
+};
+
+// The ranges in which the planners work and finish: OMPL's own suggestions where it has them,
+// tightened where a value costs memory per state (neighbours, batches, sampling attempts).
+const std::map<std::string, OmplRange>& omplRanges() {
+  using K = OmplRange::Kind;
+  static const std::map<std::string, OmplRange> all = {
+      {"range", {K::real, 0.001, 10.0, true}},
+      {"goal_bias", {K::real, 0.0, 1.0}},
+      {"max_nearest_neighbors", {K::whole, 1, 1000}},
+      {"number_sampling_attempts", {K::whole, 1, 100000}},
+      {"ordering_batch_size", {K::whole, 1, 1000000}},
+      {"prune_threshold", {K::real, 0.0, 1.0}},
+      {"rewire_factor", {K::real, 1.0, 2.0}},
+      {"cost_threshold", {K::real, 0.0, 1e9}},
+      {"frontier_threshold", {K::real, 0.0, 100.0}},
+      {"frontier_node_ratio", {K::real, 0.0, 1.0}},
+      {"init_temperature", {K::real, 0.001, 1e6}},
+      {"temp_change_factor", {K::real, 0.0, 1.0}},
+      {"border_fraction", {K::real, 0.0, 1.0}},
+      {"failed_expansion_score_factor", {K::real, 0.01, 1.0}},
+      {"min_valid_path_fraction", {K::real, 0.0, 1.0}},
+  };
+  return all;
+}
+
+// The range of `key`: from the table, else from OMPL's suggestion ("0,1" for a flag,
+// "low:step:high" or "low:high" for a number); none when OMPL suggests none either.
+std::optional<OmplRange> omplRangeOf(const std::string& key, const std::string& suggestion) {
+  if (const auto known = omplRanges().find(key); known != omplRanges().end()) return known->second;
+  if (suggestion == "0,1") return OmplRange{OmplRange::Kind::flag};
+  double low = 0.0, step = 0.0, high = 0.0;
+  if (std::sscanf(suggestion.c_str(), "%lf:%lf:%lf", &low, &step, &high) == 3 ||
+      std::sscanf(suggestion.c_str(), "%lf:%lf", &low, &high) == 2)
+    return OmplRange{OmplRange::Kind::real, low, high};
+  return std::nullopt;
+}
+
+// `digits` 6 for a message, 17 for OMPL (which reads the text back into a double).
+std::string shown(double value, int digits = 6) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
+}
+
+// The text to hand OMPL for `node`, checked against `range` (flags as "1" or "0", numbers as
+// full-precision decimals); fails at the value otherwise.
+std::string checkedOmplValue(const std::string& file, const std::string& planner,
+                             const std::string& key, const YAML::Node& node,
+                             const std::optional<OmplRange>& range) {
+  const std::string what = "OMPL " + planner + " parameter '" + key + "'";
+  if (range && range->kind == OmplRange::Kind::flag) {
+    bool flag = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, flag)) {
+      if (node.IsScalar() && (node.Scalar() == "0" || node.Scalar() == "1"))
+        flag = node.Scalar() == "1";
+      else
+        failAt(file, node, what + " must be true or false");
+    }
+    return flag ? "1" : "0";
+  }
+  double value = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+    failAt(file, node, what + " must be a finite number");
+  if (!range) return shown(value, 17);
+  const bool whole = range->kind == OmplRange::Kind::whole;
+  if ((whole && value != std::floor(value)) ||
+      !((value >= range->low && value <= range->high) || (range->zero_is_default && value == 0)))
+    failAt(file, node,
+           what + " must be " + (whole ? "a whole number " : "") + "from " + shown(range->low) +
+               " to " + shown(range->high) +
+               (range->zero_is_default ? ", or 0 for OMPL's default" : "") + " (got " +
+               node.Scalar() + ")");
+  return whole ? std::to_string(static_cast<long long>(value)) : shown(value, 17);
+}
 
 class OmplPlanner;
 
@@ -167,6 +254,10 @@ class OmplPlanner : public Planner {
     // before the first is made; setting it makes a process's sequence of queries repeatable.
     static std::once_flag seeded;
     const int process_seed = context.params.integer("process_seed", 1);
+    // OMPL ignores a seed of 0 (with a warning): the runs would differ from process to process.
+    if (process_seed < 1)
+      context.params.fail("process_seed", "'process_seed' must be at least 1 (got " +
+                                              std::to_string(process_seed) + ")");
     std::call_once(seeded,
                    [&] { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(process_seed)); });
     name_ = context.params.text("planner", "RRTConnect");
@@ -196,26 +287,7 @@ class OmplPlanner : public Planner {
     motion_validator_ = std::make_shared<SharedMotionValidator>(si, &current_, dof);
     si->setMotionValidator(motion_validator_);
     planner_ = found->second(si);
-    // Planner parameters pass through by name, as OMPL's own benchmark configs do.
-    if (const YAML::Node extra = context.params.node("parameters")) {
-      if (!extra.IsMap())
-        context.params.fail("parameters",
-                            "'parameters' must be a mapping of OMPL planner parameters");
-      for (const auto& entry : extra) {
-        const std::string key = entry.first.Scalar();
-        if (!planner_->params().hasParam(key)) {
-          std::string known;
-          for (const auto& [param, unused] : planner_->params().getParams())
-            known += (known.empty() ? "" : ", ") + param;
-          failAt(context.params.file(), entry.first,
-                 "OMPL " + name_ + " has no parameter '" + key + "' (it has: " + known + ")");
-        }
-        explicit_parameters_.insert(key);
-        if (!planner_->params().setParam(key, entry.second.Scalar()))
-          failAt(context.params.file(), entry.second,
-                 "OMPL " + name_ + " rejected " + key + " = " + entry.second.Scalar());
-      }
-    }
+    setPlannerParameters(context.params);
     setup_->setPlanner(planner_);
     const std::string carrying = context.params.text("carrying", "plane");
     if (carrying != "plane" && carrying != "joint_space")
@@ -308,6 +380,32 @@ class OmplPlanner : public Planner {
   }
 
  private:
+  // Planner parameters pass through by name, as OMPL's own benchmark configs do, each checked
+  // against its range first (omplRangeOf).
+  void setPlannerParameters(PluginParams& params) {
+    const YAML::Node extra = params.node("parameters");
+    if (!extra) return;
+    if (!extra.IsMap())
+      params.fail("parameters", "'parameters' must be a mapping of OMPL planner parameters");
+    for (const auto& entry : extra) {
+      const std::string key = entry.first.Scalar();
+      if (!planner_->params().hasParam(key)) {
+        std::string known;
+        for (const auto& [param, unused] : planner_->params().getParams())
+          known += (known.empty() ? "" : ", ") + param;
+        failAt(params.file(), entry.first,
+               "OMPL " + name_ + " has no parameter '" + key + "' (it has: " + known + ")");
+      }
+      explicit_parameters_.insert(key);
+      const std::string value =
+          checkedOmplValue(params.file(), name_, key, entry.second,
+                           omplRangeOf(key, planner_->params()[key].getRangeSuggestion()));
+      if (!planner_->params().setParam(key, value))
+        failAt(params.file(), entry.second,
+               "OMPL " + name_ + " rejected " + key + " = " + entry.second.Scalar());
+    }
+  }
+
   PlanningResult& finish(PlanningResult& result, const MotionValidator& validator,
                          Clock::time_point started, PlanStatus status, std::string message) {
     finishResult(result, validator, started, status, std::move(message));

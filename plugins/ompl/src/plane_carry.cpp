@@ -10,8 +10,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "budget.hpp"
 #include "manip/carrying.hpp"
@@ -26,6 +28,13 @@ using Clock = std::chrono::steady_clock;
 PlanarPose poseOf(const ob::State* state) {
   const auto* s = state->as<ob::SE2StateSpace::StateType>();
   return {s->getX(), s->getY(), s->getYaw()};
+}
+
+// A bound as a message shows it.
+std::string shown(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 void setPose(const PlanarPose& pose, ob::State* state) {
@@ -140,14 +149,19 @@ class SeededPoseSampler : public ob::StateSampler {
 
 PlaneCarryParameters PlaneCarryParameters::read(PluginParams& params) {
   PlaneCarryParameters p;
-  auto positive = [&](const char* key, double fallback) {
+  // Each motion is followed by IK every waypoint_spacing, and the sampled area is the margin
+  // around the start and goals: the bounds keep a motion a few thousand IK points.
+  auto within = [&](const char* key, double fallback, double low, double high) {
     const double value = params.number(key, fallback);
     if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
+    if (value < low || value > high)
+      params.fail(key, std::string("'") + key + "' must be at least " + shown(low) +
+                           " and at most " + shown(high) + " m (got " + shown(value) + ")");
     return value;
   };
-  p.waypoint_spacing = positive("carrying_waypoint_spacing", p.waypoint_spacing);
-  p.range = positive("carrying_range", p.range);
-  p.margin = positive("carrying_margin", p.margin);
+  p.waypoint_spacing = within("carrying_waypoint_spacing", p.waypoint_spacing, 0.0005, 0.05);
+  p.range = within("carrying_range", p.range, 0.001, 1.0);
+  p.margin = within("carrying_margin", p.margin, 0.01, 1.0);
   p.goal_bias = params.number("carrying_goal_bias", p.goal_bias);
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     params.fail("carrying_goal_bias", "'carrying_goal_bias' must be between 0 and 1");

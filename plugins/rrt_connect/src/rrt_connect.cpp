@@ -21,11 +21,13 @@
 // trees are flat arrays kept between queries, joint vectors have fixed capacity.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
 #include <span>
+#include <string>
 
 #include "manip/arm_model.hpp"
 #include "manip/motion_validator.hpp"
@@ -41,23 +43,55 @@ using Clock = std::chrono::steady_clock;
 
 enum class Growth { trapped, advanced, reached };
 
+// A bound as a message shows it: whole numbers in full ("1000000", not "1e+06").
+std::string shown(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::abs(value) < 1e15)
+    std::snprintf(text, sizeof text, "%.0f", value);
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// Refuses `value` of `key` outside [low, high]: beyond it a query would not finish in
+// reasonable time or memory, or the value means nothing for the search (docs/formats.md).
+void requireRange(PluginParams& params, const std::string& key, double value, double low,
+                  double high, const std::string& unit, const std::string& why = "") {
+  if (value >= low && value <= high) return;
+  const std::string range = low == 0.0
+                                ? "must not be negative or more than " + shown(high)
+                                : "must be at least " + shown(low) + " and at most " + shown(high);
+  params.fail(key, "'" + key + "' " + range + unit + " (got " + shown(value) + ")" +
+                       (why.empty() ? "" : ": " + why));
+}
+
+// Both trees reserve `initial_capacity` nodes at the start of every query: per node the joints
+// (at most kMaxJoints doubles), the parent and the start of its edge, twice. The cap keeps that
+// to about 145 MB; the trees grow past their reservation when a search needs more.
+constexpr int kMaxInitialCapacity = 1'000'000;
+// Restarts bound the trees: between two, a search keeps every node it grew.
+constexpr int kMaxRestartAfter = 1'000'000;
+
 class RrtConnect : public Planner {
  public:
   explicit RrtConnect(PluginContext& context) : arm_(context.arm), ik_(context.ik) {
     if (!arm_) throw Error("rrt_connect needs an arm_model");
-    carrying_ = readCarryingSearch(context.params);
-    initial_capacity_ = context.params.integer("initial_capacity", 4096);
-    direct_attempts_ = context.params.integer("direct_attempts", 3);
-    restart_after_ = context.params.integer("restart_after", 5000);
-    goal_bias_ = context.params.number("goal_bias", 0.2);
-    if (goal_bias_ < 0.0 || goal_bias_ > 1.0)
-      context.params.fail("goal_bias", "'goal_bias' must be between 0 and 1");
-    if (restart_after_ < 1)
-      context.params.fail("restart_after", "'restart_after' must be at least 1");
-    if (direct_attempts_ < 0)
-      context.params.fail("direct_attempts", "'direct_attempts' must not be negative");
-    if (initial_capacity_ < 16)
-      context.params.fail("initial_capacity", "'initial_capacity' must be at least 16");
+    PluginParams& params = context.params;
+    carrying_ = readCarryingSearch(params);
+    initial_capacity_ = params.integer("initial_capacity", 4096);
+    direct_attempts_ = params.integer("direct_attempts", 3);
+    restart_after_ = params.integer("restart_after", 5000);
+    goal_bias_ = params.number("goal_bias", 0.2);
+    if (!(goal_bias_ >= 0.0 && goal_bias_ <= 1.0))
+      params.fail("goal_bias", "'goal_bias' must be between 0 and 1");
+    requireRange(params, "restart_after", restart_after_, 1, kMaxRestartAfter, " iterations",
+                 "between restarts the trees keep every node they grow");
+    requireRange(params, "direct_attempts", direct_attempts_, 0, 1000, " goals");
+    const size_t node_bytes = 2 * (kMaxJoints * sizeof(double) + sizeof(int) + sizeof(size_t));
+    requireRange(params, "initial_capacity", initial_capacity_, 16, kMaxInitialCapacity, " nodes",
+                 "both trees reserve it at once, " + std::to_string(node_bytes) +
+                     " bytes a node: " + std::to_string(kMaxInitialCapacity) + " is about " +
+                     std::to_string((node_bytes * kMaxInitialCapacity + (1 << 19)) >> 20) + " MB");
   }
 
   PlanningResult plan(const PlanningProblem& problem) override {

@@ -3,7 +3,11 @@
 // the executed trajectory, so a piece moves only when something pushes it, and a bracket
 // pulled backwards leaves its piece behind. A fixed physics step makes runs repeatable.
 #include <btBulletDynamicsCommon.h>
+#include <chrono>
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <thread>
 
 #include "bullet_shapes.hpp"
 #include "manip/actuator.hpp"
@@ -14,23 +18,14 @@ namespace {
 
 using bullet_common::toBullet;
 
+// s: at 1e-4 s a motion of a few seconds is tens of thousands of physics steps, about a second.
+constexpr double kMinTimeStep = 1e-4;
+
 class Simulator : public Actuator, public ObjectObserver, public Simulation {
  public:
   explicit Simulator(PluginContext& context) : arm_(context.arm) {
     if (!arm_) throw Error("sim needs an arm_model");
-    time_step_ = context.params.number("time_step", 1.0 / 480.0);
-    friction_ = context.params.number("friction", 0.4);
-    piece_density_ =
-        context.params.number("density", 930.0);  // kg/m^3: a 37 x 30 mm piece weighs about 30 g
-    settle_time_ = context.params.number("settle_time", 0.3);
-    record_rate_ = context.params.number("record_rate", 30.0);
-    if (time_step_ <= 0.0 || time_step_ > 0.02)
-      context.params.fail("time_step", "'time_step' must be in (0, 0.02] s");
-    if (friction_ < 0.0) context.params.fail("friction", "'friction' must not be negative");
-    if (piece_density_ <= 0.0) context.params.fail("density", "'density' must be positive");
-    if (settle_time_ < 0.0)
-      context.params.fail("settle_time", "'settle_time' must not be negative");
-    if (record_rate_ <= 0.0) context.params.fail("record_rate", "'record_rate' must be positive");
+    readParameters(context.params);
     q_ = JointVector::Zero(arm_->dof());
     reset(q_, {});
   }
@@ -82,9 +77,16 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
     if (trajectory.points.empty()) return {};
     if (trajectory.points.front().size() != arm_->dof())
       return ExecutionResult::failed("sim: trajectory has the wrong number of joints");
+    started_ = std::chrono::steady_clock::now();
     const double duration = trajectory.times.back();
     size_t segment = 0;
     for (double t = 0.0; t <= duration + settle_time_; t += time_step_) {
+      if (stopRequested()) {  // the arm stays where it is; the pieces settle as they are
+        ExecutionResult stopped = ExecutionResult::failed("stopped on request");
+        stopped.stopped = true;
+        stopped.joint_state = q_;
+        return stopped;
+      }
       const double clamped = std::min(t, duration);
       while (segment + 1 < trajectory.times.size() - 1 && trajectory.times[segment + 1] < clamped)
         ++segment;
@@ -99,6 +101,7 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
       placeArm(q_);
       world_->stepSimulation(time_step_, 0, time_step_);
       time_ += time_step_;
+      keepPace(t);
       if (callback_ && time_ >= next_frame_) {
         callback_(time_, q_, observeObjects());
         next_frame_ = time_ + 1.0 / record_rate_;
@@ -128,6 +131,53 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
   }
 
  private:
+  // Each execute() steps the world (duration + settle_time) / time_step times, a few tens of
+  // microseconds a step: the bounds keep a run's simulation in seconds to minutes. A frame
+  // copies every object's pose, at most once a step.
+  void readParameters(PluginParams& params) {
+    time_step_ = params.number("time_step", 1.0 / 480.0);
+    friction_ = params.number("friction", 0.4);
+    piece_density_ = params.number("density", 930.0);  // kg/m^3: a 37 x 30 mm piece, about 30 g
+    settle_time_ = params.number("settle_time", 0.3);
+    record_rate_ = params.number("record_rate", 30.0);
+    real_time_factor_ = params.number("real_time_factor", 0.0);
+    auto within = [&](const char* key, double value, double low, double high, const char* unit,
+                      const char* why) {
+      if (value >= low && value <= high) return;
+      const std::string range =
+          low == 0.0 ? "must not be negative or more than " + shown(high)
+                     : "must be at least " + shown(low) + " and at most " + shown(high);
+      params.fail(key, std::string("'") + key + "' " + range + unit + " (got " + shown(value) +
+                           ")" + (*why ? std::string(": ") + why : ""));
+    };
+    within("time_step", time_step_, kMinTimeStep, 0.02, " s",
+           "every motion is simulated in steps of it: at 1e-4 s the sample move takes about 7 s "
+           "to run, and the time grows without bound as the step shrinks");
+    within("friction", friction_, 0.0, 10.0, "", "");
+    // Real pieces lie between foam and osmium; far beyond, masses and inertias near 0 or
+    // infinity overflow the solver's inverse masses into NaN poses.
+    within("density", piece_density_, 10.0, 30000.0, " kg/m^3", "");
+    within("settle_time", settle_time_, 0.0, 10.0, " s", "it is simulated after every motion");
+    within("record_rate", record_rate_, 1.0, 1000.0, " frames/s", "");
+    within("real_time_factor", real_time_factor_, 0.0, 100.0, "",
+           "0 runs as fast as it can; 1 at the wall clock's pace");
+  }
+
+  // With a real-time factor, a motion takes its simulated time (divided by the factor) on the
+  // wall clock too: a person watching, or a stop request that should arrive mid-motion.
+  void keepPace(double simulated) const {
+    if (real_time_factor_ <= 0.0) return;
+    std::this_thread::sleep_until(
+        started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(simulated / real_time_factor_)));
+  }
+
+  static std::string shown(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+  }
+
   static double volume(const Shape& shape) {
     switch (shape.kind) {
       case Shape::Kind::box:
@@ -195,7 +245,8 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
   }
 
   const ArmModel* arm_;
-  double time_step_, friction_, piece_density_, settle_time_, record_rate_;
+  double time_step_, friction_, piece_density_, settle_time_, record_rate_, real_time_factor_;
+  std::chrono::steady_clock::time_point started_;
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;

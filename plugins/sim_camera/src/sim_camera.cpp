@@ -4,7 +4,10 @@
 // is below them, and fixed clutter outside the arm's reach. Each frame draws its own lighting,
 // glare, blur, noise and a small camera pose error from the plugin's seed, so a game meets
 // what a real camera would give it, and the same seed gives the same frames.
+#include <cstdio>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "manip/actuator.hpp"
 #include "manip/arm_model.hpp"
@@ -16,6 +19,9 @@ namespace {
 
 using vision::Box;
 using vision::Cylinder;
+
+constexpr long kMaxPixels = 2048L * 2048L;
+constexpr double kMaxBlur = 10.0;  // pixels of sigma
 
 class SimCamera : public Camera {
  public:
@@ -32,15 +38,10 @@ class SimCamera : public Camera {
     limits_.blur_sigma = p.number("blur", limits_.blur_sigma);
     limits_.noise_sigma = p.number("noise", limits_.noise_sigma);
     limits_.camera_shift = p.number("pose_error", limits_.camera_shift);
-    limits_.camera_turn = p.number("pose_error_deg", limits_.camera_turn * 180 / M_PI) * M_PI / 180;
+    const double pose_error_deg = p.number("pose_error_deg", limits_.camera_turn * 180 / M_PI);
+    limits_.camera_turn = pose_error_deg * M_PI / 180;
     const int distractors = p.integer("distractors", 3);
-    for (const char* key : {"lighting", "colour_cast", "gradient", "glare_strength", "blur",
-                            "noise", "pose_error", "pose_error_deg"})
-      if (p.number(key, 0.0) < 0.0) p.fail(key, std::string("'") + key + "' must not be negative");
-    if (limits_.gain >= 0.9) p.fail("lighting", "'lighting' must be under 0.9 (a gain of 1 +- it)");
-    if (limits_.glare_strength > 1.0) p.fail("glare_strength", "'glare_strength' must be 0..1");
-    if (limits_.glare_spots < 0 || limits_.glare_spots > 10)
-      p.fail("glare_spots", "'glare_spots' must be 0..10");
+    checkVariation(p, pose_error_deg);
     if (distractors < 0 || distractors > 20) p.fail("distractors", "'distractors' must be 0..20");
     if (!arm_) throw Error("sim_camera needs an arm_model");
     if (!context.actuator || !context.actuator->observer())
@@ -48,8 +49,9 @@ class SimCamera : public Camera {
           "sim_camera renders the simulator's table: the config's actuator must observe "
           "the objects (plugin 'sim')");
     actuator_ = context.actuator;
-    renderer_ =
-        std::make_unique<vision::TableRenderer>(CameraCalibration::load(p.resolvePath(file)));
+    CameraCalibration calibration = CameraCalibration::load(p.resolvePath(file));
+    checkImageSize(p, calibration);
+    renderer_ = std::make_unique<vision::TableRenderer>(std::move(calibration));
     rng_.seed(seed);
 
     // Clutter stays where it was put, beyond the arm's reach, so that nothing pushes into it.
@@ -99,6 +101,51 @@ class SimCamera : public Camera {
   const CameraCalibration& calibration() const override { return renderer_->calibration(); }
 
  private:
+  // Every frame draws its variation within these: past them the image is no longer a view of
+  // the table (a gain or a gradient through 0, the camera off the table), and the blur's kernel
+  // grows with its sigma, a minute a frame at a sigma of a few hundred pixels.
+  void checkVariation(PluginParams& p, double pose_error_deg) const {
+    auto within = [&](const char* key, double value, double high, const char* unit) {
+      if (value < 0.0) p.fail(key, std::string("'") + key + "' must not be negative");
+      if (value > high)
+        p.fail(key, std::string("'") + key + "' must be at most " + shown(high) + unit + " (got " +
+                        shown(value) + ")");
+    };
+    // Gains of 1 +- these, and a brightness of 1 +- the gradient at the image's corners.
+    auto under = [&](const char* key, double value) {
+      if (value < 0.0) p.fail(key, std::string("'") + key + "' must not be negative");
+      if (value >= 0.9)
+        p.fail(key,
+               std::string("'") + key + "' must be under 0.9 (1 +- it; got " + shown(value) + ")");
+    };
+    under("lighting", limits_.gain);
+    under("colour_cast", limits_.cast);
+    under("gradient", limits_.gradient);
+    within("glare_strength", limits_.glare_strength, 1.0, "");
+    if (limits_.glare_spots < 0 || limits_.glare_spots > 10)
+      p.fail("glare_spots", "'glare_spots' must be 0..10");
+    within("blur", limits_.blur_sigma, kMaxBlur, " pixels");
+    within("noise", limits_.noise_sigma, 50.0, " grey levels");
+    within("pose_error", limits_.camera_shift, 0.05, " m");
+    within("pose_error_deg", pose_error_deg, 5.0, " deg");
+  }
+
+  // A frame is rendered through five float buffers beside the image, about 80 bytes a pixel.
+  static void checkImageSize(PluginParams& p, const CameraCalibration& c) {
+    const long pixels = static_cast<long>(c.width) * c.height;
+    if (pixels > kMaxPixels)
+      p.fail("calibration", "the calibration's image is " + std::to_string(c.width) + " x " +
+                                std::to_string(c.height) + " pixels; sim_camera renders at most " +
+                                std::to_string(kMaxPixels) + " pixels (2048 x 2048, about " +
+                                std::to_string(kMaxPixels * 80 >> 20) + " MB a frame)");
+  }
+
+  static std::string shown(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+  }
+
   const ArmModel* arm_;
   Actuator* actuator_ = nullptr;
   std::unique_ptr<vision::TableRenderer> renderer_;

@@ -6,7 +6,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -36,21 +38,41 @@ std::vector<Eigen::Vector3d> loadMeshPoints(const std::string& file, const Eigen
   if (!scene || !scene->mRootNode)
     throw Error(where + "cannot read mesh " + file + ": " + importer.GetErrorString());
   std::vector<Eigen::Vector3d> points;
+  std::size_t faces = 0;
   // Meshes sit in a node hierarchy; each node's transform applies to the meshes below it.
-  auto visit = [&](auto&& self, const aiNode* node, const aiMatrix4x4& parent) -> void {
+  // Every point is checked here: the collision libraries spin forever on a hull with an
+  // infinite vertex.
+  auto visit = [&](auto&& self, const aiNode* node, const aiMatrix4x4& parent, int depth) -> void {
+    if (depth > 64) throw Error(where + "mesh " + file + ": nodes nested more than 64 deep");
     const aiMatrix4x4 transform = parent * node->mTransformation;
     for (unsigned m = 0; m < node->mNumMeshes; ++m) {
       const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+      faces += mesh->mNumFaces;
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D p = transform * mesh->mVertices[v];
-        points.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+        const Eigen::Vector3d point(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+        if (!point.allFinite())
+          throw Error(where + "mesh " + file + ": vertex " + std::to_string(v) + " of mesh " +
+                      std::to_string(node->mMeshes[m]) + " is not finite");
+        points.push_back(point);
       }
     }
-    for (unsigned c = 0; c < node->mNumChildren; ++c) self(self, node->mChildren[c], transform);
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      self(self, node->mChildren[c], transform, depth + 1);
   };
-  visit(visit, scene->mRootNode, aiMatrix4x4());
+  visit(visit, scene->mRootNode, aiMatrix4x4(), 0);
+  if (faces == 0) throw Error(where + "mesh " + file + " has no faces");
   if (points.size() < 4) throw Error(where + "mesh " + file + " has fewer than 4 vertices");
   return points;
+}
+
+// A collision shape of zero, negative or non-finite size is a broken file, not a point.
+void requirePositive(const std::string& at, const std::string& link, const std::string& what,
+                     std::initializer_list<double> values) {
+  for (const double value : values)
+    if (!std::isfinite(value) || value <= 0.0)
+      throw Error(at + "link '" + link + "': " + what + " must be positive and finite (got " +
+                  std::to_string(value) + ")");
 }
 
 class UrdfArm : public ArmModel {
@@ -168,14 +190,19 @@ class UrdfArm : public ArmModel {
     switch (geometry.type) {
       case urdf::Geometry::BOX: {
         const auto& box = static_cast<const urdf::Box&>(geometry);
+        requirePositive(at, link, "box size", {box.dim.x, box.dim.y, box.dim.z});
         return Shape::box({box.dim.x, box.dim.y, box.dim.z});
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        requirePositive(at, link, "cylinder radius and length", {cylinder.radius, cylinder.length});
         return Shape::cylinder(cylinder.radius, cylinder.length);
       }
-      case urdf::Geometry::SPHERE:
-        return Shape::sphere(static_cast<const urdf::Sphere&>(geometry).radius);
+      case urdf::Geometry::SPHERE: {
+        const double radius = static_cast<const urdf::Sphere&>(geometry).radius;
+        requirePositive(at, link, "sphere radius", {radius});
+        return Shape::sphere(radius);
+      }
       case urdf::Geometry::MESH: {
         const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
         std::string file = mesh.filename;
@@ -188,6 +215,7 @@ class UrdfArm : public ArmModel {
           file = (std::filesystem::path(source.path()).parent_path() / file)
                      .lexically_normal()
                      .string();
+        requirePositive(at, link, "mesh scale", {mesh.scale.x, mesh.scale.y, mesh.scale.z});
         Shape shape;
         shape.kind = Shape::Kind::mesh;
         shape.source = file;

@@ -3,12 +3,14 @@
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include "manip/types.hpp"
+#include "manip/utf8.hpp"
 #include "urdf_checks.hpp"
 
 namespace manip::urdf_arm {
@@ -38,6 +40,10 @@ UrdfSource::UrdfSource(const std::string& path)
   std::stringstream text;
   text << in.rdbuf();
   const std::string xml = text.str();
+  // XML text is Unicode, and the link and joint names end up in JSON.
+  if (const auto bad = firstInvalidUtf8(xml))
+    throw Error(path + ":" + std::to_string(1 + std::count(xml.begin(), xml.begin() + *bad, '\n')) +
+                ": the text is not valid UTF-8; save the file as UTF-8");
 
   xml_->Parse(xml.c_str());
   if (xml_->Error())

@@ -5,12 +5,15 @@
 // timeout (10 s); a frame of another size than the calibration's is refused.
 #include <filesystem>
 #include <opencv2/videoio.hpp>
+#include <string>
 
 #include "manip/camera.hpp"
 #include "manip/vision/camera_geometry.hpp"
 
 namespace manip::v4l2_camera {
 namespace {
+
+constexpr long kMaxPixels = 4096L * 2160L;
 
 class V4l2Camera : public Camera {
  public:
@@ -22,6 +25,13 @@ class V4l2Camera : public Camera {
     if (file.empty()) p.fail("calibration", "missing required parameter 'calibration' (a file)");
     if (warm_up < 0 || warm_up > 100) p.fail("warm_up_frames", "'warm_up_frames' must be 0..100");
     calibration_ = CameraCalibration::load(p.resolvePath(file));
+    // A frame, its copy as an Image and the board reader's planes are a few bytes a pixel each.
+    const long pixels = static_cast<long>(calibration_.width) * calibration_.height;
+    if (pixels > kMaxPixels)
+      p.fail("calibration", "the calibration's image is " + std::to_string(calibration_.width) +
+                                " x " + std::to_string(calibration_.height) +
+                                " pixels; v4l2_camera takes at most " + std::to_string(kMaxPixels) +
+                                " pixels (4096 x 2160, the largest USB cameras' frames)");
     // Checked before OpenCV sees it: VideoCapture on a missing path only logs a warning.
     std::error_code ec;
     if (!std::filesystem::exists(device_, ec))
@@ -34,9 +44,11 @@ class V4l2Camera : public Camera {
                            "capture device, or busy)");
     capture_.set(cv::CAP_PROP_FRAME_WIDTH, calibration_.width);
     capture_.set(cv::CAP_PROP_FRAME_HEIGHT, calibration_.height);
-    // The first frames of many cameras are dark while the exposure settles.
+    // The first frames of many cameras are dark while the exposure settles. A read that fails
+    // ends the warm-up: each would wait the back-end's 10 s, and capture() says what is wrong.
     cv::Mat frame;
-    for (int k = 0; k < warm_up; ++k) capture_.read(frame);
+    for (int k = 0; k < warm_up && capture_.read(frame); ++k) {
+    }
   }
 
   Image capture() override {
