@@ -31,6 +31,11 @@ class MANIP_API PluginParams {
 
   // A ConfigError that points at `key` (or at the whole entry if absent).
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // Fails at `key` unless low <= value <= high, saying the range, the value and why: a bound
+  // keeps a run finishing in reasonable time and memory. `unit` follows the upper bound as
+  // written (" m"); a low of 0 reads "must not be negative or more than HIGH".
+  void requireRange(const std::string& key, double value, double low, double high,
+                    const std::string& unit = "", const std::string& why = "") const;
   // Throws for the first key no getter asked for.
   void rejectUnknown() const;
 
@@ -47,6 +52,8 @@ class MANIP_API PluginParams {
   std::set<std::string> used_;
 };
 
+// A number as messages show it: whole numbers in full ("1000000", not "1e+06").
+std::string shownNumber(double value);
 // "file:line:column: " for a node (yaml-cpp counts from zero; people count from one).
 std::string where(const std::string& file, const YAML::Node& node);
 [[noreturn]] void failAt(const std::string& file, const YAML::Node& node, const std::string& what);

@@ -7,8 +7,6 @@
 // each of them a planner call. The bounds are about ten times finer (or more numerous) than the
 // defaults; the ranges are in docs/formats.md.
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -25,27 +23,6 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kMaxIterations = 1'000'000;
 constexpr size_t kMaxRings = 20;  // distances in spot_distances and staging_distances
 
-// A bound as a message shows it: whole numbers in full ("1000000", not "1e+06").
-std::string shown(double value) {
-  char text[32];
-  if (value == std::floor(value) && std::abs(value) < 1e15)
-    std::snprintf(text, sizeof text, "%.0f", value);
-  else
-    std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-// Refuses `value` of `key` outside [low, high], saying the range; `why` ends the message.
-void within(const PluginParams& p, const std::string& key, double value, double low, double high,
-            const std::string& unit, const std::string& why = "") {
-  if (value >= low && value <= high) return;
-  const std::string range = low == 0.0
-                                ? "must not be negative or more than " + shown(high)
-                                : "must be at least " + shown(low) + " and at most " + shown(high);
-  p.fail(key, "'" + key + "' " + range + unit + " (got " + shown(value) + ")" +
-                  (why.empty() ? "" : ": " + why));
-}
-
 void readPlanning(PluginParams& p, PlanningParameters& planning) {
   planning.step_size = p.number("step_size", planning.step_size);
   planning.check_resolution = p.number("check_resolution", planning.check_resolution);
@@ -56,12 +33,12 @@ void readPlanning(PluginParams& p, PlanningParameters& planning) {
     p.fail("check_resolution", "'check_resolution' must be positive");
   if (planning.max_iterations < 1) p.fail("max_iterations", "'max_iterations' must be at least 1");
   // A connect adds a node every step until it is trapped, with no look at the clock.
-  within(p, "step_size", planning.step_size, 0.01, std::numbers::pi, " rad");
+  p.requireRange("step_size", planning.step_size, 0.01, std::numbers::pi, " rad");
   // Every motion is checked at (its length / check_resolution) points; coarser, thin obstacles
   // slip between them.
-  within(p, "check_resolution", planning.check_resolution, 0.0005, 0.05, " rad");
-  within(p, "max_iterations", planning.max_iterations, 1, kMaxIterations, " iterations",
-         "the planner's trees grow with them");
+  p.requireRange("check_resolution", planning.check_resolution, 0.0005, 0.05, " rad");
+  p.requireRange("max_iterations", planning.max_iterations, 1, kMaxIterations, " iterations",
+                 "the planner's trees grow with them");
 }
 
 // Lists of ring distances: a few, each within the arm's reach.
@@ -75,7 +52,7 @@ void checkRings(const PluginParams& p, const char* key, const std::vector<double
   for (const double d : distances)
     if (d < 0.001 || d > 0.5)
       p.fail(key, "every " + what + " distance must be at least 0.001 and at most 0.5 m (got " +
-                      shown(d) + ")");
+                      shownNumber(d) + ")");
 }
 
 // The counts multiply: blockers x spots x sub-moves, each sub-move a few planner calls.
@@ -87,18 +64,18 @@ void checkRelocation(const PluginParams& p, const RelocationOptions& r,
   };
   share("direct_share", r.direct_share);
   share("attempt_share", r.attempt_share);
-  within(p, "max_blockers", r.max_blockers, 0, 20, " objects");
-  within(p, "max_spots", r.max_spots, 0, 50, " spots");
+  p.requireRange("max_blockers", r.max_blockers, 0, 20, " objects");
+  p.requireRange("max_spots", r.max_spots, 0, 50, " spots");
   if (!(r.max_attempt_time > 0.0))
     p.fail("max_attempt_time", "'max_attempt_time' must be positive");
-  within(p, "max_attempt_time", r.max_attempt_time, 0.01, 3600.0, " s");
-  within(p, "clearance", r.clearance, 0.0, 0.2, " m");
+  p.requireRange("max_attempt_time", r.max_attempt_time, 0.01, 3600.0, " s");
+  p.requireRange("clearance", r.clearance, 0.0, 0.2, " m");
   checkRings(p, "spot_distances", r.spot_distances, "spot");
-  within(p, "spot_directions", r.spot_directions, 1, 360, " points on a ring");
-  within(p, "max_staging_spots", r.max_staging_spots, 0, 50, " spots");
+  p.requireRange("spot_directions", r.spot_directions, 1, 360, " points on a ring");
+  p.requireRange("max_staging_spots", r.max_staging_spots, 0, 50, " spots");
   checkRings(p, "staging_distances", r.staging_distances, "staging");
-  within(p, "staging_directions", r.staging_directions, 1, 360, " points on a ring");
-  within(p, "max_nudges", r.max_nudges, 0, 20, " objects");
+  p.requireRange("staging_directions", r.staging_directions, 1, 360, " points on a ring");
+  p.requireRange("max_nudges", r.max_nudges, 0, 20, " objects");
   // A restore puts a blocker back within half the placement tolerance in the plan (5 mm by
   // default): a nudge, not put back, stays within that.
   if (!(r.nudge_distance > 0.0 && r.nudge_distance <= placement_tolerance / 2))
@@ -140,15 +117,16 @@ void checkTopLevel(const PluginParams& p, const GrasperOptions& o) {
     positive(key, value);
   if (!(o.padding >= 0.0)) p.fail("padding", "'padding' must not be negative");
   if (o.max_replans < 0) p.fail("max_replans", "'max_replans' must not be negative");
-  within(p, "heading_step", o.heading_step, 0.5 * kDegree, 45 * kDegree, " rad", "0.5 to 45 deg");
-  within(p, "approach_distance", o.approach_distance, 0.005, 0.2, " m");
-  within(p, "line_step", o.line_step, 0.0005, 0.05, " m");
-  within(p, "padding", o.padding, 0.0, 0.05, " m");
-  within(p, "placement_tolerance", o.placement_tolerance, 0.001, 0.1, " m");
-  within(p, "max_replans", o.max_replans, 0, 10, " re-plans");
-  within(p, "max_joint_speed", o.max_joint_speed, 0.05, 10.0, " rad/s",
-         "slower, a motion takes minutes to run");
-  within(p, "max_joint_acceleration", o.max_joint_acceleration, 0.05, 100.0, " rad/s^2");
+  p.requireRange("heading_step", o.heading_step, 0.5 * kDegree, 45 * kDegree, " rad",
+                 "0.5 to 45 deg");
+  p.requireRange("approach_distance", o.approach_distance, 0.005, 0.2, " m");
+  p.requireRange("line_step", o.line_step, 0.0005, 0.05, " m");
+  p.requireRange("padding", o.padding, 0.0, 0.05, " m");
+  p.requireRange("placement_tolerance", o.placement_tolerance, 0.001, 0.1, " m");
+  p.requireRange("max_replans", o.max_replans, 0, 10, " re-plans");
+  p.requireRange("max_joint_speed", o.max_joint_speed, 0.05, 10.0, " rad/s",
+                 "slower, a motion takes minutes to run");
+  p.requireRange("max_joint_acceleration", o.max_joint_acceleration, 0.05, 100.0, " rad/s^2");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "manip/plugin_params.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "config/yaml_reader.hpp"
@@ -13,6 +15,15 @@ std::string about(const std::string& owner, const std::string& key) {
 }
 
 }  // namespace
+
+std::string shownNumber(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::abs(value) < 1e15)
+    std::snprintf(text, sizeof text, "%.0f", value);
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 PluginParams::PluginParams(YAML::Node node, std::string file, std::string owner,
                            std::set<std::string> ignored_keys)
@@ -34,6 +45,16 @@ void PluginParams::fail(const std::string& key, const std::string& what) const {
     for (const auto& entry : node_)
       if (entry.first.Scalar() == key) mark = entry.first.Mark();
   YamlReader(file_).fail(mark, owner_ + ": " + what);
+}
+
+void PluginParams::requireRange(const std::string& key, double value, double low, double high,
+                                const std::string& unit, const std::string& why) const {
+  if (value >= low && value <= high) return;
+  const std::string range =
+      low == 0.0 ? "must not be negative or more than " + shownNumber(high)
+                 : "must be at least " + shownNumber(low) + " and at most " + shownNumber(high);
+  fail(key, "'" + key + "' " + range + unit + " (got " + shownNumber(value) + ")" +
+                (why.empty() ? "" : ": " + why));
 }
 
 double PluginParams::number(const std::string& key, double fallback) {

@@ -53,6 +53,7 @@ constexpr double kPlannerArcMargin = 1.25;
 constexpr double kLongestJudgedChord = 0.0027;
 constexpr double kMaxTurnRadius = 0.1;  // m
 
+// Not PluginParams's numbers: tests pin turn_radius's "(got 1e+06)" in this form.
 std::string shown(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
@@ -176,18 +177,13 @@ class CBracket : public MotionConstraint {
   // radian. Finer than these bounds a single steer takes seconds; coarser, the judged points or
   // the IK points lie too far apart to mean anything for the rule.
   void checkEffortRanges(PluginParams& params) const {
-    auto within = [&](const char* key, double value, double low, double high, const char* unit,
-                      const std::string& note) {
-      if (value >= low && value <= high) return;
-      params.fail(key, std::string("'") + key + "' must be at least " + shown(low) +
-                           " and at most " + shown(high) + unit + note + " (got " + shown(value) +
-                           ")");
-    };
-    within("walk_step", walk_step_, 0.01 * kDegree, 0.2 * kDegree, " rad", " (0.01 to 0.2 deg)");
-    within("waypoint_spacing", waypoint_spacing_, 0.0005, 0.05, " m", "");
-    within("waypoint_turn", waypoint_turn_, 0.1 * kDegree, 10.0 * kDegree, " rad",
-           " (0.1 to 10 deg)");
-    within("max_joint_jump", max_joint_jump_, 0.05, std::numbers::pi, " rad", "");
+    // The degrees go with the unit: these messages say them before the value, not after.
+    params.requireRange("walk_step", walk_step_, 0.01 * kDegree, 0.2 * kDegree,
+                        " rad (0.01 to 0.2 deg)");
+    params.requireRange("waypoint_spacing", waypoint_spacing_, 0.0005, 0.05, " m");
+    params.requireRange("waypoint_turn", waypoint_turn_, 0.1 * kDegree, 10.0 * kDegree,
+                        " rad (0.1 to 10 deg)");
+    params.requireRange("max_joint_jump", max_joint_jump_, 0.05, std::numbers::pi, " rad");
   }
 
   // The motion from `from` to `centre`, arriving with the fingers at `heading` (or, if

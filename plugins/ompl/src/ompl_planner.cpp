@@ -141,7 +141,8 @@ std::optional<OmplRange> omplRangeOf(const std::string& key, const std::string& 
   return std::nullopt;
 }
 
-// `digits` 6 for a message, 17 for OMPL (which reads the text back into a double).
+// `digits` 6 for a message, 17 for OMPL (which reads the text back into a double). Not
+// PluginParams's numbers: this also writes OMPL's own parameter text, where every digit counts.
 std::string shown(double value, int digits = 6) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*g", digits, value);

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -28,13 +27,6 @@ using Clock = std::chrono::steady_clock;
 PlanarPose poseOf(const ob::State* state) {
   const auto* s = state->as<ob::SE2StateSpace::StateType>();
   return {s->getX(), s->getY(), s->getYaw()};
-}
-
-// A bound as a message shows it.
-std::string shown(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
 }
 
 void setPose(const PlanarPose& pose, ob::State* state) {
@@ -154,9 +146,7 @@ PlaneCarryParameters PlaneCarryParameters::read(PluginParams& params) {
   auto within = [&](const char* key, double fallback, double low, double high) {
     const double value = params.number(key, fallback);
     if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
-    if (value < low || value > high)
-      params.fail(key, std::string("'") + key + "' must be at least " + shown(low) +
-                           " and at most " + shown(high) + " m (got " + shown(value) + ")");
+    params.requireRange(key, value, low, high, " m");
     return value;
   };
   p.waypoint_spacing = within("carrying_waypoint_spacing", p.waypoint_spacing, 0.0005, 0.05);

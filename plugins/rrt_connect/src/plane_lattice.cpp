@@ -22,28 +22,6 @@ double distance(const PlanarPose& a, const PlanarPose& b) {
   return std::hypot(b.x - a.x, b.y - a.y);
 }
 
-// A bound as a message shows it: whole numbers in full ("1000000", not "1e+06").
-std::string shown(double value) {
-  char text[32];
-  if (value == std::floor(value) && std::abs(value) < 1e15)
-    std::snprintf(text, sizeof text, "%.0f", value);
-  else
-    std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-// Refuses `value` of `key` outside [low, high]: beyond it a search would not finish in
-// reasonable time or memory, or its grid would overflow its keys (docs/formats.md).
-void requireRange(PluginParams& params, const std::string& key, double value, double low,
-                  double high, const std::string& unit, const std::string& why = "") {
-  if (value >= low && value <= high) return;
-  const std::string range = low == 0.0
-                                ? "must not be negative or more than " + shown(high)
-                                : "must be at least " + shown(low) + " and at most " + shown(high);
-  params.fail(key, "'" + key + "' " + range + unit + " (got " + shown(value) + ")" +
-                       (why.empty() ? "" : ": " + why));
-}
-
 void requirePositive(PluginParams& params, const char* key, double value) {
   if (!(value > 0.0)) params.fail(key, std::string("'") + key + "' must be positive");
 }
@@ -54,16 +32,16 @@ void checkLatticeRanges(PluginParams& params, const LatticeParameters& l) {
   requirePositive(params, "lattice_cell", l.cell_size);
   requirePositive(params, "lattice_heading_cell", l.heading_cell);
   requirePositive(params, "lattice_goal_reach", l.goal_reach);
-  requireRange(params, "lattice_cell", l.cell_size, 0.0005, 0.05, " m");
-  requireRange(params, "lattice_heading_cell", l.heading_cell, 0.5 * kDegree, std::numbers::pi,
-               " rad", "0.5 to 180 deg");
+  params.requireRange("lattice_cell", l.cell_size, 0.0005, 0.05, " m");
+  params.requireRange("lattice_heading_cell", l.heading_cell, 0.5 * kDegree, std::numbers::pi,
+                      " rad", "0.5 to 180 deg");
   if (l.weight < 1.0) params.fail("lattice_weight", "'lattice_weight' must be at least 1");
-  requireRange(params, "lattice_weight", l.weight, 1.0, 100.0, "");
-  requireRange(params, "lattice_goal_reach", l.goal_reach, 0.001, 0.5, " m");
-  requireRange(params, "lattice_meet_tries", l.meet_tries, 1, 64, " joins",
-               "each is a steered motion, tried for every new state");
-  requireRange(
-      params, "lattice_max_states", l.max_states, 16, kMaxLatticeStates, " states",
+  params.requireRange("lattice_weight", l.weight, 1.0, 100.0, "");
+  params.requireRange("lattice_goal_reach", l.goal_reach, 0.001, 0.5, " m");
+  params.requireRange("lattice_meet_tries", l.meet_tries, 1, 64, " joins",
+                      "each is a steered motion, tried for every new state");
+  params.requireRange(
+      "lattice_max_states", l.max_states, 16, kMaxLatticeStates, " states",
       "about 400 bytes a state: " + std::to_string(kMaxLatticeStates) + " is about 400 MB");
 }
 
@@ -74,12 +52,12 @@ void checkMoveRanges(PluginParams& params, const PlaneMoveParameters& m) {
                                    {"lattice_waypoint_spacing", m.waypoint_spacing},
                                    {"lattice_waypoint_turn", m.waypoint_turn}})
     requirePositive(params, key, value);
-  requireRange(params, "lattice_push_length", m.push_length, 0.001, 0.1, " m");
-  requireRange(params, "lattice_turn_angle", m.turn_angle, 0.5 * kDegree, std::numbers::pi, " rad",
-               "0.5 to 180 deg");
-  requireRange(params, "lattice_waypoint_spacing", m.waypoint_spacing, 0.0005, 0.05, " m");
-  requireRange(params, "lattice_waypoint_turn", m.waypoint_turn, 0.1 * kDegree, 10 * kDegree,
-               " rad", "0.1 to 10 deg");
+  params.requireRange("lattice_push_length", m.push_length, 0.001, 0.1, " m");
+  params.requireRange("lattice_turn_angle", m.turn_angle, 0.5 * kDegree, std::numbers::pi, " rad",
+                      "0.5 to 180 deg");
+  params.requireRange("lattice_waypoint_spacing", m.waypoint_spacing, 0.0005, 0.05, " m");
+  params.requireRange("lattice_waypoint_turn", m.waypoint_turn, 0.1 * kDegree, 10 * kDegree, " rad",
+                      "0.1 to 10 deg");
 }
 
 }  // namespace

@@ -43,28 +43,6 @@ using Clock = std::chrono::steady_clock;
 
 enum class Growth { trapped, advanced, reached };
 
-// A bound as a message shows it: whole numbers in full ("1000000", not "1e+06").
-std::string shown(double value) {
-  char text[32];
-  if (value == std::floor(value) && std::abs(value) < 1e15)
-    std::snprintf(text, sizeof text, "%.0f", value);
-  else
-    std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-// Refuses `value` of `key` outside [low, high]: beyond it a query would not finish in
-// reasonable time or memory, or the value means nothing for the search (docs/formats.md).
-void requireRange(PluginParams& params, const std::string& key, double value, double low,
-                  double high, const std::string& unit, const std::string& why = "") {
-  if (value >= low && value <= high) return;
-  const std::string range = low == 0.0
-                                ? "must not be negative or more than " + shown(high)
-                                : "must be at least " + shown(low) + " and at most " + shown(high);
-  params.fail(key, "'" + key + "' " + range + unit + " (got " + shown(value) + ")" +
-                       (why.empty() ? "" : ": " + why));
-}
-
 // Both trees reserve `initial_capacity` nodes at the start of every query: per node the joints
 // (at most kMaxJoints doubles), the parent and the start of its edge, twice. The cap keeps that
 // to about 145 MB; the trees grow past their reservation when a search needs more.
@@ -84,14 +62,15 @@ class RrtConnect : public Planner {
     goal_bias_ = params.number("goal_bias", 0.2);
     if (!(goal_bias_ >= 0.0 && goal_bias_ <= 1.0))
       params.fail("goal_bias", "'goal_bias' must be between 0 and 1");
-    requireRange(params, "restart_after", restart_after_, 1, kMaxRestartAfter, " iterations",
-                 "between restarts the trees keep every node they grow");
-    requireRange(params, "direct_attempts", direct_attempts_, 0, 1000, " goals");
+    params.requireRange("restart_after", restart_after_, 1, kMaxRestartAfter, " iterations",
+                        "between restarts the trees keep every node they grow");
+    params.requireRange("direct_attempts", direct_attempts_, 0, 1000, " goals");
     const size_t node_bytes = 2 * (kMaxJoints * sizeof(double) + sizeof(int) + sizeof(size_t));
-    requireRange(params, "initial_capacity", initial_capacity_, 16, kMaxInitialCapacity, " nodes",
-                 "both trees reserve it at once, " + std::to_string(node_bytes) +
-                     " bytes a node: " + std::to_string(kMaxInitialCapacity) + " is about " +
-                     std::to_string((node_bytes * kMaxInitialCapacity + (1 << 19)) >> 20) + " MB");
+    params.requireRange("initial_capacity", initial_capacity_, 16, kMaxInitialCapacity, " nodes",
+                        "both trees reserve it at once, " + std::to_string(node_bytes) +
+                            " bytes a node: " + std::to_string(kMaxInitialCapacity) + " is about " +
+                            std::to_string((node_bytes * kMaxInitialCapacity + (1 << 19)) >> 20) +
+                            " MB");
   }
 
   PlanningResult plan(const PlanningProblem& problem) override {

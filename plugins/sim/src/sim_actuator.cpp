@@ -4,7 +4,6 @@
 // pulled backwards leaves its piece behind. A fixed physics step makes runs repeatable.
 #include <btBulletDynamicsCommon.h>
 #include <chrono>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
@@ -141,26 +140,19 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
     settle_time_ = params.number("settle_time", 0.3);
     record_rate_ = params.number("record_rate", 30.0);
     real_time_factor_ = params.number("real_time_factor", 0.0);
-    auto within = [&](const char* key, double value, double low, double high, const char* unit,
-                      const char* why) {
-      if (value >= low && value <= high) return;
-      const std::string range =
-          low == 0.0 ? "must not be negative or more than " + shown(high)
-                     : "must be at least " + shown(low) + " and at most " + shown(high);
-      params.fail(key, std::string("'") + key + "' " + range + unit + " (got " + shown(value) +
-                           ")" + (*why ? std::string(": ") + why : ""));
-    };
-    within("time_step", time_step_, kMinTimeStep, 0.02, " s",
-           "every motion is simulated in steps of it: at 1e-4 s the sample move takes about 7 s "
-           "to run, and the time grows without bound as the step shrinks");
-    within("friction", friction_, 0.0, 10.0, "", "");
+    params.requireRange(
+        "time_step", time_step_, kMinTimeStep, 0.02, " s",
+        "every motion is simulated in steps of it: at 1e-4 s the sample move takes about 7 s "
+        "to run, and the time grows without bound as the step shrinks");
+    params.requireRange("friction", friction_, 0.0, 10.0);
     // Real pieces lie between foam and osmium; far beyond, masses and inertias near 0 or
     // infinity overflow the solver's inverse masses into NaN poses.
-    within("density", piece_density_, 10.0, 30000.0, " kg/m^3", "");
-    within("settle_time", settle_time_, 0.0, 10.0, " s", "it is simulated after every motion");
-    within("record_rate", record_rate_, 1.0, 1000.0, " frames/s", "");
-    within("real_time_factor", real_time_factor_, 0.0, 100.0, "",
-           "0 runs as fast as it can; 1 at the wall clock's pace");
+    params.requireRange("density", piece_density_, 10.0, 30000.0, " kg/m^3");
+    params.requireRange("settle_time", settle_time_, 0.0, 10.0, " s",
+                        "it is simulated after every motion");
+    params.requireRange("record_rate", record_rate_, 1.0, 1000.0, " frames/s");
+    params.requireRange("real_time_factor", real_time_factor_, 0.0, 100.0, "",
+                        "0 runs as fast as it can; 1 at the wall clock's pace");
   }
 
   // With a real-time factor, a motion takes its simulated time (divided by the factor) on the
@@ -170,12 +162,6 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
     std::this_thread::sleep_until(
         started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                        std::chrono::duration<double>(simulated / real_time_factor_)));
-  }
-
-  static std::string shown(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
-    return text;
   }
 
   static double volume(const Shape& shape) {

@@ -105,6 +105,8 @@ class SimCamera : public Camera {
   // the table (a gain or a gradient through 0, the camera off the table), and the blur's kernel
   // grows with its sigma, a minute a frame at a sigma of a few hundred pixels.
   void checkVariation(PluginParams& p, double pose_error_deg) const {
+    // Not PluginParams::requireRange: these bounds have no low, only "not negative" said apart,
+    // and their messages read "must be at most HIGH" with %g values.
     auto within = [&](const char* key, double value, double high, const char* unit) {
       if (value < 0.0) p.fail(key, std::string("'") + key + "' must not be negative");
       if (value > high)
