@@ -70,6 +70,21 @@ TEST_F(Ax12TimingDriver, TheDefaultIsComputedAndAnExplicitTimeoutStillFixesIt) {
   EXPECT_THAT(error(", timeout: 0"), HasSubstr("'timeout' must be positive"));
   EXPECT_THAT(error(", host_latency: -0.001"), HasSubstr("'host_latency' must not be negative"));
   EXPECT_THAT(error(", return_delay: 300"), HasSubstr("'return_delay' is a register value"));
+  // Bounds that keep a silent servo's report within seconds, and a run finite.
+  EXPECT_THAT(error(", retries: 1000000000"),
+              HasSubstr("'retries' must not be negative or more than 10"));
+  EXPECT_THAT(error(", timeout: 100"),
+              HasSubstr("'timeout' must not be negative or more than 1 s"));
+  EXPECT_THAT(error(", move_timeout: 1e9"),
+              HasSubstr("'move_timeout' must not be negative or more than 600 s"));
+  EXPECT_THAT(error(", baud: 10"), HasSubstr("'baud' must be at least 7843"));
+}
+
+// With `echo: true` on a circuit that does not echo, the driver waited forever for its own
+// bytes; now it waits no longer than a reply would, and the servo is reported silent (its
+// reply was taken for the echo).
+TEST_F(Ax12TimingDriver, EchoOnACircuitThatDoesNotEchoEndsInsteadOfHanging) {
+  EXPECT_THAT(error(", echo: true"), HasSubstr("does not answer"));
 }
 
 // The old fixed 20 ms never waited this long; the computed timeout (34.2 ms for a read once

@@ -27,7 +27,8 @@ class StructureGuard final : public YAML::EventHandler {
  public:
   explicit StructureGuard(const YamlReader& reader) : reader_(reader) {}
 
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override { start_ = mark; }
+  const YAML::Mark& start() const { return start_; }
   void OnDocumentEnd() override {}
   void OnAnchor(const YAML::Mark&, const std::string& name) override { anchor_name_ = name; }
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
@@ -113,6 +114,7 @@ class StructureGuard final : public YAML::EventHandler {
   }
 
   const YamlReader& reader_;
+  YAML::Mark start_;
   std::string anchor_name_;  // announced just before the node it names
   std::vector<Open> open_;
   std::unordered_map<YAML::anchor_t, Anchor> anchors_;
@@ -217,26 +219,25 @@ YAML::Node YamlReader::parse(const std::string& text) const {
   if (text.size() > kMaxFileBytes)
     throw ConfigError(file_, 0, 0, "text is too large for a YAML input");
   requireUtf8(*this, text);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    // Only aliases can make a tree that no walk finishes, or one far larger than its text: the
-    // guard reads the events of text that has anchors or aliases before any tree is built.
-    // Text without them is parsed once.
-    if (text.find_first_of("&*") != std::string::npos) {
+    {
+      // The guard reads the first document's events before any tree is built (aliases can
+      // make a tree no walk finishes); one more call says whether a second document follows.
+      // Not YAML::LoadAll: on some malformed text it parses empty documents without end.
       std::istringstream in(text);
       YAML::Parser parser(in);
-      while (true) {
-        StructureGuard guard(*this);
-        if (!parser.HandleNextDocument(guard)) break;
-      }
+      StructureGuard guard(*this);
+      parser.HandleNextDocument(guard);
+      StructureGuard second(*this);
+      if (parser.HandleNextDocument(second))
+        fail(second.start(), "a second YAML document ('---'): a file holds one document");
     }
-    documents = YAML::LoadAll(text);
+    // Parsed a second time: the tree builder yaml-cpp uses is private, and only it sets marks.
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   }
-  if (documents.size() > 1)
-    fail(documents[1].Mark(), "a second YAML document ('---'): a file holds one document");
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   rejectDuplicateKeys(*this, root, 0);
   return root;
 }

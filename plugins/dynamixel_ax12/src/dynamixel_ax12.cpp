@@ -70,12 +70,15 @@ class Ax12Actuator : public Actuator {
     if (bus.port.empty())
       p.fail("port", "missing required parameter 'port' (the serial device, such as /dev/ttyUSB0)");
     const int baud = p.integer("baud", 1000000);
-    if (baud <= 0) p.fail("baud", "'baud' must be positive");
+    // The AX-12's rates run from 7843 to 1,000,000 baud; the bounds below keep a silent
+    // servo's report, (retries + 1) tries of at most a second each, within seconds.
+    p.requireRange("baud", baud, 7843, 1000000, " bits/s");
     bus.baud = static_cast<unsigned>(baud);
     if (p.node("timeout")) {  // else 0: computed for each packet
       bus.timeout = p.number("timeout", 0.0);
       if (bus.timeout <= 0)
         p.fail("timeout", "'timeout' must be positive (leave it out to have it computed)");
+      p.requireRange("timeout", bus.timeout, 0.0, 1.0, " s");
     }
     bus.host_latency = p.number("host_latency", kDefaultHostLatency);
     bus.retries = p.integer("retries", 2);
@@ -87,12 +90,19 @@ class Ax12Actuator : public Actuator {
     time_scale_ = p.number("time_scale", 1.0);
     if (bus.retries < 0) p.fail("retries", "'retries' must not be negative");
     if (bus.host_latency < 0) p.fail("host_latency", "'host_latency' must not be negative");
+    p.requireRange("retries", bus.retries, 0, 10, "");
+    p.requireRange("host_latency", bus.host_latency, 0.0, 1.0, " s");
     if (return_delay_ < 0 || return_delay_ > kMaxReturnDelay)
       p.fail("return_delay", "'return_delay' is a register value, 0..254 (2 us a unit)");
     if (speed_limit_ <= 0 || tolerance_ <= 0 || move_timeout_ <= 0 || time_scale_ <= 0)
       p.fail(
           "speed_limit",
           "'speed_limit', 'position_tolerance', 'move_timeout' and 'time_scale' must be positive");
+    p.requireRange("speed_limit", speed_limit_, 0.0, 12.0, " rad/s",
+                   "the AX-12 turns at most 114 rpm");
+    p.requireRange("position_tolerance", tolerance_, 0.0, 0.5, " rad");
+    p.requireRange("move_timeout", move_timeout_, 0.0, 600.0, " s");
+    p.requireRange("time_scale", time_scale_, 0.0, 100.0, "");
     readJoints(p);
     bus_ = std::make_unique<SerialBus>(bus);
     try {

@@ -104,7 +104,13 @@ void SerialBus::send(const Bytes& packet) {
   if (options_.echo) {  // read back our own bytes so they are not taken for a reply
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeoutFor(packet, 0));
     Bytes echoed;
-    while (echoed.size() < packet.size() && Clock::now() < deadline) {
+    while (echoed.size() < packet.size()) {
+      // read_some blocks: wait for bytes no longer than the deadline (a circuit that does
+      // not echo would otherwise hang here forever).
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      pollfd fd{port_.native_handle(), POLLIN, 0};
+      if (left.count() <= 0 || ::poll(&fd, 1, static_cast<int>(left.count())) != 1) break;
       boost::system::error_code error;
       const std::size_t n =
           port_.read_some(asio::buffer(scratch_.data(), packet.size() - echoed.size()), error);
