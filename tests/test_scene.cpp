@@ -40,8 +40,8 @@ struct SceneTest : ::testing::Test {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_THAT(e.what(), HasSubstr(message));
       // Line 0 is the whole file: "file: message", with no position.
-      EXPECT_THAT(e.what(), HasSubstr(line > 0 ? file + ":" + std::to_string(line) + ":"
-                                               : file + ": "));
+      EXPECT_THAT(e.what(),
+                  HasSubstr(line > 0 ? file + ":" + std::to_string(line) + ":" : file + ": "));
     }
   }
   std::string replaced(const std::string& from, const std::string& to) {

@@ -66,8 +66,9 @@ const char* toString(Shape::Kind kind) {
 }
 
 ConfigError::ConfigError(const std::string& file, int line, int column, const std::string& what)
-    : Error(line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what
-                     : file + ": " + what),
+    : Error(line > 0
+                ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what
+                : file + ": " + what),
       file_(file),
       line_(line) {}
 
