@@ -16,6 +16,17 @@ option(MANIP_BUILD_TESTS "Build the tests" ON)
 option(MANIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(MANIP_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh), everything instrumented" OFF)
 
+# Each target's sources compile in batches of 16, one translation unit a batch, so Eigen's and
+# the framework's headers are parsed and their templates instantiated once a batch instead of
+# once a file: a whole build takes about 40% less time (docs/results.md). For quick rebuilds
+# of one file while editing, configure with -DCMAKE_UNITY_BUILD=OFF.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

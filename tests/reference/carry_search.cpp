@@ -20,7 +20,6 @@ constexpr double kConnectRadius = 0.10;      // m, the longest push that joins t
 constexpr int kConnectTries = 3;             // nearest nodes of the other tree tried
 constexpr double kSameConfiguration = 1e-6;  // rad: an IK point that is a node's configuration
 
-Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 Eigen::Vector2d position(const PlanarPose& pose) { return {pose.x, pose.y}; }
 
 // The poses after motion.start, in order: the first turn, the push, the last turn. `first` is

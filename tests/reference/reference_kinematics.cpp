@@ -14,7 +14,6 @@ constexpr double kHeadingNoise = 1e-9;            // rad, below this the heading
 // a - b wrapped into [-pi, pi].
 double angleBetween(double a, double b) { return std::remainder(a - b, 2.0 * M_PI); }
 
-Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
 struct Measured {

@@ -4,12 +4,16 @@
 // built against, one segment at a time.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "manip/arm_model.hpp"
 #include "manip/types.hpp"
 
 namespace manip::reference {
+
+// The unit vector at `angle` from the x axis.
+inline Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 // Closed-form inverse kinematics of a planar arm with three revolute joints about z. The link
 // lengths, the angles of the links at q = 0 and the joints' senses are measured from
