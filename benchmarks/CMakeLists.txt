@@ -5,7 +5,8 @@ target_compile_definitions(manip_benchmarks PRIVATE MANIP_SOURCE_DIR="${PROJECT_
     MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
 set_target_properties(manip_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-add_executable(manip_bench manip_bench.cpp bench_setup.cpp bench_report.cpp)
+add_executable(manip_bench manip_bench.cpp bench_setup.cpp bench_report.cpp startup.cpp)
+add_dependencies(manip_bench manip_cli)  # its start-up line times the manip beside it
 target_link_libraries(manip_bench PRIVATE manip manip_apps_common Boost::program_options)
 target_include_directories(manip_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # An installed manip-bench finds its default config and scenarios from its own folder.

@@ -141,7 +141,7 @@ std::vector<Setup> makeSetups(const std::string& config_file,
       config.roles["planner"] = planner.entry;
       Setup setup;
       setup.name = planner.name + "/" + world.name;
-      setup.robot = Robot::create(std::move(config));
+      setup.robot = Robot::create(std::move(config), RobotUse::planning);
       setup.grasper = std::make_unique<Grasper>(*setup.robot, options);
       setup.recheck_world = recheckWorld(*setup.robot);
       setup.recheck_rule = recheckRule(*setup.robot);

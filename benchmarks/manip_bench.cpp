@@ -9,6 +9,7 @@
 //   build/bin/manip-bench --planners 'native,my_planner,ompl{planner: BiTRRT}' --collision bullet
 //   build/bin/manip-bench --shard 1/4 --out s1 ...   (a quarter of the runs: one machine's part)
 //   build/bin/manip-bench --merge s1 s2 s3 s4 --out all   (the table of all the shards' runs)
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "cli.hpp"
 #include "manip/check/path_recheck.hpp"
 #include "manip/grasper.hpp"
+#include "startup.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -120,6 +122,45 @@ std::vector<bench::Run> runSuite(const po::variables_map& vm) {
   return results;
 }
 
+// The first scene file of the suite's folder, the one whose plan the start-up line times.
+fs::path firstScenario(const std::string& folder) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  return *std::min_element(files.begin(), files.end());
+}
+
+// Start-up beside planning, what a script that calls `manip` once a scene waits for: whole
+// processes of the `manip` beside this program. A failure to measure is said in the line; it
+// must not lose the runs already made.
+std::string startupLine(const po::variables_map& vm, int runs) {
+  const fs::path scene = firstScenario(vm["scenarios"].as<std::string>());
+  try {
+    const fs::path tool = fs::read_symlink("/proc/self/exe").parent_path() / "manip";
+    return bench::startupLine(
+        bench::measureStartup(tool, vm["config"].as<std::string>(), scene.string(), runs),
+        scene.stem().string());
+  } catch (const std::exception& e) {
+    return std::string("start-up: not measured (") + e.what() + ")";
+  }
+}
+
+void writeOutputs(const po::variables_map& vm, const std::vector<bench::Run>& results,
+                  const std::string& startup, bool merging, double seconds) {
+  const fs::path out = vm["out"].as<std::string>();
+  fs::create_directories(out);
+  std::ofstream(out / "results.md")
+      << bench::table(results, true) << (startup.empty() ? "" : "\n" + startup + "\n");
+  std::ofstream(out / "plot.svg") << bench::plotSvg(results);
+  std::ofstream(out / "runs.tsv") << bench::runsTsv(results);
+  // A campaign's database is made from the shards' own logs (each names its machine).
+  if (!merging)
+    std::ofstream(out / "ompl.log") << bench::omplLog(
+        results, "manip_suite", vm["time-limit"].as<double>(), vm["seed"].as<unsigned>(), seconds);
+  std::cerr << "manip-bench: wrote " << (out / "results.md").string() << ", plot.svg, "
+            << (merging ? "" : "ompl.log, ") << "runs.tsv\n";
+}
+
 // The runs of several --out folders (a campaign's shards), each run once.
 std::vector<bench::Run> mergeRuns(const std::vector<std::string>& folders) {
   std::vector<bench::Run> all;
@@ -161,16 +202,22 @@ int main(int argc, char** argv) {
       "i/n: run every n-th run, starting with the i-th")(
       "merge", po::value<std::vector<std::string>>()->multitoken(),
       "instead of running: summarise the runs.tsv of these --out folders (a campaign's shards)")(
-      "out", po::value<std::string>(), "folder for results.md, plot.svg, ompl.log and runs.tsv");
+      "out", po::value<std::string>(), "folder for results.md, plot.svg, ompl.log and runs.tsv")(
+      "startup-runs", po::value<int>()->default_value(5),
+      "whole `manip check-config` and `manip plan` processes timed for the start-up line (0: "
+      "none; the first shard only)");
   try {
     po::variables_map vm;
     if (!cli::parseCommandLine(argc, argv, options, vm)) return 0;
     const bool merging = vm.count("merge") > 0;
     if (merging)
-      for (const char* option :
-           {"config", "scenarios", "planners", "collision", "runs", "seed", "time-limit", "shard"})
+      for (const char* option : {"config", "scenarios", "planners", "collision", "runs", "seed",
+                                 "time-limit", "shard", "startup-runs"})
         if (vm.count(option) && !vm[option].defaulted())
           throw Error(std::string("--merge takes only --out, not --") + option);
+    const int startup_runs = vm["startup-runs"].as<int>();
+    if (startup_runs < 0 || startup_runs > 1000)
+      throw Error("--startup-runs must be between 0 and 1000");
     const auto started = std::chrono::steady_clock::now();
     const std::vector<bench::Run> results =
         merging ? mergeRuns(vm["merge"].as<std::vector<std::string>>()) : runSuite(vm);
@@ -180,20 +227,11 @@ int main(int argc, char** argv) {
     int recheck_failures = 0;
     for (const auto& run : results) recheck_failures += run.solved && !run.recheck_passed;
     std::cout << "re-check failures: " << recheck_failures << " of " << results.size() << " runs\n";
-    if (vm.count("out")) {
-      const fs::path out = vm["out"].as<std::string>();
-      fs::create_directories(out);
-      std::ofstream(out / "results.md") << bench::table(results, true);
-      std::ofstream(out / "plot.svg") << bench::plotSvg(results);
-      std::ofstream(out / "runs.tsv") << bench::runsTsv(results);
-      // A campaign's database is made from the shards' own logs (each names its machine).
-      if (!merging)
-        std::ofstream(out / "ompl.log")
-            << bench::omplLog(results, "manip_suite", vm["time-limit"].as<double>(),
-                              vm["seed"].as<unsigned>(), seconds);
-      std::cerr << "manip-bench: wrote " << (out / "results.md").string() << ", plot.svg, "
-                << (merging ? "" : "ompl.log, ") << "runs.tsv\n";
-    }
+    const bool times_startup =
+        !merging && startup_runs > 0 && vm["shard"].as<std::string>().starts_with("1/");
+    const std::string startup = times_startup ? startupLine(vm, startup_runs) : "";
+    if (!startup.empty()) std::cout << startup << "\n";
+    if (vm.count("out")) writeOutputs(vm, results, startup, merging, seconds);
     return recheck_failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "manip-bench: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include "manip/collision_world.hpp"
 #include "manip/motion_constraint.hpp"
 #include "manip/planner.hpp"
+#include "manip/robot.hpp"
 #include "scenes.hpp"
 #include "test_support.hpp"
 
@@ -42,6 +43,19 @@ const std::vector<JointVector>& configurations() {
   }();
   return all;
 }
+
+// Loading the default robot config within one process: parsing the config and the URDF and
+// creating each plugin. The plugin libraries are mapped by the first load and stay, so this is
+// the part of start-up a program pays on every load; the dynamic linking the first one pays is
+// in manip-bench's start-up line (whole processes).
+void robotLoad(benchmark::State& state, RobotUse use) {
+  const std::string config = (test::sourceDir() / "config/handeye_sim.yaml").string();
+  for (auto _ : state) benchmark::DoNotOptimize(Robot::load(config, use));
+}
+void BM_RobotLoad(benchmark::State& state) { robotLoad(state, RobotUse::everything); }
+void BM_RobotLoadForPlanning(benchmark::State& state) { robotLoad(state, RobotUse::planning); }
+BENCHMARK(BM_RobotLoad)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RobotLoadForPlanning)->Unit(benchmark::kMicrosecond);
 
 void BM_ForwardKinematicsAllLinks(benchmark::State& state) {
   std::vector<Eigen::Isometry3d> frames;

@@ -20,9 +20,23 @@ add_library(manip_test_support STATIC support/run_command.cpp)
 target_include_directories(manip_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(manip_test_support PUBLIC MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The sanitizer tree (MANIP_SANITIZE with gcc, or MANIP_FUZZ with clang, as CI builds it) runs
+# the tests that exercise memory. It leaves out the whole-program runs that only repeat the
+# plain build's: an install and an out-of-tree build, tic-tac-toe sessions on the command line,
+# the browser viewer and the arm family (whose time limits would decide what it compares).
+if(MANIP_SANITIZE OR MANIP_FUZZ)
+  set(MANIP_SANITIZED ON)
+endif()
 # The tests themselves build at -O1, in half the time: the code they exercise is the
-# framework's and the plugins', optimised as users get it.
-target_compile_options(manip_test_support PUBLIC $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+# framework's and the plugins', optimised as users get it. Instrumented for the sanitizers,
+# at -O0, which halves their build again (they were half of that tree's build time).
+if(MANIP_SANITIZED)
+  set(MANIP_TEST_OPTIMISATION -O0)
+else()
+  set(MANIP_TEST_OPTIMISATION -O1)
+endif()
+target_compile_options(manip_test_support PUBLIC
+  $<$<CONFIG:Release,RelWithDebInfo>:${MANIP_TEST_OPTIMISATION}>)
 target_link_libraries(manip_test_support PUBLIC manip GTest::gtest_main GTest::gmock)
 add_executable(manip_test_pch support/pch_anchor.cpp)
 target_link_libraries(manip_test_pch PRIVATE manip_test_support)
@@ -52,13 +66,6 @@ manip_add_test(test_parameter_ranges SOURCES test_parameter_ranges.cpp)
 manip_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli manip_cli)
 
-# The sanitizer tree (MANIP_SANITIZE with gcc, or MANIP_FUZZ with clang, as CI builds it) runs
-# the tests that exercise memory. It leaves out the whole-program runs that only repeat the
-# plain build's: an install and an out-of-tree build, tic-tac-toe sessions on the command line,
-# the browser viewer and the arm family (whose time limits would decide what it compares).
-if(MANIP_SANITIZE OR MANIP_FUZZ)
-  set(MANIP_SANITIZED ON)
-endif()
 
 # Installs into a temporary prefix and builds an out-of-tree plugin with find_package(manip).
 if(NOT MANIP_SANITIZED)
@@ -83,13 +90,13 @@ if(NOT MANIP_SANITIZED)
   manip_add_test(test_planner_allocations SOURCES test_planner_allocations.cpp)
 endif()
 manip_add_test(test_grasper SOURCES test_grasper.cpp)
-manip_add_test(test_relocation SOURCES test_relocation.cpp COST 40)
+manip_add_test(test_relocation SOURCES test_relocation.cpp COST 70)
 manip_add_test(test_deliveries SOURCES test_deliveries.cpp)
 manip_add_test(test_grasper_errors SOURCES test_grasper_errors.cpp)
-manip_add_test(test_scene SOURCES test_scene.cpp)
+manip_add_test(test_scene SOURCES test_scene.cpp COST 30)
 manip_add_test(test_docs SOURCES test_docs.cpp)
 manip_add_test(test_readme_snippet SOURCES test_readme_snippet.cpp)
-manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_core COST 60)
+manip_add_test(test_tictactoe SOURCES test_tictactoe.cpp LIBRARIES tictactoe_core COST 90)
 if(NOT MANIP_SANITIZED)
 manip_add_test(test_tictactoe_cli SOURCES test_tictactoe_cli.cpp LIBRARIES tictactoe_core COST 15)
 add_dependencies(test_tictactoe_cli tictactoe)

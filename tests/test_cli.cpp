@@ -7,6 +7,7 @@
 #include "test_support.hpp"
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace manip {
 namespace {
@@ -95,6 +96,7 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
   const auto arm = test::loadArm();
   const auto empty = test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, arm.get());
   const std::vector<std::string> names = {"grasp", "deliver", "disengage"};
+  const std::vector<PhaseKind> kinds = {PhaseKind::grasp, PhaseKind::deliver, PhaseKind::disengage};
   GraspResult printed;
   for (size_t p = 0; p < 3; ++p) {
     const auto& phase = json["phases"][p];
@@ -103,7 +105,7 @@ TEST(Cli, PlanJsonIsOneObjectWhosePathsPassTheRecheck) {
     Path path;
     for (const auto& point : phase["path"])
       path.push_back((JointVector(3) << point[0], point[1], point[2]).finished());
-    printed.phases.push_back({names[p], phase.value("object", ""), path, 0.0, {}});
+    printed.phases.push_back({kinds[p], phase.value("object", ""), path, 0.0, {}});
   }
   for (const std::string& problem :
        check::recheckResult(*arm, *empty, scene, *scene.request, printed, 0.0005))
@@ -128,6 +130,27 @@ TEST(Cli, RunReportsWhereObjectsEndedAndRecordsAReplay) {
   ASSERT_GT(recorded["frames"].size(), 30u);
   EXPECT_EQ(recorded["frames"].back()["links"].size(), 4u);
   EXPECT_EQ(recorded["events"].back()["ok"], true);
+}
+
+// The libraries a command maps, as the dynamic linker reports them (LD_DEBUG=files).
+std::string librariesLoadedBy(const std::string& command) {
+  return test::runCommand("LD_DEBUG=files " + command + " 2>&1 >/dev/null | grep 'file='").output;
+}
+
+TEST(Cli, PlanningLoadsNeitherTheActuatorNorTheCameraAndRunLoadsBoth) {
+  const std::string args = sampleScene() + " --config " + config("handeye_sim.yaml");
+  const std::string planned = librariesLoadedBy(manipTool() + " plan " + args);
+  EXPECT_THAT(planned, HasSubstr("libmanip_plugin_rrt_connect.so"));
+  EXPECT_THAT(planned, HasSubstr("libmanip_plugin_cbracket.so"));
+  EXPECT_THAT(planned, Not(HasSubstr("libmanip_plugin_sim.so")));
+  EXPECT_THAT(planned, Not(HasSubstr("libmanip_plugin_sim_camera.so")));
+  EXPECT_THAT(planned, Not(HasSubstr("libopencv_core")));
+  const std::string ran = librariesLoadedBy(manipTool() + " run " + args);
+  EXPECT_THAT(ran, HasSubstr("libmanip_plugin_sim.so"));
+  EXPECT_THAT(ran, HasSubstr("libmanip_plugin_sim_camera.so"));
+  const std::string checked =
+      librariesLoadedBy(manipTool() + " check-config " + config("handeye_sim.yaml"));
+  EXPECT_THAT(checked, HasSubstr("libmanip_plugin_sim_camera.so"));
 }
 
 TEST(Cli, ExitStatusOneForAFailedRequestTwoForBadInput) {

@@ -94,7 +94,7 @@ TEST_P(BoardDeliveries, PlaceTheNextPiece) {
     ASSERT_TRUE(result.ok) << "seed " << seed << ": " << toString(result.error) << " at "
                            << result.failed_step << ": " << result.message;
     ASSERT_EQ(result.phases.size(), 3u);
-    EXPECT_EQ(result.phases[1].name, "deliver");
+    EXPECT_EQ(result.phases[1].kind, PhaseKind::deliver);
   }
 }
 

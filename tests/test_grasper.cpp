@@ -90,7 +90,7 @@ TEST_P(GrasperTest, SweepClearsTheBoard) {
   const GraspResult result = Grasper(*robot).run(scene, sweep);
   ASSERT_TRUE(result.ok) << result.message;
   ASSERT_EQ(result.phases.size(), 3u);
-  EXPECT_EQ(result.phases[1].name, "sweep");
+  EXPECT_EQ(result.phases[1].kind, PhaseKind::sweep);
   // The board: a 3 x 3 grid of 75 mm squares centred at (0.23, -0.23), turned 45 degrees.
   for (const auto& seen : result.objects) {
     const double dx = seen.pose.x - 0.23, dy = seen.pose.y + 0.23;
@@ -112,9 +112,9 @@ TEST_P(GrasperTest, PlanOnlyRequestsPlanWithoutMoving) {
   const GraspResult movable = grasper.run(scene, check);
   ASSERT_TRUE(movable.ok) << movable.message;
   ASSERT_EQ(movable.phases.size(), 3u);
-  EXPECT_EQ(movable.phases[0].name, "grasp");
-  EXPECT_EQ(movable.phases[1].name, "deliver");
-  EXPECT_EQ(movable.phases[2].name, "disengage");
+  EXPECT_EQ(movable.phases[0].kind, PhaseKind::grasp);
+  EXPECT_EQ(movable.phases[1].kind, PhaseKind::deliver);
+  EXPECT_EQ(movable.phases[2].kind, PhaseKind::disengage);
   check.type = RequestType::check_graspable;
   const GraspResult graspable = grasper.plan(scene, check);
   ASSERT_TRUE(graspable.ok);
@@ -227,9 +227,11 @@ TEST_F(GrasperSimulation, ExecutesAPlanMadeEarlier) {
   EXPECT_EQ(ran.planning_time, planned.planning_time);
   ASSERT_EQ(ran.phases.size(), planned.phases.size());
   for (size_t i = 0; i < ran.phases.size(); ++i) {
-    ASSERT_EQ(ran.phases[i].path.size(), planned.phases[i].path.size()) << ran.phases[i].name;
+    ASSERT_EQ(ran.phases[i].path.size(), planned.phases[i].path.size())
+        << toString(ran.phases[i].kind);
     for (size_t k = 0; k < ran.phases[i].path.size(); ++k)
-      EXPECT_EQ(ran.phases[i].path[k], planned.phases[i].path[k]) << ran.phases[i].name << " " << k;
+      EXPECT_EQ(ran.phases[i].path[k], planned.phases[i].path[k])
+          << toString(ran.phases[i].kind) << " " << k;
   }
   EXPECT_THAT(ran.message, HasSubstr("moved p to"));
   bool seen = false;
@@ -300,7 +302,7 @@ TEST_F(GrasperSimulation, RevalidatesAPlanOnTheTableAsSeen) {
   // A piece where the carry passes, halfway along it.
   const Phase* deliver = nullptr;
   for (const Phase& phase : planned.phases)
-    if (phase.name == "deliver") deliver = &phase;
+    if (phase.kind == PhaseKind::deliver) deliver = &phase;
   ASSERT_NE(deliver, nullptr);
   const PlanarPose halfway = robot->arm().toolPose(deliver->path[deliver->path.size() / 2]);
   Scene blocked = scene;

@@ -376,31 +376,34 @@ TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
     result.phases = phases;
     return check::recheckResult(robot_->arm(), *empty, table, request, result, 0.0005, rule);
   };
-  EXPECT_EQ(judged({{"deliver", "piece", push, 0.0, {}}}), std::vector<std::string>{});
+  EXPECT_EQ(judged({{PhaseKind::deliver, "piece", push, 0.0, {}}}), std::vector<std::string>{});
   // 30 deg off the fingers keeps the data sheet's 40 deg; a rule of 20 deg (a config's
   // tighter bound, as manip-bench passes it) rejects it.
-  EXPECT_EQ(judged({{"deliver", "piece", sideways, 0.0, {}}}), std::vector<std::string>{});
-  const auto pushed_off =
-      judged({{"deliver", "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}});
+  EXPECT_EQ(judged({{PhaseKind::deliver, "piece", sideways, 0.0, {}}}), std::vector<std::string>{});
+  const auto pushed_off = judged(
+      {{PhaseKind::deliver, "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}});
   ASSERT_EQ(pushed_off.size(), 1u);
   EXPECT_EQ(pushed_off[0].rfind("piece deliver: c-bracket rule broken", 0), 0u) << pushed_off[0];
   check::PushRule tight;
   tight.max_deviation = 20 * kDeg;
-  const auto too_far_off = judged({{"deliver", "piece", sideways, 0.0, {}}}, tight);
+  const auto too_far_off = judged({{PhaseKind::deliver, "piece", sideways, 0.0, {}}}, tight);
   ASSERT_EQ(too_far_off.size(), 1u);
   EXPECT_EQ(too_far_off[0].rfind("piece deliver: c-bracket rule broken", 0), 0u) << too_far_off[0];
   // The same straight push without the piece attached: the back plate runs into it.
-  const auto not_carried = judged({{"rest", "piece", push, 0.0, {}}});
+  const auto not_carried = judged({{PhaseKind::rest, "piece", push, 0.0, {}}});
   ASSERT_EQ(not_carried.size(), 1u);
   EXPECT_EQ(not_carried[0].rfind("piece rest: collision", 0), 0u) << not_carried[0];
   // A hand that may carry any way (no rule): only collisions count.
-  EXPECT_EQ(judged({{"deliver", "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}},
-                   std::nullopt),
-            std::vector<std::string>{});
+  EXPECT_EQ(
+      judged(
+          {{PhaseKind::deliver, "piece", ikPath(line(kStart, 50 * kDeg, 10 * kMm), 45), 0.0, {}}},
+          std::nullopt),
+      std::vector<std::string>{});
   // A sweep pushes the movable piece on purpose: neither it nor the way back counts it. A fixed
   // piece in the way is reported in both.
   const Path back(push.rbegin(), push.rend());
-  const std::vector<Phase> swept = {{"sweep", "", push, 0.0, {}}, {"disengage", "", back, 0.0, {}}};
+  const std::vector<Phase> swept = {{PhaseKind::sweep, "", push, 0.0, {}},
+                                    {PhaseKind::disengage, "", back, 0.0, {}}};
   EXPECT_EQ(judged(swept), std::vector<std::string>{});
   table.objects.front().movable = false;
   const auto fixed = judged(swept);
@@ -409,23 +412,25 @@ TEST_F(RealArm, RecheckResultJudgesEachPhaseWhereThePiecesStand) {
   EXPECT_EQ(fixed[1].rfind("piece disengage: collision", 0), 0u) << fixed[1];
   table.objects.front().movable = true;
   // A carry of an object the table does not hold is named, not thrown over.
-  EXPECT_EQ(judged({{"deliver", "ghost", push, 0.0, {}}}),
+  EXPECT_EQ(judged({{PhaseKind::deliver, "ghost", push, 0.0, {}}}),
             std::vector<std::string>{"ghost deliver: the table has no object 'ghost'"});
   // A phase without waypoints is named, not read past its end.
-  EXPECT_EQ(judged({{"deliver", "piece", {}, 0.0, {}}}),
+  EXPECT_EQ(judged({{PhaseKind::deliver, "piece", {}, 0.0, {}}}),
             std::vector<std::string>{"piece deliver: the phase has no waypoints"});
   // Two phases that do not meet: the arm would jump between them.
   table.objects.clear();
   Path away = {push.back(), push.back() + JointVector::Constant(3, 0.01)};
   Path elsewhere = {push.back() + JointVector::Constant(3, 0.02), push.back()};
-  const auto jumped = judged({{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}});
+  const auto jumped =
+      judged({{PhaseKind::rest, "", away, 0.0, {}}, {PhaseKind::rest, "", elsewhere, 0.0, {}}});
   ASSERT_EQ(jumped.size(), 1u);
   EXPECT_NE(jumped[0].find("rest: starts 0.010000 rad from where the phase before ended"),
             std::string::npos)
       << jumped[0];
   elsewhere.front() = away.back();
-  EXPECT_EQ(judged({{"rest", "", away, 0.0, {}}, {"rest", "", elsewhere, 0.0, {}}}),
-            std::vector<std::string>{});
+  EXPECT_EQ(
+      judged({{PhaseKind::rest, "", away, 0.0, {}}, {PhaseKind::rest, "", elsewhere, 0.0, {}}}),
+      std::vector<std::string>{});
 }
 
 }  // namespace

@@ -96,7 +96,8 @@ TEST(FarObjects, ChangeNothingAboutAPlan) {
   ASSERT_TRUE(with.ok) << with.message;
   ASSERT_EQ(with.phases.size(), without.phases.size());
   for (std::size_t i = 0; i < with.phases.size(); ++i) {
-    ASSERT_EQ(with.phases[i].path.size(), without.phases[i].path.size()) << with.phases[i].name;
+    ASSERT_EQ(with.phases[i].path.size(), without.phases[i].path.size())
+        << toString(with.phases[i].kind);
     for (std::size_t k = 0; k < with.phases[i].path.size(); ++k)
       EXPECT_TRUE(with.phases[i].path[k].isApprox(without.phases[i].path[k]));
   }

@@ -64,10 +64,10 @@ TEST_P(ReferenceScenes, SolvesAndPassesTheRecheck) {
   std::cout << GetParam() << ": " << seconds << " s, " << result.message << "\n";
   ASSERT_TRUE(result.ok) << result.message;
   ASSERT_EQ(result.phases.size(), 4u);
-  EXPECT_EQ(result.phases[0].name, "grasp");
-  EXPECT_EQ(result.phases[1].name, "deliver");
-  EXPECT_EQ(result.phases[2].name, "disengage");
-  EXPECT_EQ(result.phases[3].name, "rest");
+  EXPECT_EQ(result.phases[0].kind, PhaseKind::grasp);
+  EXPECT_EQ(result.phases[1].kind, PhaseKind::deliver);
+  EXPECT_EQ(result.phases[2].kind, PhaseKind::disengage);
+  EXPECT_EQ(result.phases[3].kind, PhaseKind::rest);
   for (const std::string& problem :
        check::recheckResult(robot->arm(), *empty, scene, request, result, 0.002, check::PushRule{}))
     ADD_FAILURE() << problem;

@@ -246,7 +246,7 @@ TEST_F(Relocating, TheLastCornerIsReachedBySettingThePieceDownOnTheWay) {
   EXPECT_THAT(planned.message, HasSubstr("taken again from another side"));
   std::vector<std::string> names;
   for (const Phase& phase : planned.phases) {
-    names.push_back(phase.name);
+    names.push_back(toString(phase.kind));
     EXPECT_EQ(phase.object, corner_request.object);
   }
   EXPECT_EQ(names, (std::vector<std::string>{"grasp", "deliver", "grasp", "deliver", "disengage"}));
@@ -319,7 +319,7 @@ TEST_F(Relocating, AFarCornerPastACrowdedRowIsReachedByNudgingAPieceOutwards) {
   ASSERT_GE(planned.phases.size(), 3u);
   const Phase& push = planned.phases[1];
   EXPECT_EQ(planned.phases[0].object, nudged.object);
-  EXPECT_EQ(push.name, "deliver");
+  EXPECT_EQ(push.kind, PhaseKind::deliver);
   EXPECT_EQ(push.object, nudged.object);
   EXPECT_EQ(push.planning_time, 0.0);
   const PlanarPose push_start = robot->arm().toolPose(push.path.front());

@@ -54,7 +54,7 @@ nlohmann::json resultJson(const ArmModel& arm, const GraspResult& result, bool e
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : phase.path) path.push_back(joints(q));
     const PlanningStatistics& stats = phase.statistics;
-    phases.push_back({{"name", phase.name},
+    phases.push_back({{"name", toString(phase.kind)},
                       {"object", phase.object},
                       {"path", path},
                       {"planning_time_s", phase.planning_time},
@@ -154,7 +154,8 @@ void Replay::addResult(const GraspResult& result) {
       const Eigen::Vector3d p = arm_.toolFrame(q).translation();
       points.push_back({p.x(), p.y()});
     }
-    tool_paths.push_back({{"name", phase.name}, {"object", phase.object}, {"points", points}});
+    tool_paths.push_back(
+        {{"name", toString(phase.kind)}, {"object", phase.object}, {"points", points}});
   }
   json_["events"].push_back(
       {{"t", lastTime()},

@@ -130,7 +130,10 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
   const manip::Scene scene = manip::Scene::load(scene_file);
   if (!scene.request)
     throw manip::ConfigError(scene_file, 1, 1, "the scene has no 'request' to plan");
-  const auto robot = manip::Robot::load(vm["config"].as<std::string>());
+  // Planning alone loads no actuator nor camera (nor their libraries).
+  const auto robot =
+      manip::Robot::load(vm["config"].as<std::string>(),
+                         execute ? manip::RobotUse::everything : manip::RobotUse::planning);
   manip::Grasper grasper(*robot);
   manip::Replay replay(robot->arm(), scene);
   manip::GraspResult result;
@@ -160,7 +163,7 @@ int planOrRun(const std::vector<std::string>& args, bool execute) {
                 result.message.c_str());
     if (!result.ok) std::printf("  failed at: %s\n", result.failed_step.c_str());
     for (const auto& phase : result.phases)
-      std::printf("  %-10s %3zu waypoints, planned in %.3f ms\n", phase.name.c_str(),
+      std::printf("  %-10s %3zu waypoints, planned in %.3f ms\n", toString(phase.kind),
                   phase.path.size(), phase.planning_time * 1e3);
     std::printf(
         "  planning time %.3f ms%s\n", result.planning_time * 1e3,

@@ -15,9 +15,9 @@
 namespace manip::reference {
 namespace {
 
-Phase phase(const std::string& name, const std::string& object, Path path) {
+Phase phase(PhaseKind kind, const std::string& object, Path path) {
   Phase made;
-  made.name = name;
+  made.kind = kind;
   made.object = object;
   made.path = std::move(path);
   return made;
@@ -218,9 +218,10 @@ bool MovePlanner::finish(const CarrySolution& solution, GraspResult& result) {
     if (!rest) return false;
   }
   const std::string& object = request_.object;
-  result.phases = {phase("grasp", object, *hold.grasp), phase("deliver", object, solution.path),
-                   phase("disengage", object, *retreat)};
-  if (rest) result.phases.push_back(phase("rest", "", *rest));
+  result.phases = {phase(PhaseKind::grasp, object, *hold.grasp),
+                   phase(PhaseKind::deliver, object, solution.path),
+                   phase(PhaseKind::disengage, object, *retreat)};
+  if (rest) result.phases.push_back(phase(PhaseKind::rest, "", *rest));
   result.ok = true;
   result.message = "moved " + object + " to (" + std::to_string(target_.x()) + ", " +
                    std::to_string(target_.y()) + ")";

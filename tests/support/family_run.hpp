@@ -77,7 +77,7 @@ inline std::vector<std::string> checkAnswer(const Robot& robot, const CollisionW
   std::vector<std::string> problems =
       check::recheckResult(robot.arm(), empty, scene, request, result, 0.0005, check::PushRule{});
   const auto deliver = std::find_if(result.phases.begin(), result.phases.end(),
-                                    [](const Phase& p) { return p.name == "deliver"; });
+                                    [](const Phase& p) { return p.kind == PhaseKind::deliver; });
   if (deliver == result.phases.end() || deliver->path.empty()) {
     problems.push_back("no deliver phase");
   } else {

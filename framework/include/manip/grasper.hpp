@@ -92,8 +92,12 @@ struct GrasperOptions {
   static GrasperOptions fromConfig(const RobotConfig& config);
 };
 
+// What a phase of a plan does; the JSON result and replays write it as its name (toString).
+enum class PhaseKind { grasp, deliver, disengage, rest, approach, sweep };
+const char* toString(PhaseKind kind);
+
 struct Phase {
-  std::string name;    // grasp, deliver, disengage, rest, approach, sweep
+  PhaseKind kind = PhaseKind::grasp;
   std::string object;  // the object this phase grasps, carries or leaves ("" for none)
   Path path;
   double planning_time = 0.0;     // s, planning and smoothing

@@ -15,15 +15,23 @@
 
 namespace manip {
 
+// What a program will use of a robot. `planning` creates the arm model, IK solver, collision
+// world, constraint and planner and leaves out the actuator and the camera, so their libraries
+// (a physics simulator, OpenCV) are never loaded: a planning-only command starts in about half
+// the time. Their entries are then neither created nor checked (`manip check-config` checks
+// everything).
+enum class RobotUse { planning, everything };
+
 class MANIP_API Robot {
  public:
-  // Loads the config and every plugin it names. Throws ConfigError pointing at the entry that
-  // failed (file:line:column), with the loader's explanation.
-  static std::unique_ptr<Robot> load(const std::string& config_path);
+  // Loads the config and every plugin it names that `use` needs. Throws ConfigError pointing at the
+  // entry that failed (file:line:column), with the loader's explanation.
+  static std::unique_ptr<Robot> load(const std::string& config_path,
+                                     RobotUse use = RobotUse::everything);
   // The same from a loaded config, which the caller may have changed (manip-bench puts the
   // planner and collision world of its command line in the roles). Each role's messages name
   // its entry's source.
-  static std::unique_ptr<Robot> create(RobotConfig config);
+  static std::unique_ptr<Robot> create(RobotConfig config, RobotUse use = RobotUse::everything);
 
   const RobotConfig& config() const { return config_; }
   const ArmModel& arm() const { return *arm_; }
@@ -31,8 +39,9 @@ class MANIP_API Robot {
   const CollisionWorld& world() const { return *world_; }
   Planner& planner() { return *planner_; }
   const MotionConstraint* constraint() const { return constraint_.get(); }  // may be null
-  Actuator* actuator() { return actuator_.get(); }                          // may be null
-  Camera* camera() { return camera_.get(); }                                // may be null
+  // Null when the config names none, or when the robot was loaded for planning only.
+  Actuator* actuator() { return actuator_.get(); }
+  Camera* camera() { return camera_.get(); }
 
   // Which plugin plays `role` ("" if none), as the config named it.
   std::string pluginName(const std::string& role) const;

@@ -59,8 +59,9 @@ std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld
   const JointVector* previous_end = nullptr;  // where the phase before left the arm
   for (const Phase& phase : result.phases) {
     const std::string& object = phase.object.empty() ? request.object : phase.object;
+    const std::string name = toString(phase.kind);
     if (phase.path.empty()) {
-      problems.push_back(object + " " + phase.name + ": the phase has no waypoints");
+      problems.push_back(object + " " + name + ": the phase has no waypoints");
       continue;
     }
     // The arm runs the phases one after another: a gap between them would be a jump.
@@ -68,22 +69,22 @@ std::vector<std::string> recheckResult(const ArmModel& arm, const CollisionWorld
       char gap[96];
       std::snprintf(gap, sizeof gap, ": starts %.6f rad from where the phase before ended",
                     (phase.path.front() - *previous_end).cwiseAbs().maxCoeff());
-      problems.push_back(object + " " + phase.name + gap);
+      problems.push_back(object + " " + name + gap);
     }
     previous_end = &phase.path.back();
-    if (phase.name == "sweep")
+    if (phase.kind == PhaseKind::sweep)
       for (const SceneObject& swept : table.objects)
         if (swept.movable)
           world->setObjectMode(swept.spec.name, ObjectMode::ignored, phase.path.front());
-    const bool carries = phase.name == "deliver";
+    const bool carries = phase.kind == PhaseKind::deliver;
     if (carries && !table.find(object)) {
-      problems.push_back(object + " " + phase.name + ": the table has no object '" + object + "'");
+      problems.push_back(object + " " + name + ": the table has no object '" + object + "'");
       continue;
     }
     if (carries) world->setObjectMode(object, ObjectMode::attached, phase.path.front());
     if (const auto problem =
             recheckPath(arm, *world, phase.path, resolution, carries ? rule : std::nullopt))
-      problems.push_back(object + " " + phase.name + ": " + *problem);
+      problems.push_back(object + " " + name + ": " + *problem);
     // Released where it was carried to: the next phases see it there.
     if (carries) world->setObjectMode(object, ObjectMode::obstacle, phase.path.back());
   }

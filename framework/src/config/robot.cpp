@@ -30,11 +30,11 @@ std::unique_ptr<Role> createRole(const PluginLoader& loader, const RobotConfig& 
 
 }  // namespace
 
-std::unique_ptr<Robot> Robot::load(const std::string& config_path) {
-  return create(RobotConfig::load(config_path));
+std::unique_ptr<Robot> Robot::load(const std::string& config_path, RobotUse use) {
+  return create(RobotConfig::load(config_path), use);
 }
 
-std::unique_ptr<Robot> Robot::create(RobotConfig loaded) {
+std::unique_ptr<Robot> Robot::create(RobotConfig loaded, RobotUse use) {
   auto robot = std::make_unique<Robot>();
   robot->config_ = std::move(loaded);
   const RobotConfig& config = robot->config_;
@@ -49,10 +49,11 @@ std::unique_ptr<Robot> Robot::create(RobotConfig loaded) {
   robot->world_ = createRole<CollisionWorld>(loader, config, context);
   robot->constraint_ = createRole<MotionConstraint>(loader, config, context);
   robot->planner_ = createRole<Planner>(loader, config, context);
+  GrasperOptions::fromConfig(config);  // its errors now, as the plugins' are
+  if (use == RobotUse::planning) return robot;
   robot->actuator_ = createRole<Actuator>(loader, config, context);
   context.actuator = robot->actuator_.get();
   robot->camera_ = createRole<Camera>(loader, config, context);
-  GrasperOptions::fromConfig(config);  // its errors now, as the plugins' are
   return robot;
 }
 

@@ -46,8 +46,8 @@ bool Grasper::executePhases(GraspResult& result) {
       } catch (const Error&) {
       }
     }
-    result.message = phase.name + ": " + done.message;
-    result.fault_phase = phase.name;
+    result.message = std::string(toString(phase.kind)) + ": " + done.message;
+    result.fault_phase = toString(phase.kind);
     result.fault = std::move(done);
     return false;
   }
@@ -61,7 +61,9 @@ GraspResult noActuator(RequestType type) {
   result.request = type;
   result.error = ErrorKind::invalid_request;
   result.failed_step = "execute";
-  result.message = "the robot config names no actuator to run on";
+  result.message =
+      "the robot has no actuator to run on (the config names none, or it was loaded for planning "
+      "only)";
   return result;
 }
 
@@ -128,9 +130,10 @@ GraspResult Grasper::followSteps(Scene& current, const Request& request, GraspRe
   // A piece set down on the way and taken again (its grasp after its deliver) starts a run.
   std::vector<std::pair<std::string, std::vector<Phase>>> steps;
   for (Phase& phase : planned.phases) {
-    const bool taken_again = !steps.empty() && phase.name == "grasp" &&
-                             std::any_of(steps.back().second.begin(), steps.back().second.end(),
-                                         [](const Phase& p) { return p.name == "deliver"; });
+    const bool taken_again =
+        !steps.empty() && phase.kind == PhaseKind::grasp &&
+        std::any_of(steps.back().second.begin(), steps.back().second.end(),
+                    [](const Phase& p) { return p.kind == PhaseKind::deliver; });
     if (steps.empty() || steps.back().first != phase.object || taken_again)
       steps.push_back({phase.object, {}});
     steps.back().second.push_back(std::move(phase));

@@ -6,6 +6,24 @@
 
 namespace manip {
 
+const char* toString(PhaseKind kind) {
+  switch (kind) {
+    case PhaseKind::grasp:
+      return "grasp";
+    case PhaseKind::deliver:
+      return "deliver";
+    case PhaseKind::disengage:
+      return "disengage";
+    case PhaseKind::rest:
+      return "rest";
+    case PhaseKind::approach:
+      return "approach";
+    case PhaseKind::sweep:
+      return "sweep";
+  }
+  return "unknown";
+}
+
 const char* toString(ErrorKind kind) {
   switch (kind) {
     case ErrorKind::none:

@@ -33,10 +33,11 @@ MotionValidator Session::validator(const MotionConstraint* constraint) const {
   return MotionValidator(arm_, *world_, constraint, options_.planning.check_resolution);
 }
 
-std::optional<Phase> Session::planPhase(const std::string& name, const JointVector& start,
+std::optional<Phase> Session::planPhase(PhaseKind phase, const JointVector& start,
                                         const std::vector<JointVector>& goals,
                                         const MotionConstraint* constraint, ErrorKind kind,
                                         size_t index, double share, int max_iterations) {
+  const std::string name = toString(phase);
   const std::string limit = "the request's time limit of " + std::to_string(request_.time_limit);
   if (remaining() <= 0.0) {
     fail(ErrorKind::timeout, name, limit + " s ran out before the " + name + " phase");
@@ -57,7 +58,7 @@ std::optional<Phase> Session::planPhase(const std::string& name, const JointVect
   const double spent = planned.statistics.planning_time + planned.statistics.smoothing_time;
   result_.planning_time += spent;  // every planner call counts, used or not
   if (planned.solved())
-    return Phase{name, object_ ? object_->spec.name : "", planned.path, spent, planned.statistics};
+    return Phase{phase, object_ ? object_->spec.name : "", planned.path, spent, planned.statistics};
   if (planned.status == PlanStatus::time_limit) timed_out_ = true;
   if (planned.status == PlanStatus::time_limit && remaining() <= 0.0) {
     fail(ErrorKind::timeout, name, limit + " s ran out while planning the " + name + " path");
@@ -89,7 +90,7 @@ std::optional<Phase> Session::straightPush(const JointVector& grasped) const {
   Path line =
       straightToolLine(arm_, ik_, validator(robot_.constraint()), grasped, to, options_.line_step);
   if (line.empty()) return std::nullopt;
-  return Phase{"deliver", object_->spec.name, std::move(line), 0.0, {}};
+  return Phase{PhaseKind::deliver, object_->spec.name, std::move(line), 0.0, {}};
 }
 
 std::optional<Phase> Session::graspPhase(const std::vector<GraspCandidate>& candidates,
@@ -100,7 +101,7 @@ std::optional<Phase> Session::graspPhase(const std::vector<GraspCandidate>& cand
   // A hold whose straight approach turns out blocked is dropped and the grasp planned again.
   for (int attempt = 0; attempt < 4 && !goals.empty(); ++attempt) {
     std::optional<Phase> phase =
-        planPhase("grasp", start_, goals, nullptr, ErrorKind::no_grasp_path, index, share);
+        planPhase(PhaseKind::grasp, start_, goals, nullptr, ErrorKind::no_grasp_path, index, share);
     if (!phase) return std::nullopt;
     const JointVector reached = phase->path.back();
     const auto held = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
@@ -124,7 +125,7 @@ std::optional<Phase> Session::graspPhase(const std::vector<GraspCandidate>& cand
     }
     std::erase_if(goals, [&](const JointVector& g) { return (g - reached).norm() < 1e-12; });
   }
-  fail(ErrorKind::no_grasp_path, "grasp",
+  fail(ErrorKind::no_grasp_path, toString(PhaseKind::grasp),
        "no reachable hold of '" + object_->spec.name +
            "' has a clear straight approach along the fingers");
   return std::nullopt;
@@ -140,13 +141,14 @@ std::optional<Phase> Session::disengagePhase(const Path& retreat, const Path& ca
   // Home from the retreat's end, first with a small budget: the usual way out is open and found
   // within a few hundred iterations, and where it is not (the carry wound the arm round the
   // base, say) a search of the whole budget rarely finds the one narrow way back.
-  std::optional<Phase> phase = planPhase("disengage", retreat.back(), {restState()}, nullptr,
-                                         ErrorKind::no_rest_path, index, 1.0, kQuickIterations);
+  std::optional<Phase> phase =
+      planPhase(PhaseKind::disengage, retreat.back(), {restState()}, nullptr,
+                ErrorKind::no_rest_path, index, 1.0, kQuickIterations);
   if (!phase && result_.error != ErrorKind::timeout)
     phase = retracePhase(retreat, carried, approached, index);
   if (!phase && result_.error != ErrorKind::timeout)
-    phase = planPhase("disengage", retreat.back(), {restState()}, nullptr, ErrorKind::no_rest_path,
-                      index);
+    phase = planPhase(PhaseKind::disengage, retreat.back(), {restState()}, nullptr,
+                      ErrorKind::no_rest_path, index);
   if (!phase) return std::nullopt;
   phase->path.insert(phase->path.begin(), retreat.begin(), retreat.end() - 1);
   clearError();
@@ -188,9 +190,9 @@ std::optional<Phase> Session::retracePhase(const Path& retreat, const Path& carr
     const int iterations = leg + 1 < legs.size() && way_in_.size() > 1 ? kQuickIterations : 0;
     std::optional<Phase> home =
         (l.front() - restState()).cwiseAbs().maxCoeff() < 1e-12
-            ? Phase{"disengage", object_ ? object_->spec.name : "", {restState()}, 0.0, {}}
-            : planPhase("disengage", l.front(), {restState()}, nullptr, ErrorKind::no_rest_path,
-                        index, 1.0, iterations);
+            ? Phase{PhaseKind::disengage, object_ ? object_->spec.name : "", {restState()}, 0.0, {}}
+            : planPhase(PhaseKind::disengage, l.front(), {restState()}, nullptr,
+                        ErrorKind::no_rest_path, index, 1.0, iterations);
     if (home) {
       back.insert(back.end(), home->path.begin(), home->path.end());
       home->path = std::move(back);

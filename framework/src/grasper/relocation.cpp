@@ -74,8 +74,8 @@ PlanarPose movedPose(const ArmModel& arm, const PlanarPose& before,
   const Phase* grasp = nullptr;
   const Phase* deliver = nullptr;
   for (const Phase& phase : phases) {
-    if (phase.name == "grasp") grasp = &phase;
-    if (phase.name == "deliver") deliver = &phase;
+    if (phase.kind == PhaseKind::grasp) grasp = &phase;
+    if (phase.kind == PhaseKind::deliver) deliver = &phase;
   }
   if (!grasp || !deliver) return before;
   const Eigen::Isometry2d held = toIsometry(arm.toolPose(grasp->path.back()));
@@ -321,7 +321,7 @@ std::optional<GraspResult> RelocationPlanner::tryRelocation(const SceneObject& b
   const std::string& name = blocker.spec.name;
   GraspResult aside = move(scene_, name, spot, o.attempt_share, {});
   if (!aside.ok) {
-    graspable = !aside.failed_step.starts_with("grasp");
+    graspable = !aside.failed_step.starts_with(toString(PhaseKind::grasp));
     return std::nullopt;
   }
   const Scene cleared = tableAfter(robot_.arm(), scene_, name, aside.phases);

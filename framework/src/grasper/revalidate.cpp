@@ -25,12 +25,13 @@ std::string Grasper::revalidate(const Scene& scene, const Request& request,
   // the other pieces stand, and the planner made every piece of it admissible.
   const MotionValidator check(robot_.arm(), *world, nullptr, options_.planning.check_resolution);
   for (const Phase& phase : planned.phases) {
-    if (phase.name == "sweep") return "a sweep is not checked again";
+    if (phase.kind == PhaseKind::sweep) return "a sweep is not checked again";
     if (!phase.object.empty() && !scene.find(phase.object))
       return "the table has no object '" + phase.object + "'";
-    const std::string where = phase.name + (phase.object.empty() ? "" : " " + phase.object);
+    const std::string where =
+        toString(phase.kind) + (phase.object.empty() ? std::string() : " " + phase.object);
     if (phase.path.empty()) return where + " has no waypoints";
-    const bool carrying = phase.name == "deliver";
+    const bool carrying = phase.kind == PhaseKind::deliver;
     if (carrying) world->setObjectMode(phase.object, ObjectMode::attached, phase.path.front());
     if (!check.stateValid(phase.path.front())) {
       const auto contact = world->explain(phase.path.front());

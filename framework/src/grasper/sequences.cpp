@@ -12,8 +12,8 @@ namespace {
 // How far through a move a failure got: holding the piece, carrying it, leaving it.
 int stage(const std::string& failed_step) {
   if (failed_step.empty()) return -1;
-  if (failed_step == "disengage") return 2;
-  return failed_step.starts_with("deliver") ? 1 : 0;
+  if (failed_step == toString(PhaseKind::disengage)) return 2;
+  return failed_step.starts_with(toString(PhaseKind::deliver)) ? 1 : 0;
 }
 
 }  // namespace
@@ -163,8 +163,8 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
   for (int attempt = 0; attempt < 3; ++attempt) {
     std::optional<Phase> carry = attempt == 0 ? straightPush(grasped) : std::nullopt;
     if (!carry)
-      carry = planPhase("deliver", grasped, goals, robot_.constraint(), ErrorKind::no_deliver_path,
-                        phases.size(), share);
+      carry = planPhase(PhaseKind::deliver, grasped, goals, robot_.constraint(),
+                        ErrorKind::no_deliver_path, phases.size(), share);
     if (!carry) return false;
     const JointVector delivered = carry->path.back();
     world_->setObjectMode(name, ObjectMode::obstacle, delivered);
@@ -183,7 +183,7 @@ bool Session::deliver(const JointVector& grasped, std::vector<JointVector> goals
       }
       if (result_.error == ErrorKind::timeout) return false;
     } else {
-      fail(ErrorKind::no_rest_path, "disengage",
+      fail(ErrorKind::no_rest_path, toString(PhaseKind::disengage),
            "the fingers cannot back off the piece along their axis at any reachable delivery");
     }
     std::erase_if(goals, [&](const JointVector& g) { return (g - delivered).norm() < 1e-12; });
@@ -213,7 +213,8 @@ JointVector Session::restState() const {
 
 void Session::rest() {
   if ((start_ - restState()).norm() < 1e-12) return;  // already there: nothing to do
-  if (auto phase = planPhase("rest", start_, {restState()}, nullptr, ErrorKind::no_rest_path, 0))
+  if (auto phase =
+          planPhase(PhaseKind::rest, start_, {restState()}, nullptr, ErrorKind::no_rest_path, 0))
     result_.phases.push_back(std::move(*phase));
 }
 
@@ -230,21 +231,23 @@ void Session::sweep() {
     return;
   }
   // A failed sweep keeps the phases planned before it, to show how far it got.
-  auto approach = planPhase("approach", start_, {begin}, nullptr, ErrorKind::no_grasp_path, 0);
+  auto approach =
+      planPhase(PhaseKind::approach, start_, {begin}, nullptr, ErrorKind::no_grasp_path, 0);
   if (!approach) return;
   result_.phases.push_back(std::move(*approach));
   for (const auto& object : scene_.objects)
     if (object.movable) world_->setObjectMode(object.spec.name, ObjectMode::ignored, begin);
   if (validator().checkMotion(begin, end) != MotionCheck::valid) {
     const auto contact = world_->explain(end);
-    fail(ErrorKind::no_deliver_path, "sweep",
+    fail(ErrorKind::no_deliver_path, toString(PhaseKind::sweep),
          "the swing of the shoulder is blocked" +
              (contact ? ": " + contact->describe()
                       : std::string(" by a fixed obstacle or the arm itself")));
     return;
   }
-  result_.phases.push_back({"sweep", "", {begin, end}, 0.0, {}});
-  if (auto back = planPhase("disengage", end, {restState()}, nullptr, ErrorKind::no_rest_path, 2))
+  result_.phases.push_back({PhaseKind::sweep, "", {begin, end}, 0.0, {}});
+  if (auto back =
+          planPhase(PhaseKind::disengage, end, {restState()}, nullptr, ErrorKind::no_rest_path, 2))
     result_.phases.push_back(std::move(*back));
 }
 

@@ -92,7 +92,7 @@ class Session {
   // The planner's path for one phase, or nullopt (with the error set to `kind`). `index` is the
   // phase's place in the plan, for its seed; `share` the part of the remaining time it may use.
   // `max_iterations` (> 0) caps the planner's iterations below the options'.
-  std::optional<Phase> planPhase(const std::string& name, const JointVector& start,
+  std::optional<Phase> planPhase(PhaseKind phase, const JointVector& start,
                                  const std::vector<JointVector>& goals,
                                  const MotionConstraint* constraint, ErrorKind kind, size_t index,
                                  double share = 1.0, int max_iterations = 0);

@@ -33,7 +33,13 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
 
   void reset(const JointVector& q, const std::vector<ObjectSpec>& objects) override {
     clear();
-    configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+    // Pools sized for a table, not Bullet's default of 4096 contact manifolds and 4096
+    // collision algorithms, which it builds and touches at every reset. Past a pool, Bullet
+    // allocates from the heap.
+    btDefaultCollisionConstructionInfo pools;
+    pools.m_defaultMaxPersistentManifoldPoolSize = 256;
+    pools.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+    configuration_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
