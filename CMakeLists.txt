@@ -44,7 +44,12 @@ if(MANIP_WERROR)
 endif()
 if(MANIP_SANITIZE)
   # GCC's flow analysis under the sanitizers reports optional<> members as maybe-uninitialized.
+  # UBSan's checks of every pointer use (null, alignment, object size, pointer overflow, vptr,
+  # nonnull) are left out here: they were 40% of this tree's build time, and AddressSanitizer
+  # reports the bad accesses they would mostly catch. The arithmetic, shift, bounds, enum and
+  # bool checks stay, and the fuzz tree (scripts/fuzz.sh, clang) runs every check.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -fno-sanitize=alignment,null,object-size,pointer-overflow,vptr,nonnull-attribute,returns-nonnull-attribute
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
