@@ -18,7 +18,7 @@ option(MANIP_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh), everyth
 
 # Each target's sources compile in batches of 16, one translation unit a batch, so Eigen's and
 # the framework's headers are parsed and their templates instantiated once a batch instead of
-# once a file: a whole build takes about 40% less time (docs/results.md). For quick rebuilds
+# once a file: a whole build takes about a quarter less time (docs/results.md). For quick rebuilds
 # of one file while editing, configure with -DCMAKE_UNITY_BUILD=OFF.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
@@ -45,8 +45,8 @@ endif()
 if(MANIP_SANITIZE)
   # GCC's flow analysis under the sanitizers reports optional<> members as maybe-uninitialized.
   # UBSan's checks of every pointer use (null, alignment, object size, pointer overflow, vptr,
-  # nonnull) are left out here: they were 40% of this tree's build time, and AddressSanitizer
-  # reports the bad accesses they would mostly catch. The arithmetic, shift, bounds, enum and
+  # nonnull) are left out here: they took a third of a framework batch's build time (78.6 s
+  # against 52.0 s), and AddressSanitizer reports the bad accesses they would mostly catch. The arithmetic, shift, bounds, enum and
   # bool checks stay, and the fuzz tree (scripts/fuzz.sh, clang) runs every check.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -fno-sanitize=alignment,null,object-size,pointer-overflow,vptr,nonnull-attribute,returns-nonnull-attribute
