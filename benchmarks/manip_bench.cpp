@@ -72,7 +72,13 @@ bench::Run measure(const bench::Setup& setup, const Scene& scene, Request reques
 
 // Every run of this shard: scenario by scenario, setup by setup, seed by seed; run k of the
 // whole suite belongs to shard k mod n, so n shards make exactly the runs of one.
-std::vector<bench::Run> runSuite(const po::variables_map& vm) {
+// What the start-up line needs of the suite: its first scene, and whether this is shard 1.
+struct SuiteStart {
+  fs::path first_scene;
+  bool first_shard = false;
+};
+
+std::vector<bench::Run> runSuite(const po::variables_map& vm, SuiteStart& start) {
   int shard = 1, shards = 1;
   if (std::sscanf(vm["shard"].as<std::string>().c_str(), "%d/%d", &shard, &shards) != 2 ||
       shard < 1 || shard > shards)
@@ -84,6 +90,7 @@ std::vector<bench::Run> runSuite(const po::variables_map& vm) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw Error("no scene files in " + folder);
+  start = {files.front(), shard == 1};
   // Every input is read before the first run: a bad one must not stop a campaign half way.
   std::vector<Scene> scenes;
   for (const auto& file : files) {
@@ -122,19 +129,10 @@ std::vector<bench::Run> runSuite(const po::variables_map& vm) {
   return results;
 }
 
-// The first scene file of the suite's folder, the one whose plan the start-up line times.
-fs::path firstScenario(const std::string& folder) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(folder))
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  return *std::min_element(files.begin(), files.end());
-}
-
 // Start-up beside planning, what a script that calls `manip` once a scene waits for: whole
 // processes of the `manip` beside this program. A failure to measure is said in the line; it
 // must not lose the runs already made.
-std::string startupLine(const po::variables_map& vm, int runs) {
-  const fs::path scene = firstScenario(vm["scenarios"].as<std::string>());
+std::string startupLine(const po::variables_map& vm, const fs::path& scene, int runs) {
   try {
     const fs::path tool = fs::read_symlink("/proc/self/exe").parent_path() / "manip";
     return bench::startupLine(
@@ -218,18 +216,19 @@ int main(int argc, char** argv) {
     const int startup_runs = vm["startup-runs"].as<int>();
     if (startup_runs < 0 || startup_runs > 1000)
       throw Error("--startup-runs must be between 0 and 1000");
+    SuiteStart suite;
     const auto started = std::chrono::steady_clock::now();
     const std::vector<bench::Run> results =
-        merging ? mergeRuns(vm["merge"].as<std::vector<std::string>>()) : runSuite(vm);
+        merging ? mergeRuns(vm["merge"].as<std::vector<std::string>>()) : runSuite(vm, suite);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::cout << bench::table(results, false);
     int recheck_failures = 0;
     for (const auto& run : results) recheck_failures += run.solved && !run.recheck_passed;
     std::cout << "re-check failures: " << recheck_failures << " of " << results.size() << " runs\n";
-    const bool times_startup =
-        !merging && startup_runs > 0 && vm["shard"].as<std::string>().starts_with("1/");
-    const std::string startup = times_startup ? startupLine(vm, startup_runs) : "";
+    const bool times_startup = !merging && startup_runs > 0 && suite.first_shard;
+    const std::string startup =
+        times_startup ? startupLine(vm, suite.first_scene, startup_runs) : "";
     if (!startup.empty()) std::cout << startup << "\n";
     if (vm.count("out")) writeOutputs(vm, results, startup, merging, seconds);
     return recheck_failures == 0 ? 0 : 1;
