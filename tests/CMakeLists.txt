@@ -80,6 +80,7 @@ manip_add_test(test_planar3_ik SOURCES test_planar3_ik.cpp)
 manip_add_test(test_collision SOURCES test_collision.cpp)
 manip_add_test(test_collision_crosscheck SOURCES test_collision_crosscheck.cpp)
 manip_add_test(test_cbracket SOURCES test_cbracket.cpp)
+manip_add_test(test_pivot SOURCES test_pivot.cpp)
 manip_add_test(test_push_rule SOURCES test_push_rule.cpp)
 manip_add_test(test_planners SOURCES test_planners.cpp)
 # The role conformance kit (framework/include/manip/testing/) on the first-party plugins.

@@ -19,10 +19,11 @@ namespace fs = std::filesystem;
 // Scenes of the arms below that the reference solves and the product does not yet (issue
 // "Any planar arm by config alone"). Listed so that the test guards everything else; a scene
 // here that the product now solves fails the test too, so the list can only shrink.
-// Arm 4 (links 285 / 176 mm, wrist +-110 deg): the reference turns the bracket in place where
-// the wrist has no room for the product's 10 mm arcs, and the product's plane search finds no
-// carry (manip-arm-family: 0 of the 11 scenes the reference solves, docs/results.md).
-const std::map<unsigned, std::set<std::string>> kKnownMisses = {{4u, {"square0", "square4"}}};
+// Arm 4 (links 285 / 176 mm, wrist +-110 deg): the reference turns the bracket in place
+// wherever it likes; the product's plane search turns in place (the constraint's pivots) only
+// where an arc is refused, and finds no carry into the centre square (docs/results.md).
+// square0 left this list when the lattice gained pivots.
+const std::map<unsigned, std::set<std::string>> kKnownMisses = {{4u, {"square4"}}};
 
 class ArmFamily : public ::testing::TestWithParam<unsigned> {};
 

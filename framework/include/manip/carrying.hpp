@@ -6,6 +6,7 @@
 // constraint, or one that does not describe its moves) it plans in joint space.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
 #include "manip/dubins.hpp"
@@ -23,6 +24,11 @@ struct CarryingModel {
   // IK points a few millimetres apart (the constraint's own steering may turn tighter).
   double turn_radius = 0.010;
   double max_joint_jump = 0.3;  // rad between neighbouring IK points: more is a branch change
+  // rad, the largest turn MotionConstraint::pivot() makes in one go; 0: the hand has none.
+  double max_pivot = 0.0;
+  // m, the straight pushes along the fingers a pivot makes before and after it turns.
+  double pivot_lead_in = 0.0;
+  double pivot_lead_out = 0.0;
 };
 
 // A forward Dubins path (manip/dubins.hpp) of a car whose heading is the fingers' turned by
@@ -52,25 +58,32 @@ class FingerDubins {
 // The one IK follower: follows a plane curve (`pose_at(distance)`, the tool's pose) from
 // `from_distance` to `to_distance` by IK on the branch of `q`, each IK point the solution
 // nearest the one before, within `max_joint_jump`. Each straight joint piece between IK points
-// must be admissible for `constraint` when run the way `motion` says (backward: from the later
+// must be admissible for `judge` when run the way `motion` says (backward: from the later
 // point to the earlier); where it is not, the piece is halved, at most `max_halvings` times
 // (near a stretched or folded arm a few IK points are not dense enough). The IK points are
 // appended to `waypoints` and `q` becomes the last. False where IK leaves the reach, the limits
 // or the branch, or halving does not help; what was appended is then still such a motion.
-template <class PoseAt>
-bool followCurve(const IkSolver& ik, const MotionConstraint& constraint, const PoseAt& pose_at,
+// `judge` is a MotionConstraint (its admissible()) or a callable of (from, to) that a
+// constraint uses for a motion admissible() does not describe alone, such as a pivot's turn.
+template <class Judge, class PoseAt>
+bool followCurve(const IkSolver& ik, const Judge& judge, const PoseAt& pose_at,
                  double from_distance, double to_distance, Motion motion, double max_joint_jump,
                  int max_halvings, JointVector& q, Path& waypoints) {
   JointVector next = q;
   if (!ik.nearestSolution(pose_at(to_distance), max_joint_jump, next)) return false;
-  const bool ok =
-      motion == Motion::forward ? constraint.admissible(q, next) : constraint.admissible(next, q);
+  const auto admits = [&judge](const JointVector& from, const JointVector& to) {
+    if constexpr (std::is_base_of_v<MotionConstraint, Judge>)
+      return judge.admissible(from, to);
+    else
+      return judge(from, to);
+  };
+  const bool ok = motion == Motion::forward ? admits(q, next) : admits(next, q);
   if (!ok) {
     if (max_halvings <= 0) return false;
     const double middle = (from_distance + to_distance) / 2;
-    return followCurve(ik, constraint, pose_at, from_distance, middle, motion, max_joint_jump,
+    return followCurve(ik, judge, pose_at, from_distance, middle, motion, max_joint_jump,
                        max_halvings - 1, q, waypoints) &&
-           followCurve(ik, constraint, pose_at, middle, to_distance, motion, max_joint_jump,
+           followCurve(ik, judge, pose_at, middle, to_distance, motion, max_joint_jump,
                        max_halvings - 1, q, waypoints);
   }
   waypoints.push_back(next);

@@ -43,6 +43,21 @@ class MANIP_API MotionConstraint : public Plugin {
   virtual bool steerToward(const JointVector& from, const JointVector& target, Motion motion,
                            Path& waypoints) const = 0;
 
+  // A turn in place by `turn` radians (counter-clockwise positive) about the carried object,
+  // with whatever the constraint needs around it to keep the turn safe wherever the motion
+  // before it ended (for the c-bracket: a short straight push along the fingers, the turn about
+  // the bracket centre, a short push along the new heading; see carrying(), which gives their
+  // lengths and the largest turn). The waypoints after `from` are appended as steer() does;
+  // backward traces the motion back from `from`, which it then ends at. The waypoints are one
+  // motion, vouched for by the constraint as a whole: their pieces need not each pass
+  // admissible(), so a planner keeps them together (one tree edge) and never cuts into them.
+  // False, with `waypoints` as it was, where the arm cannot make the turn there, or for a
+  // constraint without turns in place (the default).
+  virtual bool pivot(const JointVector& from, double turn, Motion motion, Path& waypoints) const {
+    (void)from, (void)turn, (void)motion, (void)waypoints;
+    return false;
+  }
+
   // How a carried object may move in the plane (push offsets, tightest turn, branch jumps), for
   // planners that search over the tool's plane pose; null for a constraint that does not
   // describe its moves (planners then grow in joint space along steer()). The constraint stays

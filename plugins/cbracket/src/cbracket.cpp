@@ -24,12 +24,24 @@
 // the arm's branch, one waypoint every `waypoint_spacing` of travel or `waypoint_turn` of
 // turning, each piece checked admissible (and halved until it is).
 //
-// Why tight arcs instead of the thesis's turn in place (CreateNewQ, 5 deg about the centre):
-// the data sheet's walk moves its anchor only every 1 mm, so a turn in place that starts up to
-// 1 mm after the anchor is judged against the heading before the turn, and a push along the
-// new heading then fails by half the turn. Where the anchor lies depends on the whole path and
-// on the checker's step, which a step-local rule cannot know. An 8 mm arc is judged correctly
-// wherever the anchor lies, and within a few millimetres it is the same manoeuvre.
+// Turning in place (pivot), the thesis's repair (CreateNewQ turns the bracket 5 deg about its
+// centre), is not a step the walk above can admit: the data sheet's walk moves its anchor only
+// every 1 mm, so a turn that starts up to 1 mm after the anchor is judged against the heading
+// before the turn, and a push along the new heading then fails by half the turn. Where the
+// anchor lies depends on the whole path and on the checker's step. pivot() therefore makes the
+// turn one motion with a push on either side that fixes where the anchor can be:
+//  - the lead-in, `kPivotLeadIn` straight along the fingers, is more than twice the rule's
+//    1 mm chord, so a judged point lies on it whatever came before, and at the turn the anchor
+//    is less than 1 mm behind the centre along the old heading;
+//  - the turn keeps the centre within `kPivotDrift`; the first chord judged after it runs from
+//    that anchor into the lead-out, between the old heading and the new, so it is within
+//    turn / 2 (plus the drift's asin(0.02)) of the halfway heading the rule compares it with,
+//    or, if the turn re-anchored (anchor within 0.25 mm), within asin(0.27) of the new heading;
+//    `max_pivot`, at most 2 (max_deviation - 5 deg), keeps that inside the cone;
+//  - the lead-out, `kPivotLeadOut`, is longer than one chord, so it holds a judged point too,
+//    and what follows is judged from a push along the new heading, as after any admissible
+//    motion. Pivots join other motions, and each other, end to end.
+// Steering keeps to tight arcs: an 8 mm arc is judged correctly wherever the anchor lies.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,6 +64,12 @@ constexpr double kPlannerArcMargin = 1.25;
 // shoulder with the arm stretched (0.48 m * 3.5 mrad = 1.7 mm).
 constexpr double kLongestJudgedChord = 0.0027;
 constexpr double kMaxTurnRadius = 0.1;  // m
+// The pivot's pushes and the room it leaves (see the header comment): the data sheet's chord
+// is 1 mm.
+constexpr double kPivotLeadIn = 0.0025;         // m, > 2 chords
+constexpr double kPivotLeadOut = 0.0015;        // m, > 1 chord
+constexpr double kPivotDrift = 0.00002;         // m, the centre's wander while turning
+constexpr double kPivotMargin = 5.0 * kDegree;  // of max_deviation, for the drift and the IK
 
 // Not PluginParams's numbers: tests pin turn_radius's "(got 1e+06)" in this form.
 std::string shown(double value) {
@@ -103,6 +121,10 @@ class CBracket : public MotionConstraint {
                   "or chords of the rule's walk could leave the cone (raise turn_radius or lower "
                   "max_turn_rate or push_deviation)");
     checkEffortRanges(params);
+    const double widest_pivot = std::max(0.0, 2.0 * (max_deviation_ - kPivotMargin));
+    max_pivot_ = params.number("max_pivot", widest_pivot);
+    params.requireRange("max_pivot", max_pivot_, 0.0, widest_pivot,
+                        " rad (0 for none, at most 2 (max_deviation - 5 deg))");
     cos_push_deviation_ = std::cos(push_deviation_);
     // The pushes a planner may try, straight along the fingers first.
     model_.push_offsets = {0.0};
@@ -115,6 +137,9 @@ class CBracket : public MotionConstraint {
     // which follows its arcs every waypoint_turn (10 mm with the default 8 mm).
     model_.turn_radius = kPlannerArcMargin * turn_radius_;
     model_.max_joint_jump = max_joint_jump_;
+    model_.max_pivot = max_pivot_;
+    model_.pivot_lead_in = kPivotLeadIn;
+    model_.pivot_lead_out = kPivotLeadOut;
   }
 
   const CarryingModel* carrying() const override { return &model_; }
@@ -170,6 +195,44 @@ class CBracket : public MotionConstraint {
     // Forwards or (turned round) backwards, the car drives from a towards b.
     return steerTo(start, b, std::atan2(b.y() - a.y(), b.x() - a.x()), true, nullptr, motion,
                    waypoints);
+  }
+
+  // Lead-in, the turn about the centre, lead-out; backward, the same motion traced back from
+  // its end (the lead-out back, the turn undone, the lead-in back).
+  bool pivot(const JointVector& from, double turn, Motion motion, Path& waypoints) const override {
+    if (!(std::abs(turn) <= max_pivot_) || turn == 0.0) return false;
+    const JointVector start = from;  // may be an element of `waypoints`
+    const size_t first = waypoints.size();
+    const Bracket b = bracket(start);
+    const bool forward = motion == Motion::forward;
+    const double sense = forward ? 1.0 : -1.0;
+    const double lead_first = forward ? kPivotLeadIn : kPivotLeadOut;
+    const double lead_second = forward ? kPivotLeadOut : kPivotLeadIn;
+    const double h0 = b.heading(), h1 = wrapAngle(h0 + sense * turn);
+    const Eigen::Vector2d centre = b.centre + sense * lead_first * direction(h0);
+    const auto along = [sense](const Eigen::Vector2d& p, double heading, double distance) {
+      const Eigen::Vector2d at = p + sense * distance * direction(heading);
+      return PlanarPose{at.x(), at.y(), heading};
+    };
+    const auto first_lead = [&](double d) { return along(b.centre, h0, d); };
+    const auto spin = [&](double a) {
+      return PlanarPose{centre.x(), centre.y(), wrapAngle(h0 + sense * a)};
+    };
+    const auto second_lead = [&](double d) { return along(centre, h1, d); };
+    const auto in_place = [this](const JointVector& p, const JointVector& q) {
+      return staysInPlace(p, q);
+    };
+    JointVector q = start;
+    bool ok = followCurve(*ik_, *this, first_lead, 0.0, lead_first, motion, max_joint_jump_,
+                          kMaxHalvings, q, waypoints);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / waypoint_turn_)));
+    for (int k = 1; ok && k <= pieces; ++k)
+      ok = followCurve(*ik_, in_place, spin, turn * (k - 1) / pieces, turn * k / pieces, motion,
+                       max_joint_jump_, kMaxHalvings, q, waypoints);
+    ok = ok && followCurve(*ik_, *this, second_lead, 0.0, lead_second, motion, max_joint_jump_,
+                           kMaxHalvings, q, waypoints);
+    if (!ok) waypoints.resize(first);
+    return ok;
   }
 
  private:
@@ -274,6 +337,23 @@ class CBracket : public MotionConstraint {
     return true;
   }
 
+  // The straight joint motion p -> q keeps the bracket centre within kPivotDrift of p's, at
+  // every walk step.
+  bool staysInPlace(const JointVector& p, const JointVector& q) const {
+    const double longest = (q - p).cwiseAbs().maxCoeff();
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
+    const Eigen::Vector2d centre = bracket(p).centre;
+    for (int k = 1; k <= steps; ++k)
+      if ((bracket(p + (q - p) * (static_cast<double>(k) / steps)).centre - centre).norm() >
+          kPivotDrift)
+        return false;
+    return true;
+  }
+
+  static Eigen::Vector2d direction(double heading) {
+    return {std::cos(heading), std::sin(heading)};
+  }
+
   // One walk step from `previous` to `here`: (a) and (b) of the rule above.
   bool admissibleStep(const Bracket& previous, const Bracket& here) const {
     const Eigen::Vector2d moved = here.centre - previous.centre;
@@ -306,7 +386,7 @@ class CBracket : public MotionConstraint {
   const IkSolver* ik_;
   const PlanarChain* planar_ = nullptr;  // the arm's closed form, if it is planar
   double max_deviation_, push_deviation_, max_push_offset_, turn_radius_, max_turn_rate_;
-  double walk_step_;
+  double walk_step_, max_pivot_;
   double waypoint_spacing_, waypoint_turn_, max_joint_jump_, cos_push_deviation_;
   CarryingModel model_;
 };

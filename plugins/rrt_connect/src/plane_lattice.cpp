@@ -162,10 +162,15 @@ void LatticeFront::expandNext(std::vector<int>& added) {
   JointVector q;
   tree_->get(node, q);
   const State from = states_[static_cast<size_t>(node)];  // a copy: states_ grows below
-  const double sense = motion_ == Motion::forward ? 1.0 : -1.0;
+  // Turns in place only where an arc leaves the arm's reach or limits (a wrist at its limit):
+  // everywhere else, and where an arc only meets an obstacle, they would multiply the states
+  // that differ by heading alone (measured: crowded scenes 25-40% slower).
+  bool arc_refused = false;
   for (const PlaneMove& move : moves_.moves()) {
-    const PlanarPose end = PlaneMoves::along(from.pose, move, sense * move.length);
-    const double cost = from.cost + move.length;
+    if (move.pivot != 0.0 && !arc_refused) continue;
+    const bool arc = move.curvature != 0.0;
+    const PlanarPose end = moves_.end(from.pose, move, motion_);
+    const double cost = from.cost + move.cost;
     std::uint64_t key = keyOf(cellOf(end, from.branch));
     // The end pose is known before any IK: a cell that holds a cheaper state costs nothing.
     const auto known = cells_.find(key);
@@ -174,7 +179,10 @@ void LatticeFront::expandNext(std::vector<int>& added) {
       if (there.expanded || there.cost <= cost) continue;
     }
     waypoints_.clear();
-    if (!moves_.follow(q, from.pose, move, motion_, waypoints_)) continue;
+    if (!moves_.follow(q, from.pose, move, motion_, waypoints_)) {
+      arc_refused = arc_refused || arc;
+      continue;
+    }
     if (validator_.checkPieces(q, waypoints_) != MotionCheck::valid) continue;
     const int branch = branchOf(waypoints_.back());
     if (branch != from.branch) {

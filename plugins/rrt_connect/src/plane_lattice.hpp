@@ -4,7 +4,8 @@
 // 2010), run from both ends (I. Pohl, "Bi-directional Search", Machine Intelligence 6, 1971).
 //
 // Each state is a continuous pose with the joint configuration that holds it. States grow by
-// the hand's own moves (plane_moves.hpp: pushes inside the cone and tight arcs, mapped to
+// the hand's own moves (plane_moves.hpp: pushes inside the cone, tight arcs and, where an arc
+// leaves the reach or the limits, the constraint's turns in place; mapped to
 // joints by IK on the arm's branch, each joint piece judged by the constraint and checked for
 // limits and collisions): forwards from the start, and traced back from every goal, so the
 // goal front holds the states from which a goal can be pushed into. A cell of the (x, y,

@@ -23,10 +23,32 @@ PlaneMoves::PlaneMoves(const ArmModel& arm, const IkSolver& ik, const MotionCons
       model_(model),
       parameters_(parameters) {
   for (const double offset : model_.push_offsets)
-    moves_.push_back({parameters_.push_length, offset, 0.0});
+    moves_.push_back({parameters_.push_length, offset, 0.0, 0.0, parameters_.push_length});
   const double arc = model_.turn_radius * parameters_.turn_angle;
-  moves_.push_back({arc, 0.0, 1.0 / model_.turn_radius});
-  moves_.push_back({arc, 0.0, -1.0 / model_.turn_radius});
+  moves_.push_back({arc, 0.0, 1.0 / model_.turn_radius, 0.0, arc});
+  moves_.push_back({arc, 0.0, -1.0 / model_.turn_radius, 0.0, arc});
+  // Turns in place by whole arcs' turns: the widest the hand allows, and half of it.
+  const int widest = static_cast<int>(std::floor(model_.max_pivot / parameters_.turn_angle));
+  for (const int arcs : {widest, widest / 2}) {
+    if (arcs < 1) continue;
+    const double turn = arcs * parameters_.turn_angle;
+    const double leads = model_.pivot_lead_in + model_.pivot_lead_out;
+    for (const double sign : {1.0, -1.0})
+      moves_.push_back({leads, 0.0, 0.0, sign * turn, leads + turn * model_.turn_radius});
+  }
+}
+
+PlanarPose PlaneMoves::end(const PlanarPose& from, const PlaneMove& move, Motion motion) const {
+  const bool forward = motion == Motion::forward;
+  if (move.pivot == 0.0) return along(from, move, forward ? move.length : -move.length);
+  // Forward: lead-in along the heading, the turn, lead-out along the new heading. Backward: the
+  // same traced back from its end.
+  const double sense = forward ? 1.0 : -1.0;
+  const double first = forward ? model_.pivot_lead_in : model_.pivot_lead_out;
+  const double second = forward ? model_.pivot_lead_out : model_.pivot_lead_in;
+  const double turned = wrapAngle(from.heading + sense * move.pivot);
+  return {from.x + sense * (first * std::cos(from.heading) + second * std::cos(turned)),
+          from.y + sense * (first * std::sin(from.heading) + second * std::sin(turned)), turned};
 }
 
 PlanarPose PlaneMoves::toolPose(const JointVector& q) const {
@@ -47,6 +69,7 @@ PlanarPose PlaneMoves::along(const PlanarPose& from, const PlaneMove& move, doub
 
 bool PlaneMoves::follow(const JointVector& q, const PlanarPose& from, const PlaneMove& move,
                         Motion motion, Path& waypoints) const {
+  if (move.pivot != 0.0) return constraint_.pivot(q, move.pivot, motion, waypoints);
   const size_t first = waypoints.size();
   const double turning = std::abs(move.curvature) * move.length;
   const int pieces =

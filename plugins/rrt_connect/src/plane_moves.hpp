@@ -18,11 +18,16 @@
 namespace manip::rrt {
 
 // The tool travels `length` metres with its direction of motion `offset` radians off its
-// heading, the heading turning at `curvature` radians per metre (0: a straight push).
+// heading, the heading turning at `curvature` radians per metre (0: a straight push). A pivot
+// (`pivot` != 0) is the constraint's turn in place by that many radians, with its short pushes
+// before and after (MotionConstraint::pivot). `cost` is what the search counts for the move:
+// its length, and for a pivot the length of an arc turning as far (turning is not free).
 struct PlaneMove {
   double length = 0.0;
   double offset = 0.0;
   double curvature = 0.0;
+  double pivot = 0.0;
+  double cost = 0.0;
 };
 
 // The search's resolution; the moves themselves (push offsets, the turning radius, what is a
@@ -40,8 +45,12 @@ class PlaneMoves {
              const CarryingModel& model, const PlaneMoveParameters& parameters);
 
   const std::vector<PlaneMove>& moves() const { return moves_; }
+  const CarryingModel& model() const { return model_; }
   PlanarPose toolPose(const JointVector& q) const;
-  // The pose `distance` along `move` from `from`, in closed form (no IK).
+  // Where `move` made from `from` ends (backward: where it starts, to end at `from`), in
+  // closed form (no IK).
+  PlanarPose end(const PlanarPose& from, const PlaneMove& move, Motion motion) const;
+  // The pose `distance` along a push or arc `move` from `from`, in closed form.
   static PlanarPose along(const PlanarPose& from, const PlaneMove& move, double distance);
 
   // Appends the joint waypoints of `move` from configuration `q` (tool at `from`) to
