@@ -149,5 +149,5 @@ manip_add_test(test_reference_planner SOURCES test_reference_planner.cpp LIBRARI
 # A few arms of the random family against the reference planner (the whole family:
 # manip-arm-family in benchmarks/).
 if(NOT MANIP_SANITIZED)
-  manip_add_test(test_arm_family SOURCES test_arm_family.cpp LIBRARIES manip_reference)
+  manip_add_test(test_arm_family SOURCES test_arm_family.cpp LIBRARIES manip_reference COST 60)
 endif()

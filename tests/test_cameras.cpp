@@ -65,6 +65,27 @@ TEST(SimCamera, SeesThePiecesWhereTheSimulatorHasThem) {
   }
 }
 
+// The renderer is a module beside the plugin, loaded at the first frame: a plugin copied
+// without it loads and checks its config, and its first frame says which file is missing.
+TEST(SimCamera, AMissingRendererIsReportedAtTheFirstFrame) {
+  const test::TempDir dir;
+  const std::filesystem::path copy =
+      std::filesystem::path(dir.path()) / "libmanip_plugin_sim_camera.so";
+  std::filesystem::copy_file(test::binaryDir() / "plugins_out/libmanip_plugin_sim_camera.so", copy);
+  const auto robot = Robot::load(
+      configWith(dir, "{ plugin: " + copy.string() + ", calibration: " + calibrationFile() + " }"));
+  ASSERT_NE(robot->camera(), nullptr);
+  try {
+    robot->camera()->capture();
+    ADD_FAILURE() << "captured without the renderer";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sim_camera cannot load its renderer"));
+    EXPECT_THAT(e.what(), HasSubstr((std::filesystem::path(dir.path()) /
+                                     "sim_camera/libmanip_sim_camera_frames.so")
+                                        .string()));
+  }
+}
+
 TEST(SimCamera, NeedsASimulatorAndACalibration) {
   const test::TempDir dir;
   try {

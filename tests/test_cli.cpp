@@ -151,6 +151,9 @@ TEST(Cli, PlanningLoadsNeitherTheActuatorNorTheCameraAndRunLoadsBoth) {
   const std::string checked =
       librariesLoadedBy(manipTool() + " check-config " + config("handeye_sim.yaml"));
   EXPECT_THAT(checked, HasSubstr("libmanip_plugin_sim_camera.so"));
+  // The camera's renderer, and OpenCV with it, come with the first frame, not with the config.
+  EXPECT_THAT(checked, Not(HasSubstr("libmanip_sim_camera_frames.so")));
+  EXPECT_THAT(checked, Not(HasSubstr("libopencv_core")));
 }
 
 TEST(Cli, ExitStatusOneForAFailedRequestTwoForBadInput) {

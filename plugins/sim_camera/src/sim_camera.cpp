@@ -1,24 +1,25 @@
-// Role `camera`: renders the simulator's table through the calibrated camera (vision's
-// TableRenderer): the board's lines, every simulated object as a piece in its colour (by name:
-// "blue...", "green...", anything else grey), the arm's links and the mast where they hide what
-// is below them, and fixed clutter outside the arm's reach. Each frame draws its own lighting,
-// glare, blur, noise and a small camera pose error from the plugin's seed, so a game meets
-// what a real camera would give it, and the same seed gives the same frames.
+// Role `camera`: renders the simulator's table through the calibrated camera: the board's lines,
+// every simulated object as a piece in its colour, the arm's links and the mast where they hide
+// what is below them, and fixed clutter outside the arm's reach, with each frame's own
+// lighting, glare, blur, noise and a small camera pose error from the plugin's seed, so a game
+// meets what a real camera would give it, and the same seed gives the same frames. The drawing
+// (vision's TableRenderer, on OpenCV) is a module of its own (frames.hpp), loaded at the first
+// frame: a config that is only loaded or checked never maps OpenCV.
+// std::filesystem, as the framework's loader uses: no Boost.Filesystem library to link.
+#define BOOST_DLL_USE_STD_FS
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <utility>
 
+#include "frames.hpp"
 #include "manip/actuator.hpp"
 #include "manip/arm_model.hpp"
 #include "manip/camera.hpp"
-#include "manip/vision/table_renderer.hpp"
 
 namespace manip::sim_camera {
 namespace {
-
-using vision::Box;
-using vision::Cylinder;
 
 constexpr long kMaxPixels = 2048L * 2048L;
 constexpr double kMaxBlur = 10.0;  // pixels of sigma
@@ -30,16 +31,17 @@ class SimCamera : public Camera {
     const std::string file = p.text("calibration", "");
     if (file.empty()) p.fail("calibration", "missing required parameter 'calibration' (a file)");
     const unsigned seed = static_cast<unsigned>(p.integer("seed", 1));
-    limits_.gain = p.number("lighting", limits_.gain);
-    limits_.cast = p.number("colour_cast", limits_.cast);
-    limits_.gradient = p.number("gradient", limits_.gradient);
-    limits_.glare_spots = p.integer("glare_spots", limits_.glare_spots);
-    limits_.glare_strength = p.number("glare_strength", limits_.glare_strength);
-    limits_.blur_sigma = p.number("blur", limits_.blur_sigma);
-    limits_.noise_sigma = p.number("noise", limits_.noise_sigma);
-    limits_.camera_shift = p.number("pose_error", limits_.camera_shift);
-    const double pose_error_deg = p.number("pose_error_deg", limits_.camera_turn * 180 / M_PI);
-    limits_.camera_turn = pose_error_deg * M_PI / 180;
+    vision::VariationLimits& limits = settings_.limits;
+    limits.gain = p.number("lighting", limits.gain);
+    limits.cast = p.number("colour_cast", limits.cast);
+    limits.gradient = p.number("gradient", limits.gradient);
+    limits.glare_spots = p.integer("glare_spots", limits.glare_spots);
+    limits.glare_strength = p.number("glare_strength", limits.glare_strength);
+    limits.blur_sigma = p.number("blur", limits.blur_sigma);
+    limits.noise_sigma = p.number("noise", limits.noise_sigma);
+    limits.camera_shift = p.number("pose_error", limits.camera_shift);
+    const double pose_error_deg = p.number("pose_error_deg", limits.camera_turn * 180 / M_PI);
+    limits.camera_turn = pose_error_deg * M_PI / 180;
     const int distractors = p.integer("distractors", 3);
     checkVariation(p, pose_error_deg);
     if (distractors < 0 || distractors > 20) p.fail("distractors", "'distractors' must be 0..20");
@@ -49,56 +51,33 @@ class SimCamera : public Camera {
           "sim_camera renders the simulator's table: the config's actuator must observe "
           "the objects (plugin 'sim')");
     actuator_ = context.actuator;
-    CameraCalibration calibration = CameraCalibration::load(p.resolvePath(file));
-    checkImageSize(p, calibration);
-    renderer_ = std::make_unique<vision::TableRenderer>(std::move(calibration));
-    rng_.seed(seed);
-
-    // Clutter stays where it was put, beyond the arm's reach, so that nothing pushes into it.
-    const CameraCalibration& c = renderer_->calibration();
-    const cv::Matx33d image_to_table = vision::toCv(c.table_to_image).inv();
-    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-    for (const cv::Point2d corner : {cv::Point2d(0, 0), cv::Point2d(c.width, 0),
-                                     cv::Point2d(0, c.height), cv::Point2d(c.width, c.height)}) {
-      const cv::Vec3d t = image_to_table * cv::Vec3d(corner.x, corner.y, 1.0);
-      x0 = std::min(x0, t[0] / t[2]), x1 = std::max(x1, t[0] / t[2]);
-      y0 = std::min(y0, t[1] / t[2]), y1 = std::max(y1, t[1] / t[2]);
-    }
-    vision::addDistractors(rng_, distractors, {x0, y0, x1, y1}, {{Eigen::Vector2d::Zero(), 0.52}},
-                           clutter_);
+    calibration_ = CameraCalibration::load(p.resolvePath(file));
+    checkImageSize(p, calibration_);
+    settings_.seed = seed;
+    settings_.distractors = distractors;
+    settings_.clutter_area = tableSeen(calibration_);
   }
 
   Image capture() override {
-    const CameraCalibration& c = renderer_->calibration();
-    vision::TableScene scene = clutter_;
-    for (const ObjectState& object : actuator_->observer()->observeObjects()) {
-      const bool blue = object.name.rfind("blue", 0) == 0,
-                 green = object.name.rfind("green", 0) == 0;
-      scene.cylinders.push_back({{object.pose.x, object.pose.y},
-                                 c.piece_radius,
-                                 c.piece_height,
-                                 blue    ? vision::palette::blue
-                                 : green ? vision::palette::green
-                                         : cv::Scalar(150, 150, 150)});
-    }
-    arm_->linkFrames(actuator_->jointState(), frames_);
+    if (!frames_) frames_ = loadFrames();
+    arm_->linkFrames(actuator_->jointState(), link_frames_);
     const auto& links = arm_->links();
+    boxes_.clear();
     for (size_t link = 0; link < links.size(); ++link)
       for (const CollisionBody& body : links[link].bodies) {
-        Box box;
-        box.pose = frames_[link] * body.origin;
+        ArmBox box;
+        box.pose = link_frames_[link] * body.origin;
         box.size = body.shape.kind == Shape::Kind::box
                        ? body.shape.box_size
                        : Eigen::Vector3d(2 * body.shape.radius, 2 * body.shape.radius,
                                          std::max(body.shape.height, 2 * body.shape.radius));
-        box.colour = link == 0 ? vision::palette::mast : vision::palette::arm;
-        scene.boxes.push_back(box);
+        box.mast = link == 0;
+        boxes_.push_back(box);
       }
-    const vision::Variation variation = vision::randomVariation(rng_, limits_, c.width, c.height);
-    return vision::toImage(renderer_->render(scene, variation));
+    return frames_->render(actuator_->observer()->observeObjects(), boxes_);
   }
 
-  const CameraCalibration& calibration() const override { return renderer_->calibration(); }
+  const CameraCalibration& calibration() const override { return calibration_; }
 
  private:
   // Every frame draws its variation within these: past them the image is no longer a view of
@@ -120,15 +99,15 @@ class SimCamera : public Camera {
         p.fail(key,
                std::string("'") + key + "' must be under 0.9 (1 +- it; got " + shown(value) + ")");
     };
-    under("lighting", limits_.gain);
-    under("colour_cast", limits_.cast);
-    under("gradient", limits_.gradient);
-    within("glare_strength", limits_.glare_strength, 1.0, "");
-    if (limits_.glare_spots < 0 || limits_.glare_spots > 10)
+    under("lighting", settings_.limits.gain);
+    under("colour_cast", settings_.limits.cast);
+    under("gradient", settings_.limits.gradient);
+    within("glare_strength", settings_.limits.glare_strength, 1.0, "");
+    if (settings_.limits.glare_spots < 0 || settings_.limits.glare_spots > 10)
       p.fail("glare_spots", "'glare_spots' must be 0..10");
-    within("blur", limits_.blur_sigma, kMaxBlur, " pixels");
-    within("noise", limits_.noise_sigma, 50.0, " grey levels");
-    within("pose_error", limits_.camera_shift, 0.05, " m");
+    within("blur", settings_.limits.blur_sigma, kMaxBlur, " pixels");
+    within("noise", settings_.limits.noise_sigma, 50.0, " grey levels");
+    within("pose_error", settings_.limits.camera_shift, 0.05, " m");
     within("pose_error_deg", pose_error_deg, 5.0, " deg");
   }
 
@@ -148,13 +127,38 @@ class SimCamera : public Camera {
     return text;
   }
 
+  // The table area the image covers (x0, y0, x1, y1): its corners mapped back to the table.
+  static std::array<double, 4> tableSeen(const CameraCalibration& c) {
+    const Eigen::Matrix3d image_to_table = c.table_to_image.inverse();
+    std::array<double, 4> area{1e9, 1e9, -1e9, -1e9};
+    for (const auto& [u, v] : {std::pair{0, 0}, {c.width, 0}, {0, c.height}, {c.width, c.height}}) {
+      const Eigen::Vector3d t = image_to_table * Eigen::Vector3d(u, v, 1.0);
+      area[0] = std::min(area[0], t.x() / t.z()), area[2] = std::max(area[2], t.x() / t.z());
+      area[1] = std::min(area[1], t.y() / t.z()), area[3] = std::max(area[3], t.y() / t.z());
+    }
+    return area;
+  }
+
+  // The renderer module beside this plugin (in its sim_camera/ folder).
+  std::unique_ptr<Frames> loadFrames() {
+    const boost::dll::fs::path module =
+        boost::dll::this_line_location().parent_path() / kFramesModule;
+    try {
+      module_.load(module);
+    } catch (const std::exception& e) {
+      throw Error("sim_camera cannot load its renderer " + module.string() + ": " + e.what());
+    }
+    return module_.get_alias<MakeFrames>(kMakeFramesSymbol)(calibration_, settings_);
+  }
+
   const ArmModel* arm_;
   Actuator* actuator_ = nullptr;
-  std::unique_ptr<vision::TableRenderer> renderer_;
-  vision::VariationLimits limits_;
-  vision::TableScene clutter_;
-  std::mt19937 rng_;
-  std::vector<Eigen::Isometry3d> frames_;
+  CameraCalibration calibration_;
+  FrameSettings settings_;
+  boost::dll::shared_library module_;  // before frames_: destroyed after it
+  std::unique_ptr<Frames> frames_;
+  std::vector<Eigen::Isometry3d> link_frames_;
+  std::vector<ArmBox> boxes_;
 };
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "manip/camera.hpp"
 #include "manip/vision/camera_geometry.hpp"
+#include "manip/vision/variation_limits.hpp"
 
 namespace manip::vision {
 
@@ -63,19 +64,6 @@ struct Variation {
   cv::Vec3d camera_turn{0, 0, 0};   // rad, rotation vector in the camera frame
   cv::Vec3d camera_shift{0, 0, 0};  // m, in the camera frame
   unsigned noise_seed = 0;
-};
-
-// The ranges a seeded Variation is drawn from (each uniform in +-limit, or 0..limit).
-struct VariationLimits {
-  double gain = 0.3;  // gain in 1 +- gain
-  double cast = 0.06;
-  double gradient = 0.25;
-  int glare_spots = 1;  // 0..glare_spots
-  double glare_strength = 0.5;
-  double blur_sigma = 1.0;   // 0.3 .. blur_sigma
-  double noise_sigma = 6.0;  // 1 .. noise_sigma
-  double camera_turn = 0.25 * M_PI / 180.0;
-  double camera_shift = 0.003;
 };
 
 Variation randomVariation(std::mt19937& rng, const VariationLimits& limits, int width, int height);
