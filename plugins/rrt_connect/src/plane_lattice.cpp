@@ -162,12 +162,13 @@ void LatticeFront::expandNext(std::vector<int>& added) {
   JointVector q;
   tree_->get(node, q);
   const State from = states_[static_cast<size_t>(node)];  // a copy: states_ grows below
-  // Turns in place only where an arc leaves the arm's reach or limits (a wrist at its limit):
-  // everywhere else, and where an arc only meets an obstacle, they would multiply the states
-  // that differ by heading alone (measured: crowded scenes 25-40% slower).
-  bool arc_refused = false;
+  // Turns in place only where arcs leave the arm's reach or limits (a wrist at its limit; how
+  // many, PlaneMoves says from the arm): anywhere else, and where an arc only meets an
+  // obstacle, they multiply the states that differ by heading alone (crowded scenes 25-40%
+  // slower).
+  int arcs_refused = 0;
   for (const PlaneMove& move : moves_.moves()) {
-    if (move.pivot != 0.0 && !arc_refused) continue;
+    if (move.pivot != 0.0 && arcs_refused < moves_.arcsRefusedBeforePivots()) continue;
     const bool arc = move.curvature != 0.0;
     const PlanarPose end = moves_.end(from.pose, move, motion_);
     const double cost = from.cost + move.cost;
@@ -180,7 +181,7 @@ void LatticeFront::expandNext(std::vector<int>& added) {
     }
     waypoints_.clear();
     if (!moves_.follow(q, from.pose, move, motion_, waypoints_)) {
-      arc_refused = arc_refused || arc;
+      if (arc) ++arcs_refused;
       continue;
     }
     if (validator_.checkPieces(q, waypoints_) != MotionCheck::valid) continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "manip/planar_chain.hpp"
 
@@ -11,6 +12,7 @@ namespace {
 // Halvings of one piece before a move is given up: near a stretched or folded arm a few IK
 // points are not dense enough for the joint interpolation between them to stay admissible.
 constexpr int kMaxHalvings = 6;
+constexpr double kTightWrist = 135.0 * std::numbers::pi / 180.0;  // rad, half the range
 
 }  // namespace
 
@@ -27,6 +29,14 @@ PlaneMoves::PlaneMoves(const ArmModel& arm, const IkSolver& ik, const MotionCons
   const double arc = model_.turn_radius * parameters_.turn_angle;
   moves_.push_back({arc, 0.0, 1.0 / model_.turn_radius, 0.0, arc});
   moves_.push_back({arc, 0.0, -1.0 / model_.turn_radius, 0.0, arc});
+  // A wrist narrower than +-kTightWrist leaves little room for arcs: turning in place wherever
+  // one arc fails is what solves such arms (the family's arm 4, +-110 deg: 0 -> 5 of 24 scenes),
+  // while on a wide wrist it only makes failing searches slower (the Hand/Eye's +-150 deg: a
+  // laid-out game 95 s against 11 s). With a wide wrist, only where both arcs fail.
+  const std::vector<JointInfo>& joints = arm.joints();
+  const bool tight_wrist =
+      !joints.empty() && joints.back().upper - joints.back().lower < 2.0 * kTightWrist;
+  arcs_refused_before_pivots_ = tight_wrist ? 1 : 2;
   // Turns in place by whole arcs' turns: the widest the hand allows, and half of it.
   const int widest = static_cast<int>(std::floor(model_.max_pivot / parameters_.turn_angle));
   for (const int arcs : {widest, widest / 2}) {

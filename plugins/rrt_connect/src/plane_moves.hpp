@@ -45,7 +45,10 @@ class PlaneMoves {
              const CarryingModel& model, const PlaneMoveParameters& parameters);
 
   const std::vector<PlaneMove>& moves() const { return moves_; }
-  const CarryingModel& model() const { return model_; }
+  // How many of the arcs from a state must leave the reach or the limits before the search
+  // turns in place there (plane_lattice.cpp): one for an arm with a tight wrist, all of them
+  // otherwise.
+  int arcsRefusedBeforePivots() const { return arcs_refused_before_pivots_; }
   PlanarPose toolPose(const JointVector& q) const;
   // Where `move` made from `from` ends (backward: where it starts, to end at `from`), in
   // closed form (no IK).
@@ -71,6 +74,7 @@ class PlaneMoves {
   CarryingModel model_;
   PlaneMoveParameters parameters_;
   std::vector<PlaneMove> moves_;
+  int arcs_refused_before_pivots_ = 2;
 };
 
 }  // namespace manip::rrt
