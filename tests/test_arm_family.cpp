@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 // here that the product now solves fails the test too, so the list can only shrink.
 // Arm 4 (links 285 / 176 mm, wrist +-110 deg): the reference turns the bracket in place
 // wherever it likes; the product's plane search turns in place (the constraint's pivots) only
-// where an arc is refused, and finds no carry into the centre square (docs/results.md).
+// where an arc leaves the reach or limits, and finds no carry into the centre square
+// (docs/results.md).
 // square0 left this list when the lattice gained pivots.
 const std::map<unsigned, std::set<std::string>> kKnownMisses = {{4u, {"square4"}}};
 

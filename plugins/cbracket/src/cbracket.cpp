@@ -153,26 +153,9 @@ class CBracket : public MotionConstraint {
   // compared with f0 + f1, the direction halfway. On a planar arm the walk's tool frames come
   // from PlanarChain::Walk, a complex multiplication per joint and step.
   bool admissible(const JointVector& from, const JointVector& to) const override {
-    const double longest = (to - from).cwiseAbs().maxCoeff();
-    const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
-    if (planar_) {
-      PlanarChain::Walk walk(*planar_, from, to, steps);
-      Bracket previous = bracketAt(walk.tool());
-      for (int k = 1; k <= steps; ++k) {
-        walk.next();
-        const Bracket here = bracketAt(walk.tool());
-        if (!admissibleStep(previous, here)) return false;
-        previous = here;
-      }
-      return true;
-    }
-    Bracket previous = bracket(from);
-    for (int k = 1; k <= steps; ++k) {
-      const Bracket here = bracket(from + (to - from) * (static_cast<double>(k) / steps));
-      if (!admissibleStep(previous, here)) return false;
-      previous = here;
-    }
-    return true;
+    return walk(from, to, [this](const Bracket& previous, const Bracket& here) {
+      return admissibleStep(previous, here);
+    });
   }
 
   // Backward motions are run from `to` to `from`: they follow the Dubins path of the bracket
@@ -337,17 +320,40 @@ class CBracket : public MotionConstraint {
     return true;
   }
 
+  // Each walk step from `from` to `to`, as the brackets at its two ends, to `visit` until it
+  // says false. On a planar arm the tool frames come from PlanarChain::Walk, a complex
+  // multiplication per joint and step.
+  template <class Visit>
+  bool walk(const JointVector& from, const JointVector& to, const Visit& visit) const {
+    const double longest = (to - from).cwiseAbs().maxCoeff();
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
+    if (planar_) {
+      PlanarChain::Walk chain(*planar_, from, to, steps);
+      Bracket previous = bracketAt(chain.tool());
+      for (int k = 1; k <= steps; ++k) {
+        chain.next();
+        const Bracket here = bracketAt(chain.tool());
+        if (!visit(previous, here)) return false;
+        previous = here;
+      }
+      return true;
+    }
+    Bracket previous = bracket(from);
+    for (int k = 1; k <= steps; ++k) {
+      const Bracket here = bracket(from + (to - from) * (static_cast<double>(k) / steps));
+      if (!visit(previous, here)) return false;
+      previous = here;
+    }
+    return true;
+  }
+
   // The straight joint motion p -> q keeps the bracket centre within kPivotDrift of p's, at
   // every walk step.
   bool staysInPlace(const JointVector& p, const JointVector& q) const {
-    const double longest = (q - p).cwiseAbs().maxCoeff();
-    const int steps = std::max(1, static_cast<int>(std::ceil(longest / walk_step_)));
     const Eigen::Vector2d centre = bracket(p).centre;
-    for (int k = 1; k <= steps; ++k)
-      if ((bracket(p + (q - p) * (static_cast<double>(k) / steps)).centre - centre).norm() >
-          kPivotDrift)
-        return false;
-    return true;
+    return walk(p, q, [&centre](const Bracket&, const Bracket& here) {
+      return (here.centre - centre).norm() <= kPivotDrift;
+    });
   }
 
   static Eigen::Vector2d direction(double heading) {

@@ -36,7 +36,8 @@ PlaneMoves::PlaneMoves(const ArmModel& arm, const IkSolver& ik, const MotionCons
   const std::vector<JointInfo>& joints = arm.joints();
   const bool tight_wrist =
       !joints.empty() && joints.back().upper - joints.back().lower < 2.0 * kTightWrist;
-  arcs_refused_before_pivots_ = tight_wrist ? 1 : 2;
+  arcs_refused_before_pivots_ =
+      tight_wrist ? 1 : static_cast<int>(moves_.size() - model_.push_offsets.size());
   // Turns in place by whole arcs' turns: the widest the hand allows, and half of it.
   const int widest = static_cast<int>(std::floor(model_.max_pivot / parameters_.turn_angle));
   for (const int arcs : {widest, widest / 2}) {

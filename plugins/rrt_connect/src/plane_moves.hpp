@@ -74,7 +74,7 @@ class PlaneMoves {
   CarryingModel model_;
   PlaneMoveParameters parameters_;
   std::vector<PlaneMove> moves_;
-  int arcs_refused_before_pivots_ = 2;
+  int arcs_refused_before_pivots_ = 0;
 };
 
 }  // namespace manip::rrt
