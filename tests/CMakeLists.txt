@@ -1,4 +1,5 @@
 include(GoogleTest)
+find_package(nlohmann_json REQUIRED)
 
 # Test plugins go to their own folder, found through MANIP_PLUGIN_PATH, so that the real
 # plugin folder lists only real plugins.
@@ -110,6 +111,11 @@ set_tests_properties(tictactoe_cli_game_world PROPERTIES PASS_REGULAR_EXPRESSION
 endif()
 # The board reader on rendered frames, and the camera plugins.
 manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision opencv_imgcodecs)
+manip_add_test(test_read_board SOURCES test_read_board.cpp LIBRARIES manip_vision opencv_imgcodecs
+  nlohmann_json::nlohmann_json COST 10)
+add_dependencies(test_read_board manip_cli manip_vision_tools tictactoe)
+manip_add_test(test_vision_unseen SOURCES test_vision_unseen.cpp LIBRARIES manip_vision
+  opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
 if(NOT MANIP_SANITIZED)
   manip_add_test(test_viewer SOURCES test_viewer.cpp)

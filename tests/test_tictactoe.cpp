@@ -429,5 +429,53 @@ TEST_F(SimulatedGame, AnUnreadableCameraStopsTheGameWithTheReason) {
   EXPECT_THAT(said.str(), ::testing::HasSubstr("Sorry! I cannot read the board"));
 }
 
+// A camera that cannot see square 4 while the arm's first joint points within 60 deg of the
+// board (the rest state does: 45 deg off), and sees all when the arm is turned away, over the
+// world's poses. The game must never act on the square it could not see.
+struct HiddenWhileTheArmPointsAtTheBoard : BoardSource {
+  HiddenWhileTheArmPointsAtTheBoard(manip::Robot& robot, bool always)
+      : robot(robot), always(always), world(worldBoard(Layout{}, true)) {}
+  BoardRead read(manip::Scene& scene, const manip::GraspResult* last) override {
+    BoardRead read = world->read(scene, last);
+    const double shoulder = robot.actuator()->jointState()[0];
+    const bool hidden = always || std::abs(shoulder - std::atan2(-0.23, 0.23)) < M_PI / 3;
+    if (hidden) {
+      read.unknown = {4};
+      read.board[4] = Colour::none;
+      ++hidden_reads;
+    } else {
+      ++clear_reads;
+    }
+    return read;
+  }
+  bool seesTable() const override { return true; }
+  manip::Robot& robot;
+  bool always;
+  std::unique_ptr<BoardSource> world;
+  int hidden_reads = 0, clear_reads = 0;
+};
+
+TEST_F(SimulatedGame, AnUnknownSquareIsReadAgainWithTheArmOutOfTheWay) {
+  HiddenWhileTheArmPointsAtTheBoard camera(*robot, false);
+  const GameReport report = play(Supply::spawn, 1, 30.0, &camera);
+  EXPECT_TRUE(report.completed) << report.failure << "\n" << progress.str();
+  EXPECT_GE(camera.hidden_reads, 1);
+  EXPECT_GE(camera.clear_reads, camera.hidden_reads);  // each hidden read was read again, clear
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("I cannot see square(s) 4: moving the arm"));
+  EXPECT_GE(report.moves.size(), 5u);
+}
+
+TEST_F(SimulatedGame, ASquareThatStaysUnknownStopsTheGameWithTheReason) {
+  HiddenWhileTheArmPointsAtTheBoard camera(*robot, true);
+  const GameReport report = play(Supply::spawn, 1, 30.0, &camera);
+  EXPECT_FALSE(report.completed);
+  EXPECT_TRUE(report.moves.empty());  // nothing was played on a board it could not see
+  EXPECT_THAT(report.failure, ::testing::HasSubstr("unknown_square: the camera cannot see "
+                                                   "square(s) 4"));
+  EXPECT_THAT(said.str(), ::testing::HasSubstr("Sorry! I cannot read the board"));
+  // It tried with the arm stretched away from the board before it gave up.
+  EXPECT_GT(std::abs(robot->actuator()->jointState()[0]), 2.0);
+}
+
 }  // namespace
 }  // namespace tictactoe

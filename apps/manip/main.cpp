@@ -1,6 +1,8 @@
-// The `manip` command line (spec/formats.md): plugins, check-config, plan, run.
+// The `manip` command line (docs/formats.md): plugins, check-config, plan, run, and the image
+// commands read-board and calibrate-camera (run by manip-vision).
 // Exit status: 0 success, 1 the request failed, 2 bad input, 3 output that could not be
 // written (stdout, a --record file) or an error the program did not expect.
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <boost/program_options.hpp>
@@ -8,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -34,7 +37,10 @@ const char* kUsage =
     "  plan SCENE --config CFG [--json]                  plan the scene's request, execute "
     "nothing\n"
     "  run SCENE --config CFG [--json] [--record FILE]   plan and execute on the config's "
-    "actuator\n";
+    "actuator\n"
+    "  read-board IMAGE|FOLDER... --calibration FILE [--json] [--annotate DIR]\n"
+    "                             read the board in images (manip-vision)\n"
+    "  calibrate-camera ...       make a camera calibration file (manip-vision)\n";
 
 // SIGINT and SIGTERM during `run`: the actuator stops (a real arm turns its torque off), the
 // Grasper returns what happened, and that is printed in full; the status is 128 + the signal.
@@ -225,7 +231,23 @@ int runCommand(const std::string& command, const std::vector<std::string>& args)
 
 }  // namespace
 
+// The image commands are manip-vision's, beside this program: `manip` itself never maps OpenCV,
+// which would cost every plan its start-up.
+int runVisionTool(char** argv) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
+  const std::string tool = (self.parent_path() / "manip-vision").string();
+  argv[0] = const_cast<char*>(tool.c_str());  // NOLINT: execv's signature
+  execv(tool.c_str(), argv);
+  std::cerr << "manip " << argv[1] << ": cannot run " << tool << ": " << std::strerror(errno)
+            << "\n";
+  return kOutputOrInternal;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 2 &&
+      (std::string(argv[1]) == "read-board" || std::string(argv[1]) == "calibrate-camera"))
+    return runVisionTool(argv);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cerr << kUsage;
     return argc < 2 ? kBadInput : kOk;

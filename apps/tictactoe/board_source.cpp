@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "manip/vision/board_reader.hpp"
+#include "manip/vision/reading_json.hpp"
 
 namespace tictactoe {
 namespace {
@@ -43,6 +45,7 @@ Colour fromVision(manip::vision::PieceColour colour) {
     case manip::vision::PieceColour::green:
       return Colour::green;
     case manip::vision::PieceColour::none:
+    case manip::vision::PieceColour::unknown:
       break;
   }
   return Colour::none;
@@ -73,9 +76,9 @@ class CameraBoard : public BoardSource {
         reading.failure = std::string("the camera gave no image: ") + e.what();
       }
       record(frame, reading);
-      if (attempt == 0 || (reading.ok && (!best.ok || reading.confidence > best.confidence)))
+      if (attempt == 0 || (reading.ok && (!best.ok || betterThan(reading, best))))
         best = std::move(reading);
-      if (best.ok && best.confidence >= 0.6) break;
+      if (best.ok && best.confidence >= 0.6 && unknownSquares(best).empty()) break;
     }
     BoardRead read;
     if (!best.ok) {
@@ -85,6 +88,7 @@ class CameraBoard : public BoardSource {
     }
     for (const std::string& note : best.notes) progress_ << "  camera: " << note << "\n";
     read.confidence = best.confidence;
+    read.unknown = unknownSquares(best);
     for (int i = 0; i < 9; ++i) read.board[i] = fromVision(best.squares[i]);
     match(best, scene);
     return read;
@@ -132,13 +136,33 @@ class CameraBoard : public BoardSource {
       }
   }
 
+  static std::vector<int> unknownSquares(const manip::vision::BoardReading& reading) {
+    std::vector<int> out;
+    for (int i = 0; i < 9; ++i)
+      if (reading.squares[i] == manip::vision::PieceColour::unknown) out.push_back(i);
+    return out;
+  }
+
+  // Fewer unknown squares first, then the higher confidence.
+  static bool betterThan(const manip::vision::BoardReading& a,
+                         const manip::vision::BoardReading& b) {
+    const size_t unknown_a = unknownSquares(a).size(), unknown_b = unknownSquares(b).size();
+    if (unknown_a != unknown_b) return unknown_a < unknown_b;
+    return a.confidence > b.confidence;
+  }
+
   void record(const cv::Mat& frame, const manip::vision::BoardReading& reading) {
     if (record_prefix_.empty() || frame.empty()) return;
-    char name[32];
-    std::snprintf(name, sizeof name, ".read%03d.png", ++reads_);
-    const std::string file = record_prefix_ + name;
-    if (!cv::imwrite(file, reader_.annotate(frame, reading)))
-      progress_ << "  camera: could not write " << file << "\n";
+    char number[16];
+    std::snprintf(number, sizeof number, "%03d", ++reads_);
+    const std::string frame_file = record_prefix_ + ".frame" + number + ".png";
+    for (const auto& [file, image] :
+         {std::pair{frame_file, frame},
+          std::pair{record_prefix_ + ".read" + number + ".png", reader_.annotate(frame, reading)}})
+      if (!cv::imwrite(file, image)) progress_ << "  camera: could not write " << file << "\n";
+    std::ofstream reads(record_prefix_ + ".reads.jsonl", std::ios::app);
+    reads << manip::vision::readingJson(frame_file, reading) << "\n";
+    if (!reads) progress_ << "  camera: could not write " << record_prefix_ << ".reads.jsonl\n";
   }
 
   manip::Camera& camera_;

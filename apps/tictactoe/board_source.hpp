@@ -8,6 +8,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "game.hpp"
 #include "manip/grasper.hpp"
@@ -16,9 +17,10 @@ namespace tictactoe {
 
 struct BoardRead {
   bool ok = true;
-  std::string failure;  // why the table could not be read
-  Board board{};
-  double confidence = 1.0;  // 0..1, the camera reader's
+  std::string failure;       // why the table could not be read
+  Board board{};             // an unknown square is none here, and listed in `unknown`
+  std::vector<int> unknown;  // squares the camera could not see (the arm over them, glare)
+  double confidence = 1.0;   // 0..1, the camera reader's
 };
 
 class BoardSource {
@@ -34,9 +36,12 @@ class BoardSource {
 // `observes`: the actuator reports where objects are (a simulator).
 std::unique_ptr<BoardSource> worldBoard(const Layout& layout, bool observes);
 
-// Reads each frame of `camera`; retries up to 3 frames while the reading is unreadable or its
-// confidence under 0.6. With a non-empty `record_prefix`, each read's annotated image is saved as
-// <record_prefix>.read<N>.png. Doubts and pieces it cannot match go to `progress`.
+// Reads each frame of `camera`; retries up to 3 frames while the reading is unreadable, has
+// unknown squares or its confidence is under 0.6. With a non-empty `record_prefix`, each frame
+// is saved as <record_prefix>.frame<N>.png, its annotated reading as <record_prefix>.read<N>.png
+// and the reading as a line of <record_prefix>.reads.jsonl (as `manip read-board --json` prints
+// it), so that the frames can be read again, or played as an image_files camera. Doubts and
+// pieces it cannot match go to `progress`.
 std::unique_ptr<BoardSource> cameraBoard(manip::Camera& camera, const Layout& layout,
                                          std::string record_prefix, std::ostream& progress);
 

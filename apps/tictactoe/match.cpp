@@ -178,8 +178,54 @@ Match::State Match::whoGoesFirst(std::istream& in) {
   return State::read_board;
 }
 
+// The arm stretched away from the board (the first joint turned opposite the board's middle, as
+// far as its limits allow, the others straight): from a camera near the base it hides nothing
+// on the board.
+manip::JointVector Match::clearViewState() const {
+  const auto& joints = robot_.arm().joints();
+  manip::JointVector q = manip::JointVector::Zero(static_cast<int>(joints.size()));
+  const double away = std::atan2(-layout_.y[4], -layout_.x[4]);
+  q[0] = std::clamp(away, joints[0].lower, joints[0].upper);
+  return q;
+}
+
+bool Match::moveArmTo(manip::Scene& scene, const manip::JointVector& state,
+                      manip::GraspResult& result) {
+  manip::Request rest;
+  rest.type = manip::RequestType::rest;
+  rest.rest_state = state;
+  rest.time_limit = options_.move_time_limit;
+  scene.arm = robot_.actuator()->jointState();
+  result = grasper_.run(scene, rest);
+  if (replay_) replay_->addResult(result);
+  scene.arm = robot_.actuator()->jointState();
+  return result.ok;
+}
+
+BoardRead Match::readBoard(manip::Scene& scene, const manip::GraspResult* last) {
+  BoardRead seen = board_->read(scene, last);
+  if (!seen.ok || seen.unknown.empty()) return seen;
+  std::string squares;
+  for (const int square : seen.unknown)
+    squares += (squares.empty() ? "" : ", ") + std::to_string(square);
+  announce("I cannot see square(s) " + squares + ": moving the arm out of the way.");
+  // At rest first (a move ends there), then stretched away from the board.
+  const manip::JointVector rest = manip::JointVector::Zero(robot_.arm().joints().size());
+  for (const manip::JointVector& clear : {rest, clearViewState()}) {
+    if ((robot_.actuator()->jointState() - clear).norm() < 1e-3) continue;
+    manip::GraspResult moved;
+    if (!moveArmTo(scene, clear, moved)) continue;
+    seen = board_->read(scene, &moved);
+    if (!seen.ok || seen.unknown.empty()) return seen;
+  }
+  seen.ok = false;
+  seen.failure = "unknown_square: the camera cannot see square(s) " + squares +
+                 " (hidden, or washed out by glare) with the arm out of the way";
+  return seen;
+}
+
 Match::State Match::parseBoard(GameReport& report) {
-  const BoardRead seen = board_->read(scene_, nullptr);
+  const BoardRead seen = readBoard(scene_, nullptr);
   if (!seen.ok) {
     report.failure = seen.failure;
     announce("Sorry! I cannot read the board (" + seen.failure + ").");
@@ -301,7 +347,7 @@ bool Match::runMove(const std::string& piece, int square, unsigned part, const P
     return false;
   }
   if (board_->seesTable()) {  // where the piece went, as the board source sees it
-    const BoardRead seen = board_->read(scene_, &result);
+    const BoardRead seen = readBoard(scene_, &result);
     if (!seen.ok) {
       ++move_number_;
       report.moves.push_back(move);
@@ -355,7 +401,8 @@ Match::State Match::sweep(GameReport& report) {
   manip::Scene swept = scene_;
   const BoardRead after = board_->read(swept, &result);
   report.board_cleared =
-      result.ok && (!board_->seesTable() || (after.ok && emptySquares(after.board).size() == 9));
+      result.ok && (!board_->seesTable() ||
+                    (after.ok && after.unknown.empty() && emptySquares(after.board).size() == 9));
   return State::done;
 }
 

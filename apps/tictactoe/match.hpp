@@ -95,6 +95,14 @@ class Match {
   State sweep(GameReport& report);
 
   void announce(const std::string& message);
+  // The board as the board source sees it. While squares are unknown (the camera cannot see
+  // them), the arm goes to its rest state, then stretched away from the board, and the board is
+  // read again each time; a square still unknown makes the read fail (unknown_square), so the
+  // game never acts on it.
+  BoardRead readBoard(manip::Scene& scene, const manip::GraspResult* last);
+  manip::JointVector clearViewState() const;
+  // Moves the arm to `state` (a rest request) and takes where it went into `scene`.
+  bool moveArmTo(manip::Scene& scene, const manip::JointVector& state, manip::GraspResult& result);
   // Says why the game stops after the failed `result` (report.failure already set).
   void stopFor(GameReport& report, const manip::GraspResult& result, const std::string& apology);
   // The request that moves `object` to `square`, checking only: feasibility and the move make

@@ -23,10 +23,12 @@ cv::Mat BoardReader::annotate(const cv::Mat& image, const BoardReading& reading)
   for (int square = 0; square < 9; ++square) {
     const cv::Point2d centre = project(calibration_.board.square(square));
     const PieceColour seen = reading.squares[square];
-    text(std::to_string(square) + (seen == PieceColour::none   ? ""
-                                   : seen == PieceColour::blue ? "B"
-                                                               : "G"),
-         cv::Point(cvRound(centre.x) - 8, cvRound(centre.y) + 5), yellow);
+    const char* mark = seen == PieceColour::blue      ? "B"
+                       : seen == PieceColour::green   ? "G"
+                       : seen == PieceColour::unknown ? "?"
+                                                      : "";
+    text(std::to_string(square) + mark, cv::Point(cvRound(centre.x) - 8, cvRound(centre.y) + 5),
+         yellow);
   }
   for (const PieceReading& piece : reading.pieces) {
     const double r = calibration_.piece_radius * pixels_per_metre_;

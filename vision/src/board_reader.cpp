@@ -46,6 +46,8 @@ const char* toString(PieceColour colour) {
       return "blue";
     case PieceColour::green:
       return "green";
+    case PieceColour::unknown:
+      return "unknown";
     case PieceColour::none:
       break;
   }
@@ -242,6 +244,7 @@ BoardReading BoardReader::read(const cv::Mat& bgr) const {
       reading.squares[piece.square] = piece.colour;
     }
   }
+  markUnseenSquares(bgr, hsv, correction, reading);
   reading.ok = true;
   return reading;
 }

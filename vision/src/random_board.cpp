@@ -1,5 +1,6 @@
 #include "manip/vision/random_board.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace manip::vision {
@@ -11,6 +12,57 @@ Box handEyeMast() {
   mast.colour = palette::mast;
   return mast;
 }
+
+std::vector<Box> handEyeArm(const std::array<double, 3>& joints) {
+  // Each link: its length to the next joint, and its box (length, centre along it); the links
+  // are 48 mm tall boxes standing on the table, their joints 24 mm up.
+  const std::array<std::array<double, 3>, 3> links{
+      {{0.217, 0.219, 0.1095}, {0.186, 0.188, 0.094}, {0.0, 0.080, 0.040}}};
+  std::vector<Box> boxes;
+  Eigen::Isometry3d frame = Eigen::Translation3d(0, 0, 0.024) * Eigen::Isometry3d::Identity();
+  for (size_t k = 0; k < links.size(); ++k) {
+    frame = frame * Eigen::AngleAxisd(joints[k], Eigen::Vector3d::UnitZ());
+    Box box;
+    box.pose = frame * Eigen::Translation3d(links[k][2], 0, 0);
+    box.size = {links[k][1], 0.040, 0.048};
+    box.colour = palette::arm;
+    boxes.push_back(box);
+    frame = frame * Eigen::Translation3d(links[k][0], 0, 0);
+  }
+  return boxes;
+}
+
+namespace {
+
+// Whether a box's footprint comes within `radius` of `point` (a piece there would be pushed).
+bool touches(const Box& box, const Eigen::Vector2d& point, double radius) {
+  const Eigen::Vector3d local = box.pose.inverse() * Eigen::Vector3d(point.x(), point.y(), 0.0);
+  const double dx = std::max(0.0, std::abs(local.x()) - box.size.x() / 2),
+               dy = std::max(0.0, std::abs(local.y()) - box.size.y() / 2);
+  return std::hypot(dx, dy) < radius;
+}
+
+// The arm at random joint angles within the data sheet's limits, clear of every piece and the
+// mast; none after 200 tries.
+std::vector<Box> randomArm(std::mt19937& rng, const std::vector<TruePiece>& pieces,
+                           double piece_radius) {
+  const std::array<double, 3> limits{2.18166, 2.61799, 2.61799};
+  for (int tries = 0; tries < 200; ++tries) {
+    std::array<double, 3> joints;
+    for (int k = 0; k < 3; ++k)
+      joints[k] = std::uniform_real_distribution<double>(-limits[k], limits[k])(rng);
+    std::vector<Box> arm = handEyeArm(joints);
+    bool clear = true;
+    for (size_t k = 0; k < arm.size(); ++k) {
+      for (const TruePiece& piece : pieces) clear &= !touches(arm[k], piece.position, piece_radius);
+      clear &= k == 0 || !touches(arm[k], {-0.030, 0.0}, 0.045);  // the mast, as the sheet says
+    }
+    if (clear) return arm;
+  }
+  return {};
+}
+
+}  // namespace
 
 RandomBoard randomBoard(std::mt19937& rng, const CameraCalibration& calibration,
                         const RandomBoardOptions& options) {
@@ -61,6 +113,13 @@ RandomBoard randomBoard(std::mt19937& rng, const CameraCalibration& calibration,
     board.scene.boxes.push_back(handEyeMast());
     taken.emplace_back(mast, 0.15);
   }
+  // Drawn only when asked for: boards without the arm stay those of the same seed before it.
+  if (options.arm_share > 0 &&
+      std::uniform_real_distribution<double>(0, 1)(rng) < options.arm_share)
+    for (const Box& link : randomArm(rng, board.pieces, calibration.piece_radius)) {
+      board.scene.boxes.push_back(link);
+      taken.emplace_back(link.pose.translation().head<2>(), link.size.head<2>().norm() / 2);
+    }
   taken.emplace_back(marks.centre, 1.5 * std::sqrt(2.0) * marks.pitch + 0.02);
   const int distractors = std::uniform_int_distribution<int>(0, options.max_distractors)(rng);
   addDistractors(rng, distractors, {low.x(), low.y(), high.x(), high.y()}, taken, board.scene);

@@ -21,6 +21,7 @@ struct Solid {
   std::vector<cv::Point3d> outline, top;
   cv::Scalar colour;
   double top_height = 0.0;
+  double distance = 0.0;  // from the camera, along its axis
 };
 
 Solid cylinderSolid(const Cylinder& c) {
@@ -190,9 +191,23 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
   std::vector<Solid> solids;
   for (const Cylinder& c : scene.cylinders) solids.push_back(cylinderSolid(c));
   for (const Box& b : scene.boxes) solids.push_back(boxSolid(b));
-  // Far to near: seen from above, what reaches higher hides what is below it.
-  std::stable_sort(solids.begin(), solids.end(),
-                   [](const Solid& a, const Solid& b) { return a.top_height < b.top_height; });
+  // A solid reaching within 5 cm of the lens or behind it is what the camera is mounted on (the
+  // mast under a mast camera): a pinhole cannot draw it, and a real camera sits clear of it.
+  const auto depth = [&](const cv::Point3d& p) {
+    const cv::Vec3d r = pose.rotation * cv::Vec3d(p.x, p.y, p.z) + pose.translation;
+    return r[2];
+  };
+  std::erase_if(solids, [&](const Solid& s) {
+    return std::any_of(s.outline.begin(), s.outline.end(),
+                       [&](const cv::Point3d& p) { return depth(p) < 0.05; });
+  });
+  // Far to near: what reaches higher hides what is below it, and of two as high (pieces), the
+  // one nearer an oblique camera hides the one behind it.
+  for (Solid& s : solids) s.distance = depth(s.outline.front());
+  std::stable_sort(solids.begin(), solids.end(), [](const Solid& a, const Solid& b) {
+    if (std::abs(a.top_height - b.top_height) > 1e-3) return a.top_height < b.top_height;
+    return a.distance > b.distance;
+  });
   for (const Solid& s : solids) {
     fill(s.outline, shade(s.colour, 0.72), true);  // the sides, in their own shadow
     fill(s.top, s.colour, true);

@@ -21,6 +21,9 @@
 //    of two or three pieces' area (pushed together) is split by k-means; a long blob (a pen,
 //    or a piece touching one) is opened with a disc of a piece's radius and looked at again.
 // 4. Each piece is on the square whose cell (between the lines) holds its centre, or elsewhere.
+// 5. An empty square is empty only when its table was seen: a square whose samples are too
+//    often neither table, line nor a piece read (the arm over it, a washed-out glare, a blob the
+//    reader cannot explain) is `unknown`, never a guess.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,7 +37,8 @@
 
 namespace manip::vision {
 
-enum class PieceColour { none, blue, green };
+// `unknown` is for squares only: one the reader could not see well enough to say.
+enum class PieceColour { none, blue, green, unknown };
 const char* toString(PieceColour colour);
 
 struct PieceReading {
@@ -57,12 +61,16 @@ struct BoardReading {
   int lines_found = 0;                   // of 4
   double board_fit_mm = -1.0;            // RMS distance of the fitted corners, -1 when not fitted
   std::array<cv::Point2d, 4> corners{};  // the middle square's corners in the image, when found
+  std::array<double, 9> unseen{};        // of each empty square, the share not seen as table
 };
 
 // One reader per thread: read() reuses its image buffers, since a fresh 640 x 480 buffer per
 // frame costs more in page faults than the reading itself (perf: 28% of the time).
 class BoardReader {
  public:
+  // An empty square with more than this share of it unseen is `unknown`.
+  static constexpr double kUnseenShare = 0.12;
+
   explicit BoardReader(CameraCalibration calibration);
 
   BoardReading read(const cv::Mat& bgr) const;
@@ -85,7 +93,10 @@ class BoardReader {
                   const cv::Matx33d& correction, BoardReading& reading) const;
   std::vector<std::vector<cv::Point>> withoutThinParts(const std::vector<cv::Point>& contour) const;
   double pieceArea(const cv::Point2d& pixel) const;  // of a whole piece's blob there, pixels
+  void markUnseenSquares(const cv::Mat& bgr, const cv::Mat& hsv, const cv::Matx33d& correction,
+                         BoardReading& reading) const;
   cv::Point2d undistort(const cv::Point2d& pixel) const;
+  cv::Point2d distort(const cv::Point2d& undistorted_pixel) const;
   std::vector<cv::Point2d> undistort(const std::vector<cv::Point2d>& pixels) const;
   Eigen::Vector2d toTable(const cv::Matx33d& image_to_plane, const cv::Matx33d& correction,
                           const cv::Point2d& pixel) const;

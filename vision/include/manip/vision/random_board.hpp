@@ -27,6 +27,9 @@ struct RandomBoardOptions {
   int max_off_board = 4;      // pieces elsewhere on the table: 0..this many
   int max_distractors = 3;
   bool mast = true;  // the Hand/Eye's mast at (-0.03, 0), 0.5665 m tall
+  // The share of frames with the Hand/Eye arm in view at random joint angles within its limits,
+  // touching no piece (it would have pushed it): over the board it hides squares from the camera.
+  double arm_share = 0.0;
 };
 
 // Each square empty, blue or green with equal chance; pieces off the board where the camera sees
@@ -36,5 +39,8 @@ RandomBoard randomBoard(std::mt19937& rng, const CameraCalibration& calibration,
 
 // The Hand/Eye's mast as a box to draw.
 Box handEyeMast();
+
+// The Hand/Eye arm's links as boxes to draw, at joint angles `joints` (rad), from the data sheet.
+std::vector<Box> handEyeArm(const std::array<double, 3>& joints);
 
 }  // namespace manip::vision

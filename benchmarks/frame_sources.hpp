@@ -1,0 +1,39 @@
+// Where manip-vision-bench's frames come from: a renderer, a camera, and the truth of each frame
+// as the frame was made (never from a reader).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "manip/vision/board_reader.hpp"
+#include "manip/vision/random_board.hpp"
+
+namespace manip::vision {
+
+struct BenchFrame {
+  cv::Mat image;
+  std::array<PieceColour, 9> squares{};
+  std::vector<TruePiece> pieces;  // on the board (square >= 0) and off it
+};
+
+struct SourceOptions {
+  std::string renderer = "first";  // first | second
+  std::string view = "above";      // above | mast
+  std::string calibration;         // the first renderer: instead of the view's shipped file
+  double arm_share = 0.5;          // the first renderer: frames with the arm in view
+  unsigned seed = 1;
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual BenchFrame frame(int index) = 0;
+  virtual const CameraCalibration& calibration() const = 0;
+  virtual std::string cameraName() const = 0;
+};
+
+// Throws Error for an unknown renderer or view, or a bad calibration file.
+std::unique_ptr<FrameSource> makeFrameSource(const SourceOptions& options);
+
+}  // namespace manip::vision
