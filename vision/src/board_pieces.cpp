@@ -93,6 +93,17 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
     const std::vector<cv::Point> contour = contours[c];
     const cv::Moments m = cv::moments(contour);
     if (m.m00 < 0.25 * piece_area_px_) continue;  // speckle
+    // A blob the image's edge cuts cannot be located: its enclosing circle is the cut's, up to
+    // 17 mm off on the mast camera (manip-vision-bench --view mast). Better unseen than wrong.
+    const cv::Rect bounds = cv::boundingRect(contour);
+    if (bounds.x <= 1 || bounds.y <= 1 || bounds.br().x >= mask.cols - 1 ||
+        bounds.br().y >= mask.rows - 1) {
+      reading.notes.push_back(std::string("a ") + toString(colour) +
+                              format(" blob cut by the image's edge at (%.0f, %.0f): not located",
+                                     bounds.x + bounds.width / 2.0,
+                                     bounds.y + bounds.height / 2.0));
+      continue;
+    }
     const double visible = m.m00 / pieceArea({m.m10 / m.m00, m.m01 / m.m00});
     if (visible < 0.3 || visible > 3.5) continue;  // speckle, or a sheet of that colour
     // What is left of a long blob after the opening is a piece only if nearly a whole one: the
