@@ -117,6 +117,11 @@ add_dependencies(test_read_board manip_cli manip_vision_tools tictactoe)
 manip_add_test(test_vision_unseen SOURCES test_vision_unseen.cpp LIBRARIES manip_vision
   opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
+# `manip calibrate-camera` on images made through a known camera (OpenCV draws and projects
+# them; manip_vision brings its include path and core, imgproc and calib3d).
+manip_add_test(test_calibrate_camera SOURCES test_calibrate_camera.cpp
+  LIBRARIES manip_vision opencv_imgcodecs)
+add_dependencies(test_calibrate_camera manip_vision_tools)
 if(NOT MANIP_SANITIZED)
   manip_add_test(test_viewer SOURCES test_viewer.cpp)
   add_dependencies(test_viewer tictactoe)
