@@ -21,8 +21,8 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/bench-campaign.sh DESTINATION ${C
 
 # The board reader on seeded random boards: accuracy, centroid error and time per frame.
 add_executable(manip_vision_bench vision_bench.cpp frame_sources.cpp second_source.cpp)
-target_link_libraries(manip_vision_bench PRIVATE manip_vision manip_apps_common opencv_imgcodecs
-  Boost::program_options)
+target_link_libraries(manip_vision_bench PRIVATE manip_vision manip_second_renderer
+  manip_apps_common opencv_imgcodecs Boost::program_options)
 target_compile_definitions(manip_vision_bench PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MANIP_BINARY_DIR="${PROJECT_BINARY_DIR}" MANIP_DATA_FROM_BINDIR="${MANIP_DATA_FROM_BINDIR}")
 set_target_properties(manip_vision_bench PROPERTIES OUTPUT_NAME manip-vision-bench

@@ -33,7 +33,9 @@ class FirstRenderer : public FrameSource {
     const RandomBoard board = randomBoard(rng_, calibration_, board_options_);
     const Variation variation =
         randomVariation(rng_, limits_, calibration_.width, calibration_.height);
-    return {renderer_.render(board.scene, variation), board.squares, board.pieces};
+    BenchFrame out{renderer_.render(board.scene, variation), board.squares, board.pieces};
+    out.arm_clear = !board.arm;
+    return out;
   }
   const CameraCalibration& calibration() const override { return calibration_; }
   std::string cameraName() const override { return name_; }
@@ -55,7 +57,11 @@ std::unique_ptr<FrameSource> makeFrameSource(const SourceOptions& options) {
   if (options.view != "above" && options.view != "mast")
     throw Error("--view must be above or mast (got '" + options.view + "')");
   if (options.arm_share < 0 || options.arm_share > 1) throw Error("--arm-share must be 0..1");
-  if (options.renderer == "second") return makeSecondRenderer(options);
+  if (options.renderer == "second") {
+    if (!options.calibration.empty())
+      throw Error("--calibration is the first renderer's: the second calibrates its own cameras");
+    return makeSecondRenderer(options);
+  }
   if (options.renderer != "first")
     throw Error("--renderer must be first or second (got '" + options.renderer + "')");
   const std::string file = !options.calibration.empty() ? options.calibration

@@ -15,6 +15,11 @@ struct BenchFrame {
   cv::Mat image;
   std::array<PieceColour, 9> squares{};
   std::vector<TruePiece> pieces;  // on the board (square >= 0) and off it
+  // Where the renderer knows it (the second): each square's share in view (of its table, or of
+  // its piece's top), and whether its piece is washed out by glare. -1: not known.
+  std::array<double, 9> visible{-1, -1, -1, -1, -1, -1, -1, -1, -1};
+  std::array<bool, 9> washed_out{};
+  bool arm_clear = true;  // the arm is out of view, or parked clear of the board
 };
 
 struct SourceOptions {

@@ -30,6 +30,10 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 struct Score {
   int frames = 0, squares_right = 0, squares_unknown = 0, squares_wrong = 0;
   int confident_wrong = 0;  // wrong squares in readings of confidence >= 0.9
+  int unknown_in_view = 0;  // unknown squares the renderer shows in view (the second's truth)
+  // Frames with the arm clear of the board, as the game reads it (at rest): their squares and
+  // those read unknown.
+  int arm_clear_squares = 0, arm_clear_unknown = 0;
   int unreadable = 0, frames_wrong = 0, missed = 0, excused = 0, spurious = 0;
   std::vector<double> errors_mm, read_ms, render_ms, confidence;
   double worst_confident = 0.0;  // the highest confidence of a reading with a wrong square
@@ -42,14 +46,19 @@ struct Score {
     if (!reading.ok) ++unreadable;
     int wrong = 0;
     for (int s = 0; s < 9; ++s) {
-      if (reading.ok && reading.squares[s] == PieceColour::unknown)
+      if (reading.ok && reading.squares[s] == PieceColour::unknown) {
         ++squares_unknown;
-      else if (reading.squares[s] == truth.squares[s])
+        // Where the renderer knows what was in view: an unknown square that showed 90% of
+        // itself (or of its piece) and was not washed out could have been read.
+        unknown_in_view += truth.visible[s] >= 0.9 && !truth.washed_out[s];
+        arm_clear_unknown += truth.arm_clear;
+      } else if (reading.squares[s] == truth.squares[s])
         ++squares_right;
       else
         ++wrong;
     }
     squares_wrong += wrong;
+    arm_clear_squares += truth.arm_clear ? 9 : 0;
     if (wrong > 0 && reading.confidence >= 0.9) confident_wrong += wrong;
     if (wrong > 0) worst_confident = std::max(worst_confident, reading.confidence);
     bool frame_wrong = wrong > 0;
@@ -91,6 +100,9 @@ struct Score {
         {"squares_wrong", squares_wrong},
         {"squares_unknown", squares_unknown},
         {"unknown_share", squares_unknown / squares},
+        {"unknown_in_view", unknown_in_view},
+        {"unknown_share_arm_clear",
+         arm_clear_unknown / std::max(1.0, static_cast<double>(arm_clear_squares))},
         {"confident_wrong_squares", confident_wrong},
         {"worst_confidence_of_a_wrong_reading", worst_confident},
         {"centroid_error_mm",
@@ -111,9 +123,12 @@ struct Score {
     const double squares = 9.0 * frames;
     std::printf(
         "%s, %d frames: squares right %.2f%%, wrong %d (%d at confidence >= 0.9), unknown %d "
-        "(%.2f%%); %d unreadable, %d frames with an error\n",
+        "(%.2f%%; %.2f%% with the arm clear of the board; %d in view by the renderer's truth); "
+        "%d unreadable, %d frames with an error\n",
         what.c_str(), frames, 100 * squares_right / squares, squares_wrong, confident_wrong,
-        squares_unknown, 100 * squares_unknown / squares, unreadable, frames_wrong);
+        squares_unknown, 100 * squares_unknown / squares,
+        100.0 * arm_clear_unknown / std::max(1, arm_clear_squares), unknown_in_view, unreadable,
+        frames_wrong);
     std::printf(
         "pieces: %zu located, %d missed, %d unseen (off the board, or on a square read "
         "unknown), %d spurious; centroid error p50 %.2f mm, max %.2f mm\n",
@@ -140,8 +155,10 @@ int main(int argc, char** argv) {
       "arm-share", po::value<double>()->default_value(0.5),
       "the first renderer: share of frames with the arm in view, 0..1")(
       "save-failures", po::value<std::string>(),
-      "write each frame read wrongly, annotated, into this folder")("json",
-                                                                    "print the figures as JSON");
+      "write each frame read wrongly, annotated, into this folder")(
+      "save-frames", po::value<std::string>(),
+      "write every frame as rendered into this folder (frameN.png; manip read-board reads them)")(
+      "json", "print the figures as JSON");
   try {
     po::variables_map vm;
     if (!manip::cli::parseCommandLine(argc, argv, options, vm)) return 0;
@@ -158,6 +175,9 @@ int main(int argc, char** argv) {
     const std::string failures_dir =
         vm.count("save-failures") ? vm["save-failures"].as<std::string>() : "";
     if (!failures_dir.empty()) fs::create_directories(failures_dir);
+    const std::string frames_dir =
+        vm.count("save-frames") ? vm["save-frames"].as<std::string>() : "";
+    if (!frames_dir.empty()) fs::create_directories(frames_dir);
 
     Score score;
     for (int frame = 0; frame < frames; ++frame) {
@@ -167,6 +187,9 @@ int main(int argc, char** argv) {
       start = std::chrono::steady_clock::now();
       const BoardReading reading = reader.read(truth.image);
       score.read_ms.push_back(millisecondsSince(start));
+      if (!frames_dir.empty())
+        cv::imwrite((fs::path(frames_dir) / ("frame" + std::to_string(frame) + ".png")).string(),
+                    truth.image);
       if (score.judge(truth, reading) && !failures_dir.empty())
         cv::imwrite((fs::path(failures_dir) / ("frame" + std::to_string(frame) + ".png")).string(),
                     reader.annotate(truth.image, reading));

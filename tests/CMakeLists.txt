@@ -117,6 +117,8 @@ add_dependencies(test_read_board manip_cli manip_vision_tools tictactoe)
 manip_add_test(test_vision_unseen SOURCES test_vision_unseen.cpp LIBRARIES manip_vision
   opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
+# The second, independent renderer the board reader is judged with (vision/second_renderer/).
+manip_add_test(test_second_renderer SOURCES test_second_renderer.cpp LIBRARIES manip_second_renderer)
 # `manip calibrate-camera` on images made through a known camera (OpenCV draws and projects
 # them; manip_vision brings its include path and core, imgproc and calib3d).
 manip_add_test(test_calibrate_camera SOURCES test_calibrate_camera.cpp

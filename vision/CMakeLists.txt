@@ -18,3 +18,4 @@ target_link_libraries(manip_vision PUBLIC manip opencv_core opencv_imgproc openc
   PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(manip_vision PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
+add_subdirectory(second_renderer)

@@ -38,16 +38,18 @@ cv::Vec3d medianColour(std::vector<cv::Vec3b> pixels) {
 }
 
 // The table as lit here: about its colour (chromaticity within 0.08, summed over the channels),
-// from a shadow's brightness to a fifth brighter. The arm's grey is far darker. A glare that
-// lifts the table a fifth has taken a piece's colour below the reader's (a blue piece under a
-// glare of 0.8 towards white keeps a saturation of 35, under the 45 that reads blue).
+// up to a fifth brighter. A glare that lifts the table a fifth has taken a piece's colour below
+// the reader's (a blue piece under a glare of 0.8 towards white keeps a saturation of 35, under
+// the 45 that reads blue). Darker than 0.45 of it, a shadow keeps the table's colour closely
+// (within 0.035: light is taken away from each channel alike), a dark grey arm over a pale
+// table does not quite (0.05); darker than a quarter, nothing is told apart.
 bool tableLike(const cv::Vec3b& bgr, const cv::Vec3d& table) {
   const double sum = bgr[0] + bgr[1] + bgr[2] + 1e-9, table_sum = table[0] + table[1] + table[2];
   const double brightness = sum / std::max(1.0, table_sum);
-  if (brightness < 0.45 || brightness > 1.2) return false;
+  if (brightness < 0.25 || brightness > 1.2) return false;
   double chroma = 0;
   for (int c = 0; c < 3; ++c) chroma += std::abs(bgr[c] / sum - table[c] / table_sum);
-  return chroma < 0.08;
+  return chroma < (brightness < 0.45 ? 0.035 : 0.08);
 }
 
 }  // namespace

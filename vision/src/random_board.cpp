@@ -117,6 +117,7 @@ RandomBoard randomBoard(std::mt19937& rng, const CameraCalibration& calibration,
   if (options.arm_share > 0 &&
       std::uniform_real_distribution<double>(0, 1)(rng) < options.arm_share)
     for (const Box& link : randomArm(rng, board.pieces, calibration.piece_radius)) {
+      board.arm = true;
       board.scene.boxes.push_back(link);
       taken.emplace_back(link.pose.translation().head<2>(), link.size.head<2>().norm() / 2);
     }

@@ -20,6 +20,7 @@ struct RandomBoard {
   TableScene scene;
   std::array<PieceColour, 9> squares{};
   std::vector<TruePiece> pieces;
+  bool arm = false;  // the arm is in view (RandomBoardOptions::arm_share)
 };
 
 struct RandomBoardOptions {
