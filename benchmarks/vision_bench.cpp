@@ -21,6 +21,13 @@ using manip::cli::percentile;
 
 namespace {
 
+std::string format(const char* pattern, int frame, int square, const char* read, const char* made,
+                   double confidence) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, frame, square, read, made, confidence);
+  return text;
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -29,11 +36,13 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // What the reader got right and wrong over the frames.
 struct Score {
   int frames = 0, squares_right = 0, squares_unknown = 0, squares_wrong = 0;
-  int confident_wrong = 0;  // wrong squares in readings of confidence >= 0.9
+  int confident_wrong = 0;                       // wrong squares in readings of confidence >= 0.9
+  int far_pieces = 0, confident_far_pieces = 0;  // on the board, read more than 5 mm off
   int unknown_in_view = 0;  // unknown squares the renderer shows in view (the second's truth)
   // Frames with the arm clear of the board, as the game reads it (at rest): their squares and
   // those read unknown.
   int arm_clear_squares = 0, arm_clear_unknown = 0;
+  std::vector<std::string> wrong_squares;  // each in words, for --save-failures
   int unreadable = 0, frames_wrong = 0, missed = 0, excused = 0, spurious = 0;
   std::vector<double> errors_mm, read_ms, render_ms, confidence;
   double worst_confident = 0.0;  // the highest confidence of a reading with a wrong square
@@ -43,19 +52,27 @@ struct Score {
   bool judge(const BenchFrame& truth, const BoardReading& reading) {
     ++frames;
     confidence.push_back(reading.confidence);
-    if (!reading.ok) ++unreadable;
+    if (!reading.ok) {  // no squares read: none right, none wrong
+      ++unreadable;
+      ++frames_wrong;
+      return true;
+    }
     int wrong = 0;
     for (int s = 0; s < 9; ++s) {
-      if (reading.ok && reading.squares[s] == PieceColour::unknown) {
+      if (reading.squares[s] == PieceColour::unknown) {
         ++squares_unknown;
         // Where the renderer knows what was in view: an unknown square that showed 90% of
         // itself (or of its piece) and was not washed out could have been read.
         unknown_in_view += truth.visible[s] >= 0.9 && !truth.washed_out[s];
         arm_clear_unknown += truth.arm_clear;
-      } else if (reading.squares[s] == truth.squares[s])
+      } else if (reading.squares[s] == truth.squares[s]) {
         ++squares_right;
-      else
+      } else {
         ++wrong;
+        wrong_squares.push_back(format("frame %d square %d: read %s, made %s (confidence %.2f)",
+                                       frames - 1, s, toString(reading.squares[s]),
+                                       toString(truth.squares[s]), reading.confidence));
+      }
     }
     squares_wrong += wrong;
     arm_clear_squares += truth.arm_clear ? 9 : 0;
@@ -84,7 +101,15 @@ struct Score {
       }
       used[best] = true;
       errors_mm.push_back(best_distance * 1e3);
-      frame_wrong |= on_board && best_distance > 0.005;
+      if (on_board && best_distance > 0.005) {
+        frame_wrong = true;
+        ++far_pieces;
+        confident_far_pieces += reading.confidence >= 0.9;
+        char text[120];
+        std::snprintf(text, sizeof text, "frame %d square %d: the %s piece read %.1f mm off",
+                      frames - 1, piece.square, toString(piece.colour), best_distance * 1e3);
+        wrong_squares.push_back(text);
+      }
     }
     for (bool u : used) spurious += !u;
     frame_wrong |= std::count(used.begin(), used.end(), false) > 0;
@@ -110,6 +135,8 @@ struct Score {
         {"ms_per_frame", {{"p50", percentile(read_ms, 0.5)}, {"max", percentile(read_ms, 1.0)}}},
         {"render_ms_per_frame", {{"p50", percentile(render_ms, 0.5)}}},
         {"pieces_found", errors_mm.size()},
+        {"pieces_over_5mm_off", far_pieces},
+        {"pieces_over_5mm_off_confident", confident_far_pieces},
         {"missed_pieces", missed},
         {"unseen_pieces", excused},
         {"spurious_pieces", spurious},
@@ -131,9 +158,10 @@ struct Score {
         frames_wrong);
     std::printf(
         "pieces: %zu located, %d missed, %d unseen (off the board, or on a square read "
-        "unknown), %d spurious; centroid error p50 %.2f mm, max %.2f mm\n",
+        "unknown), %d spurious; centroid error p50 %.2f mm, max %.2f mm; on the board %d more "
+        "than 5 mm off (%d at confidence >= 0.9)\n",
         errors_mm.size(), missed, excused, spurious, percentile(errors_mm, 0.5),
-        percentile(errors_mm, 1.0));
+        percentile(errors_mm, 1.0), far_pieces, confident_far_pieces);
     std::printf("read time per frame p50 %.2f ms, max %.2f ms (render p50 %.2f ms)\n",
                 percentile(read_ms, 0.5), percentile(read_ms, 1.0), percentile(render_ms, 0.5));
   }
@@ -194,6 +222,8 @@ int main(int argc, char** argv) {
         cv::imwrite((fs::path(failures_dir) / ("frame" + std::to_string(frame) + ".png")).string(),
                     reader.annotate(truth.image, reading));
     }
+    if (!failures_dir.empty())
+      for (const std::string& line : score.wrong_squares) std::cerr << line << "\n";
     const std::string what = source_options.renderer + " renderer, " + source->cameraName();
     if (vm.count("json")) {
       nlohmann::json out = score.json();
