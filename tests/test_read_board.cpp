@@ -1,7 +1,7 @@
 // `manip read-board` on image files: frames of known boards read as made, one JSON line each in
 // the order given; bad files (not an image, the wrong size, empty) each get a line that says
 // why, and the status says one could not be read; bad input is refused with status 2. The
-// image_files camera plays a folder as frames; a game's recorded frames read again the same.
+// image_files camera plays a folder as frames.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "json_lines.hpp"
 #include "manip/robot.hpp"
 #include "manip/vision/random_board.hpp"
 #include "test_support.hpp"
@@ -21,14 +22,6 @@ using ::testing::HasSubstr;
 std::string manipTool() { return (test::binaryDir() / "bin/manip").string(); }
 std::string calibrationFile() {
   return (test::sourceDir() / "config/handeye_camera.yaml").string();
-}
-
-std::vector<nlohmann::json> jsonLines(const std::string& text) {
-  std::vector<nlohmann::json> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.front() == '{') out.push_back(nlohmann::json::parse(line));
-  return out;
 }
 
 std::string nameOf(PieceColour colour) {
@@ -63,7 +56,7 @@ TEST_F(ReadBoard, AFolderIsReadInNameOrderAsMade) {
   const auto run = readBoard((dir.path() / "frames").string() + " --calibration " +
                              calibrationFile() + " --json");
   ASSERT_EQ(run.status, 0) << run.output;
-  const auto lines = jsonLines(run.output);
+  const auto lines = test::jsonLines(run.output);
   ASSERT_EQ(lines.size(), 3u) << run.output;
   for (int k = 0; k < 3; ++k) {
     EXPECT_THAT(lines[k]["image"].get<std::string>(), HasSubstr("frame" + std::to_string(k)));
@@ -89,7 +82,7 @@ TEST_F(ReadBoard, BadFilesEachSayWhyAndTheStatusIsOne) {
   const auto run = readBoard(frames + " --calibration " + calibrationFile() + " --json");
   EXPECT_EQ(run.status, 1) << run.output;
   std::map<std::string, nlohmann::json> by_name;
-  for (const auto& line : jsonLines(run.output))
+  for (const auto& line : test::jsonLines(run.output))
     by_name[std::filesystem::path(line["image"].get<std::string>()).filename().string()] = line;
   ASSERT_EQ(by_name.size(), 6u) << run.output;
   EXPECT_THAT(by_name["empty.png"]["failure"].get<std::string>(), HasSubstr("empty"));
@@ -178,28 +171,6 @@ TEST_F(ReadBoard, TheImageFilesCameraRefusesAFolderWithoutImages) {
     EXPECT_THAT(e.what(), HasSubstr("robot.yaml:"));
     EXPECT_THAT(e.what(), HasSubstr("has no image files"));
   }
-}
-
-// The frames a game recorded from the mast camera, read again by read-board, give what the game
-// read, line for line.
-TEST(RecordedGame, FramesReadAgainGiveTheGamesReads) {
-  const test::TempDir dir;
-  const std::string record = (dir.path() / "game.json").string();
-  const auto game = test::runCommand((test::binaryDir() / "bin/tictactoe").string() + " --config " +
-                                     (test::sourceDir() / "config/handeye_mast.yaml").string() +
-                                     " --seed 4 --record " + record + " > /dev/null 2>&1");
-  ASSERT_EQ(game.status, 0) << game.output;
-  const std::vector<nlohmann::json> recorded =
-      jsonLines(test::readFile(dir.path() / "game.reads.jsonl"));
-  ASSERT_GE(recorded.size(), 5u);
-  std::string frames;
-  for (const auto& line : recorded) frames += " " + line["image"].get<std::string>();
-  const auto again = test::runCommand(
-      manipTool() + " read-board" + frames + " --json --calibration " +
-      (test::sourceDir() / "config/handeye_mast_camera.yaml").string() + " 2>/dev/null");
-  const std::vector<nlohmann::json> read = jsonLines(again.output);
-  ASSERT_EQ(read.size(), recorded.size()) << again.output;
-  for (size_t k = 0; k < read.size(); ++k) EXPECT_EQ(read[k], recorded[k]) << "read " << k;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The `tictactoe` program's session figures: a session played by several worker processes
 // gives the figures one process gives (each game is seeded from its number), a failing worker
-// stops the session with what it said, and a game's report survives the pipe's JSON.
+// stops the session with what it said, and a game's report survives the pipe's JSON. The
+// frames a game recorded from the camera read again to the game's own reads.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "json_lines.hpp"
 #include "tally.hpp"
 #include "test_support.hpp"
 
@@ -185,6 +187,30 @@ TEST(TicTacToeCli, RecheckJudgesEveryRequestPlayed) {
   ASSERT_TRUE(two.contains("recheck")) << two.dump();
   EXPECT_EQ(two["recheck"], one["recheck"]);
   EXPECT_GT(two["recheck"]["requests"].get<int>(), checked["recheck"]["requests"].get<int>());
+}
+
+// The frames a game recorded from the mast camera, read again by read-board, give what the game
+// read, line for line.
+TEST(RecordedGame, FramesReadAgainGiveTheGamesReads) {
+  const manip::test::TempDir dir;
+  const std::string record = (dir.path() / "game.json").string();
+  const auto game =
+      manip::test::runCommand((manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
+                              (manip::test::sourceDir() / "config/handeye_mast.yaml").string() +
+                              " --seed 4 --record " + record + " > /dev/null 2>&1");
+  ASSERT_EQ(game.status, 0) << game.output;
+  const std::vector<nlohmann::json> recorded =
+      manip::test::jsonLines(manip::test::readFile(dir.path() / "game.reads.jsonl"));
+  ASSERT_GE(recorded.size(), 5u);
+  std::string frames;
+  for (const auto& line : recorded) frames += " " + line["image"].get<std::string>();
+  const auto again = manip::test::runCommand(
+      (manip::test::binaryDir() / "bin/manip").string() + " read-board" + frames +
+      " --json --calibration " +
+      (manip::test::sourceDir() / "config/handeye_mast_camera.yaml").string() + " 2>/dev/null");
+  const std::vector<nlohmann::json> read = manip::test::jsonLines(again.output);
+  ASSERT_EQ(read.size(), recorded.size()) << again.output;
+  for (size_t k = 0; k < read.size(); ++k) EXPECT_EQ(read[k], recorded[k]) << "read " << k;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 namespace manip::vision {
 namespace {
@@ -21,7 +22,8 @@ struct Solid {
   std::vector<cv::Point3d> outline, top;
   cv::Scalar colour;
   double top_height = 0.0;
-  double distance = 0.0;  // from the camera, along its axis
+  bool box = false;
+  double order = 0.0;  // among solids as high: far pieces first, then boxes as the scene has them
 };
 
 Solid cylinderSolid(const Cylinder& c) {
@@ -57,6 +59,7 @@ Solid boxSolid(const Box& b) {
   for (int k = 0; k < 4; ++k) s.top.push_back(corners[k].second);
   s.colour = b.colour;
   s.top_height = highest;
+  s.box = true;
   return s;
 }
 
@@ -188,25 +191,29 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
            false);
     }
   }
-  std::vector<Solid> solids;
-  for (const Cylinder& c : scene.cylinders) solids.push_back(cylinderSolid(c));
-  for (const Box& b : scene.boxes) solids.push_back(boxSolid(b));
   // A solid reaching within 5 cm of the lens or behind it is what the camera is mounted on (the
   // mast under a mast camera): a pinhole cannot draw it, and a real camera sits clear of it.
   const auto depth = [&](const cv::Point3d& p) {
     const cv::Vec3d r = pose.rotation * cv::Vec3d(p.x, p.y, p.z) + pose.translation;
     return r[2];
   };
+  // Far to near: what reaches higher hides what is below it, and of two pieces as high, the one
+  // nearer an oblique camera hides the one behind it. Boxes as high keep the scene's order.
+  std::vector<Solid> solids;
+  for (const Cylinder& c : scene.cylinders) {
+    solids.push_back(cylinderSolid(c));
+    solids.back().order = -depth(solids.back().outline.front());
+  }
+  for (const Box& b : scene.boxes) {
+    solids.push_back(boxSolid(b));
+    solids.back().order = static_cast<double>(solids.size());
+  }
   std::erase_if(solids, [&](const Solid& s) {
     return std::any_of(s.outline.begin(), s.outline.end(),
                        [&](const cv::Point3d& p) { return depth(p) < 0.05; });
   });
-  // Far to near: what reaches higher hides what is below it, and of two as high (pieces), the
-  // one nearer an oblique camera hides the one behind it.
-  for (Solid& s : solids) s.distance = depth(s.outline.front());
-  std::stable_sort(solids.begin(), solids.end(), [](const Solid& a, const Solid& b) {
-    if (std::abs(a.top_height - b.top_height) > 1e-3) return a.top_height < b.top_height;
-    return a.distance > b.distance;
+  std::sort(solids.begin(), solids.end(), [](const Solid& a, const Solid& b) {
+    return std::tuple(a.top_height, a.box, a.order) < std::tuple(b.top_height, b.box, b.order);
   });
   for (const Solid& s : solids) {
     fill(s.outline, shade(s.colour, 0.72), true);  // the sides, in their own shadow
