@@ -6,6 +6,7 @@
 // (`first`, vision's TableRenderer) and one written separately without sight of the first or of
 // the reader (`second`, vision/second_renderer), from above and from the mast.
 #include <boost/program_options.hpp>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -216,8 +217,9 @@ int main(int argc, char** argv) {
       const BoardReading reading = reader.read(truth.image);
       score.read_ms.push_back(millisecondsSince(start));
       if (!frames_dir.empty())
-        cv::imwrite((fs::path(frames_dir) / ("frame" + std::to_string(frame) + ".png")).string(),
-                    truth.image);
+        if (char name[32]; std::snprintf(name, sizeof name, "frame%04d.png", frame) > 0 &&
+                           !cv::imwrite((fs::path(frames_dir) / name).string(), truth.image))
+          throw manip::Error("cannot write frames into " + frames_dir);
       if (score.judge(truth, reading) && !failures_dir.empty())
         cv::imwrite((fs::path(failures_dir) / ("frame" + std::to_string(frame) + ".png")).string(),
                     reader.annotate(truth.image, reading));

@@ -112,13 +112,18 @@ endif()
 # The board reader on rendered frames, and the camera plugins.
 manip_add_test(test_vision SOURCES test_vision.cpp LIBRARIES manip_vision opencv_imgcodecs)
 manip_add_test(test_read_board SOURCES test_read_board.cpp LIBRARIES manip_vision opencv_imgcodecs
-  nlohmann_json::nlohmann_json COST 10)
+  manip_second_renderer nlohmann_json::nlohmann_json COST 10)
 add_dependencies(test_read_board manip_cli manip_vision_tools)
 manip_add_test(test_vision_unseen SOURCES test_vision_unseen.cpp LIBRARIES manip_vision
   opencv_imgcodecs)
 manip_add_test(test_cameras SOURCES test_cameras.cpp LIBRARIES manip_vision)
-# The second, independent renderer the board reader is judged with (vision/second_renderer/).
-manip_add_test(test_second_renderer SOURCES test_second_renderer.cpp LIBRARIES manip_second_renderer)
+# The second, independent renderer the board reader is judged with (vision/second_renderer/):
+# a judge, not the product, and a hundred seconds of ray casting under the sanitizers, so in
+# the plain build only.
+if(NOT MANIP_SANITIZED)
+  manip_add_test(test_second_renderer SOURCES test_second_renderer.cpp
+    LIBRARIES manip_second_renderer COST 15)
+endif()
 # `manip calibrate-camera` on images made through a known camera (OpenCV draws and projects
 # them; manip_vision brings its include path and core, imgproc and calib3d).
 manip_add_test(test_calibrate_camera SOURCES test_calibrate_camera.cpp

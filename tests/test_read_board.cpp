@@ -1,7 +1,7 @@
 // `manip read-board` on image files: frames of known boards read as made, one JSON line each in
 // the order given; bad files (not an image, the wrong size, empty) each get a line that says
 // why, and the status says one could not be read; bad input is refused with status 2. The
-// image_files camera plays a folder as frames.
+// image_files camera plays a folder as frames. Frames of both renderers are read.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 
 #include "json_lines.hpp"
 #include "manip/robot.hpp"
+#include "manip/second_renderer/second_renderer.hpp"
 #include "manip/vision/random_board.hpp"
 #include "test_support.hpp"
 
@@ -72,6 +73,45 @@ TEST_F(ReadBoard, AFolderIsReadInNameOrderAsMade) {
   }
 }
 
+// Photos the project did not draw: frames of the second renderer, written by someone who read
+// neither the first renderer nor the reader, through its own mast camera and calibration file.
+// Each square is read as made or `unknown` (its arm may stand over it); another colour only in
+// a reading of confidence under 0.9.
+TEST_F(ReadBoard, FramesOfTheSecondRendererReadAsMadeOrUnknown) {
+  const second_renderer::SecondRenderer second(second_renderer::View::mast);
+  std::vector<second_renderer::Frame> frames;
+  for (int k = 0; k < 6; ++k) {
+    frames.push_back(second.frame(3, k));
+    ASSERT_TRUE(
+        cv::imwrite((dir.path() / "frames" / ("photo" + std::to_string(k) + ".jpg")).string(),
+                    frames.back().bgr, {cv::IMWRITE_JPEG_QUALITY, 95}));
+  }
+  const std::string file =
+      (test::sourceDir() / "vision/second_renderer/cameras/mast.yaml").string();
+  const auto run = readBoard((dir.path() / "frames").string() + " --json --calibration " + file);
+  EXPECT_LE(run.status, 1) << run.output;  // 1 if a glare hid the board's lines in a frame
+  const auto lines = test::jsonLines(run.output);
+  ASSERT_EQ(lines.size(), frames.size()) << run.output;
+  int read_as_made = 0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    if (!lines[k]["ok"].get<bool>()) continue;  // a glare over the board's lines: said so
+    for (int s = 0; s < 9; ++s) {
+      const std::string read = lines[k]["board"][s].get<std::string>();
+      const second_renderer::Colour made = frames[k].squares[s];
+      const std::string truth = made == second_renderer::Colour::blue    ? "blue"
+                                : made == second_renderer::Colour::green ? "green"
+                                                                         : "";
+      if (read == "unknown") continue;
+      // A square read as another colour only in a reading that says it is in doubt.
+      if (read != truth) {
+        EXPECT_LT(lines[k]["confidence"].get<double>(), 0.9) << "photo " << k << ", square " << s;
+      }
+      read_as_made += read == truth;
+    }
+  }
+  EXPECT_GE(read_as_made, 40) << "of 54 squares";  // most are seen, and read
+}
+
 TEST_F(ReadBoard, BadFilesEachSayWhyAndTheStatusIsOne) {
   writeFrames();
   const std::string frames = (dir.path() / "frames").string();
@@ -118,7 +158,7 @@ TEST_F(ReadBoard, AnnotatedImagesAreWrittenWhereAsked) {
   const auto run = readBoard((dir.path() / "frames/frame2.png").string() + " --calibration " +
                              calibrationFile() + " --annotate " + (dir.path() / "out").string());
   ASSERT_EQ(run.status, 0) << run.output;
-  const cv::Mat annotated = cv::imread((dir.path() / "out/frame2.read.png").string());
+  const cv::Mat annotated = cv::imread((dir.path() / "out/frame2.png.read.png").string());
   ASSERT_FALSE(annotated.empty());
   EXPECT_EQ(annotated.cols, calibration.width);
   // The text form: three rows of the board.
@@ -156,7 +196,8 @@ TEST_F(ReadBoard, TheImageFilesCameraPlaysAFolderInOrder) {
       },
       Error);
   robot = Robot::load(imageFilesConfig(dir, camera + ", loop: true }"));
-  for (int k = 0; k < 4; ++k) robot->camera()->capture();  // the fourth is the first again
+  for (int k = 0; k < 3; ++k) robot->camera()->capture();
+  EXPECT_EQ(reader.read(robot->camera()->capture()).squares, boards[0].squares);  // again
 }
 
 TEST_F(ReadBoard, TheImageFilesCameraRefusesAFolderWithoutImages) {

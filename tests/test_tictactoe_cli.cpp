@@ -197,7 +197,7 @@ TEST(RecordedGame, FramesReadAgainGiveTheGamesReads) {
   const auto game =
       manip::test::runCommand((manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
                               (manip::test::sourceDir() / "config/handeye_mast.yaml").string() +
-                              " --seed 4 --record " + record + " > /dev/null 2>&1");
+                              " --seed 4 --record " + record + " 2>&1");
   ASSERT_EQ(game.status, 0) << game.output;
   const std::vector<nlohmann::json> recorded =
       manip::test::jsonLines(manip::test::readFile(dir.path() / "game.reads.jsonl"));
@@ -208,6 +208,7 @@ TEST(RecordedGame, FramesReadAgainGiveTheGamesReads) {
       (manip::test::binaryDir() / "bin/manip").string() + " read-board" + frames +
       " --json --calibration " +
       (manip::test::sourceDir() / "config/handeye_mast_camera.yaml").string() + " 2>/dev/null");
+  EXPECT_EQ(again.status, 0) << again.output;
   const std::vector<nlohmann::json> read = manip::test::jsonLines(again.output);
   ASSERT_EQ(read.size(), recorded.size()) << again.output;
   for (size_t k = 0; k < read.size(); ++k) EXPECT_EQ(read[k], recorded[k]) << "read " << k;

@@ -37,7 +37,8 @@ TEST_F(UnseenSquares, TheArmsPoseInTheTestCoversTheCentreSquare) {
   // The test's premise, from the link boxes alone: the forearm's footprint holds square 4's
   // centre, and no piece.
   const std::vector<Box> arm = armOverTheCentre();
-  const Eigen::Vector3d local = arm[1].pose.inverse() * Eigen::Vector3d(0.230, -0.230, 0.0);
+  const Eigen::Vector2d centre = calibration.board.square(4);
+  const Eigen::Vector3d local = arm[1].pose.inverse() * Eigen::Vector3d(centre.x(), centre.y(), 0);
   EXPECT_LT(std::abs(local.x()), arm[1].size.x() / 2);
   EXPECT_LT(std::abs(local.y()), arm[1].size.y() / 2);
 }
@@ -74,6 +75,10 @@ TEST_F(UnseenSquares, APieceWashedOutByGlareIsNeverReadAsAnEmptySquare) {
     ASSERT_TRUE(reading.ok) << reading.failure;
     EXPECT_THAT(reading.squares[2], ::testing::AnyOf(PieceColour::green, PieceColour::unknown))
         << "glare strength " << strength << ": read " << toString(reading.squares[2]);
+    // At full strength the piece's colour is gone: the square cannot be green, only unknown.
+    if (strength == 1.0) {
+      EXPECT_EQ(reading.squares[2], PieceColour::unknown);
+    }
   }
 }
 

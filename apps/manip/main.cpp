@@ -236,11 +236,16 @@ int runCommand(const std::string& command, const std::vector<std::string>& args)
 int runVisionTool(char** argv) {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
+  if (error) {  // never a relative name: that would run whatever the current folder holds
+    std::cerr << "manip " << argv[1] << ": cannot find this program's folder: " << error.message()
+              << "\n";
+    return kOutputOrInternal;
+  }
   const std::string tool = (self.parent_path() / "manip-vision").string();
   argv[0] = const_cast<char*>(tool.c_str());  // NOLINT: execv's signature
   execv(tool.c_str(), argv);
-  std::cerr << "manip " << argv[1] << ": cannot run " << tool << ": " << std::strerror(errno)
-            << "\n";
+  const int why = errno;
+  std::cerr << "manip " << argv[1] << ": cannot run " << tool << ": " << std::strerror(why) << "\n";
   return kOutputOrInternal;
 }
 

@@ -143,7 +143,8 @@ class CameraBoard : public BoardSource {
     return out;
   }
 
-  // Fewer unknown squares first, then the higher confidence.
+  // Fewer unknown squares first (each costs the game an arm move and a read), then the higher
+  // confidence.
   static bool betterThan(const manip::vision::BoardReading& a,
                          const manip::vision::BoardReading& b) {
     const size_t unknown_a = unknownSquares(a).size(), unknown_b = unknownSquares(b).size();
@@ -160,7 +161,9 @@ class CameraBoard : public BoardSource {
          {std::pair{frame_file, frame},
           std::pair{record_prefix_ + ".read" + number + ".png", reader_.annotate(frame, reading)}})
       if (!cv::imwrite(file, image)) progress_ << "  camera: could not write " << file << "\n";
-    std::ofstream reads(record_prefix_ + ".reads.jsonl", std::ios::app);
+    // A new recording starts its reads afresh; its frames overwrite those of the same numbers.
+    std::ofstream reads(record_prefix_ + ".reads.jsonl",
+                        reads_ == 1 ? std::ios::trunc : std::ios::app);
     reads << manip::vision::readingJson(frame_file, reading) << "\n";
     if (!reads) progress_ << "  camera: could not write " << record_prefix_ << ".reads.jsonl\n";
   }

@@ -214,10 +214,20 @@ BoardRead Match::readBoard(manip::Scene& scene, const manip::GraspResult* last) 
   for (const manip::JointVector& clear : {rest, clearViewState()}) {
     if ((robot_.actuator()->jointState() - clear).norm() < 1e-3) continue;
     manip::GraspResult moved;
-    if (!moveArmTo(scene, clear, moved)) continue;
+    if (!moveArmTo(scene, clear, moved)) {  // the move's own error, not a square unseen
+      seen.ok = false;
+      seen.failure = std::string(
+                         "unknown_square: the arm could not move out of the camera's "
+                         "way: ") +
+                     manip::toString(moved.error) + ": " + moved.message;
+      return seen;
+    }
     seen = board_->read(scene, &moved);
     if (!seen.ok || seen.unknown.empty()) return seen;
   }
+  squares.clear();
+  for (const int square : seen.unknown)
+    squares += (squares.empty() ? "" : ", ") + std::to_string(square);
   seen.ok = false;
   seen.failure = "unknown_square: the camera cannot see square(s) " + squares +
                  " (hidden, or washed out by glare) with the arm out of the way";

@@ -29,8 +29,12 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";
     return 3;
-  } catch (const std::exception& e) {
+  } catch (const manip::Error& e) {
     std::cerr << "manip " << command << ": " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error in manip " << command << ": " << e.what()
+              << " (please report it, with the command)\n";
+    return 3;
   }
 }

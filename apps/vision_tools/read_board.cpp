@@ -1,6 +1,8 @@
 // `manip read-board IMAGE|FOLDER... --calibration FILE [--json] [--annotate DIR]`: the board
 // reader on any image: a photo of a table, a folder of a camera's frames, a game's recording.
+#include <algorithm>
 #include <boost/program_options.hpp>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
@@ -16,13 +18,13 @@ namespace fs = std::filesystem;
 namespace manip::vision_tools {
 namespace {
 
-constexpr int kRead = 0, kUnreadable = 1, kBadInput = 2;
+constexpr int kRead = 0, kUnreadable = 1, kBadInput = 2, kOutputLost = 3;
 
 bool isImageFile(const fs::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" ||
-         ext == ".pgm" || ext == ".tif" || ext == ".tiff" || ext == ".webp";
+         ext == ".tif" || ext == ".tiff" || ext == ".webp";
 }
 
 // The images named: files as given, folders' image files in name order. Throws Error for a
@@ -74,6 +76,32 @@ cv::Mat loadImage(const std::string& file, std::string& why) {
   return image;
 }
 
+// The reading of one image, printed; false when its annotated copy cannot be written.
+bool readOne(const vision::BoardReader& reader, const std::string& file, bool json,
+             const std::string& annotate, int& status) {
+  std::string why;
+  const cv::Mat image = loadImage(file, why);
+  vision::BoardReading reading;
+  if (image.empty())
+    reading.failure = why;
+  else
+    reading = reader.read(image);
+  if (!reading.ok) status = kUnreadable;
+  if (json)
+    std::cout << vision::readingJson(file, reading) << "\n";
+  else if (reading.ok)
+    std::cout << file << ": " << boardText(reading) << "  confidence "
+              << cv::format("%.2f", reading.confidence) << "\n";
+  else
+    std::cout << file << ": unreadable: " << reading.failure << "\n";
+  if (annotate.empty() || image.empty()) return true;
+  // The whole name: a.png and a.jpg, read together, do not overwrite each other.
+  const fs::path out = fs::path(annotate) / (fs::path(file).filename().string() + ".read.png");
+  if (cv::imwrite(out.string(), reader.annotate(image, reading))) return true;
+  std::cerr << "manip read-board: cannot write " << out.string() << "\n";
+  return false;
+}
+
 }  // namespace
 
 int readBoard(const std::vector<std::string>& args) {
@@ -83,7 +111,7 @@ int readBoard(const std::vector<std::string>& args) {
                                                "the camera's calibration file (required)")(
       "json", "one JSON object a line, one line per image, in the order given")(
       "annotate", po::value<std::string>(),
-      "write each image with what was read drawn on it into this folder, as NAME.read.png")(
+      "write each image with what was read drawn on it into this folder, as NAME.EXT.read.png")(
       "images", po::value<std::vector<std::string>>(), "images or folders of images");
   po::positional_options_description positional;
   positional.add("images", -1);
@@ -119,33 +147,14 @@ int readBoard(const std::vector<std::string>& args) {
     std::cerr << "manip read-board: --annotate " << annotate << ": no such folder\n";
     return kBadInput;
   }
-  const bool json = vm.count("json") > 0;
   int status = kRead;
-  for (const std::string& file : images) {
-    std::string why;
-    const cv::Mat image = loadImage(file, why);
-    vision::BoardReading reading;
-    if (image.empty())
-      reading.failure = why;
-    else
-      reading = reader->read(image);
-    if (!reading.ok) status = kUnreadable;
-    if (json)
-      std::cout << vision::readingJson(file, reading) << "\n";
-    else if (reading.ok)
-      std::cout << file << ": " << boardText(reading) << "  confidence "
-                << cv::format("%.2f", reading.confidence) << "\n";
-    else
-      std::cout << file << ": unreadable: " << reading.failure << "\n";
-    if (!annotate.empty() && !image.empty()) {
-      const fs::path out = fs::path(annotate) / (fs::path(file).stem().string() + ".read.png");
-      if (!cv::imwrite(out.string(), reader->annotate(image, reading))) {
-        std::cerr << "manip read-board: cannot write " << out.string() << "\n";
-        return kBadInput;
-      }
-    }
-  }
+  for (const std::string& file : images)
+    if (!readOne(*reader, file, vm.count("json") > 0, annotate, status)) return kOutputLost;
   std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "manip read-board: cannot write to standard output\n";
+    return kOutputLost;
+  }
   return status;
 }
 

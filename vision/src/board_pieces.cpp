@@ -102,6 +102,11 @@ void BoardReader::findPieces(const cv::Mat& hsv, const HsvRange& range, PieceCol
                               format(" blob cut by the image's edge at (%.0f, %.0f): not located",
                                      bounds.x + bounds.width / 2.0,
                                      bounds.y + bounds.height / 2.0));
+      // On a square, it may be that square's piece: the square is not seen (step 5).
+      double margin = 0.0;
+      const int square = squareOf(
+          toTable(image_to_piece_middle_, correction, {m.m10 / m.m00, m.m01 / m.m00}), &margin);
+      if (square >= 0) reading.unseen[square] = 1.0;
       continue;
     }
     const double visible = m.m00 / pieceArea({m.m10 / m.m00, m.m01 / m.m00});

@@ -105,7 +105,8 @@ void BoardReader::markUnseenSquares(const cv::Mat& bgr, const cv::Mat& hsv,
   };
   for (int square = 0; square < 9; ++square) {
     if (reading.squares[square] != PieceColour::none) continue;
-    int unexplained = out_of_view[square];
+    const bool cut = reading.unseen[square] >= 1.0;  // a blob on it cut by the image's edge
+    int unexplained = cut ? kSamples * kSamples : out_of_view[square];
     for (const cv::Point& at : samples[square]) {
       const cv::Vec3b h = hsv.at<cv::Vec3b>(at);
       if (inside(calibration_.lines, h)) continue;
@@ -115,7 +116,7 @@ void BoardReader::markUnseenSquares(const cv::Mat& bgr, const cv::Mat& hsv,
       }
       unexplained += !tableLike(bgr.at<cv::Vec3b>(at), table);
     }
-    const double share = static_cast<double>(unexplained) / (kSamples * kSamples);
+    const double share = std::min(1.0, static_cast<double>(unexplained) / (kSamples * kSamples));
     reading.unseen[square] = share;
     // A whole piece covers a fifth of its square; a piece 70% hidden is no longer found.
     if (share > kUnseenShare) {

@@ -202,7 +202,7 @@ cv::Mat TableRenderer::render(const TableScene& scene, const Variation& variatio
   std::vector<Solid> solids;
   for (const Cylinder& c : scene.cylinders) {
     solids.push_back(cylinderSolid(c));
-    solids.back().order = -depth(solids.back().outline.front());
+    solids.back().order = -depth({c.centre.x(), c.centre.y(), c.height});
   }
   for (const Box& b : scene.boxes) {
     solids.push_back(boxSolid(b));

@@ -48,7 +48,7 @@ class ImageFiles : public Camera {
     if (files_.empty())
       p.fail("folder", "'" + folder_ + "' has no image files" +
                            (pattern.empty() ? "" : " with '" + pattern + "' in their names") +
-                           " (.png, .jpg, .bmp, .ppm, .tif, .webp)");
+                           " (.png, .jpg, .jpeg, .bmp, .ppm, .tif, .tiff, .webp)");
   }
 
   Image capture() override {
