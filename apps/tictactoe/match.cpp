@@ -205,9 +205,12 @@ bool Match::moveArmTo(manip::Scene& scene, const manip::JointVector& state,
 BoardRead Match::readBoard(manip::Scene& scene, const manip::GraspResult* last) {
   BoardRead seen = board_->read(scene, last);
   if (!seen.ok || seen.unknown.empty()) return seen;
-  std::string squares;
-  for (const int square : seen.unknown)
-    squares += (squares.empty() ? "" : ", ") + std::to_string(square);
+  const auto listed = [](const std::vector<int>& unknown) {
+    std::string out;
+    for (const int square : unknown) out += (out.empty() ? "" : ", ") + std::to_string(square);
+    return out;
+  };
+  std::string squares = listed(seen.unknown);
   announce("I cannot see square(s) " + squares + ": moving the arm out of the way.");
   // At rest first (a move ends there), then stretched away from the board.
   const manip::JointVector rest = manip::JointVector::Zero(robot_.arm().joints().size());
@@ -225,9 +228,7 @@ BoardRead Match::readBoard(manip::Scene& scene, const manip::GraspResult* last) 
     seen = board_->read(scene, &moved);
     if (!seen.ok || seen.unknown.empty()) return seen;
   }
-  squares.clear();
-  for (const int square : seen.unknown)
-    squares += (squares.empty() ? "" : ", ") + std::to_string(square);
+  squares = listed(seen.unknown);
   seen.ok = false;
   seen.failure = "unknown_square: the camera cannot see square(s) " + squares +
                  " (hidden, or washed out by glare) with the arm out of the way";

@@ -9,6 +9,7 @@
 
 #include "cli.hpp"
 #include "manip/vision/board_reader.hpp"
+#include "manip/vision/image_files.hpp"
 #include "manip/vision/reading_json.hpp"
 #include "tools.hpp"
 
@@ -20,13 +21,6 @@ namespace {
 
 constexpr int kRead = 0, kUnreadable = 1, kBadInput = 2, kOutputLost = 3;
 
-bool isImageFile(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" ||
-         ext == ".tif" || ext == ".tiff" || ext == ".webp";
-}
-
 // The images named: files as given, folders' image files in name order. Throws Error for a
 // path that is not there and for a folder without images.
 std::vector<std::string> imagesNamed(const std::vector<std::string>& paths) {
@@ -36,7 +30,7 @@ std::vector<std::string> imagesNamed(const std::vector<std::string>& paths) {
     if (fs::is_directory(path, error)) {
       std::vector<std::string> found;
       for (const auto& entry : fs::directory_iterator(path))
-        if (entry.is_regular_file() && isImageFile(entry.path()))
+        if (entry.is_regular_file() && vision::isImageFile(entry.path()))
           found.push_back(entry.path().string());
       if (found.empty()) throw Error(path + ": the folder has no image files (.png, .jpg, ...)");
       std::sort(found.begin(), found.end());

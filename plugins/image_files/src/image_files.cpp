@@ -11,18 +11,12 @@
 
 #include "manip/camera.hpp"
 #include "manip/vision/camera_geometry.hpp"
+#include "manip/vision/image_files.hpp"
 
 namespace manip::image_files {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool isImageFile(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" ||
-         ext == ".tif" || ext == ".tiff" || ext == ".webp";
-}
 
 class ImageFiles : public Camera {
  public:
@@ -40,7 +34,7 @@ class ImageFiles : public Camera {
     if (!fs::is_directory(folder_, error)) p.fail("folder", "'" + folder_ + "' is not a folder");
     for (const auto& entry : fs::directory_iterator(folder_, error)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file() && isImageFile(entry.path()) &&
+      if (entry.is_regular_file() && vision::isImageFile(entry.path()) &&
           name.find(pattern) != std::string::npos)
         files_.push_back(entry.path().string());
     }
