@@ -1,4 +1,5 @@
 add_executable(manip_benchmarks micro_benchmarks.cpp)
+target_sources(manip_benchmarks PRIVATE spatial_ik_bench.cpp)  # kdl_ik on the six-axis arm
 target_link_libraries(manip_benchmarks PRIVATE manip benchmark::benchmark_main)
 target_include_directories(manip_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(manip_benchmarks PRIVATE MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

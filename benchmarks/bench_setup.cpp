@@ -33,20 +33,24 @@ YAML::Node nameAt(const std::string& item, size_t begin, size_t end, const std::
 
 // The name a collision world's rows get: the short form where there is one.
 std::string shortName(const std::string& plugin) {
-  for (const std::string name : {"sat2d", "bullet"})
+  for (const std::string name : {"sat2d", "bullet", "fcl"})
     if (plugin == name + "_collision") return name;
   return plugin;
 }
 
-// The plane checker is not the code under test when another world is benchmarked; it cannot
-// represent every arm (joints that do not turn about z, meshes), and Bullet can.
+// The plane checker is not the code under test when another world is benchmarked. It cannot
+// represent a spatial arm (joints that do not turn about z, meshes): there the paths of one 3-D
+// checker are re-checked by the other, Bullet's by FCL and everyone else's by Bullet.
 std::unique_ptr<CollisionWorld> recheckWorld(const Robot& robot) {
-  try {
-    return test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
-  } catch (const Error& e) {
-    std::cerr << "manip-bench: re-checking with bullet_collision (" << e.what() << ")\n";
-    return test::makePlugin<CollisionWorld>("bullet_collision", "{}", nullptr, &robot.arm());
-  }
+  const std::string used = robot.pluginName("collision_world");
+  if (robot.arm().planarChain()) try {
+      return test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
+    } catch (const Error& e) {
+      std::cerr << "manip-bench: re-checking with bullet_collision (" << e.what() << ")\n";
+      return test::makePlugin<CollisionWorld>("bullet_collision", "{}", nullptr, &robot.arm());
+    }
+  const std::string other = used == "bullet_collision" ? "fcl_collision" : "bullet_collision";
+  return test::makePlugin<CollisionWorld>(other, "{}", nullptr, &robot.arm());
 }
 
 // The data sheet's carrying rule where the setup has the c-bracket constraint, with the bound
@@ -103,7 +107,7 @@ Choice parseChoice(const std::string& written, const std::string& option, const 
   const std::string name = plugin.Scalar();
   // Assigning a value keeps the node's mark: a message about the plugin still points here.
   if (role == "planner" && name == "native") plugin = "rrt_connect";
-  if (role == "collision_world" && (name == "sat2d" || name == "bullet"))
+  if (role == "collision_world" && (name == "sat2d" || name == "bullet" || name == "fcl"))
     plugin = name + "_collision";
   node["plugin"] = plugin;
   return Choice{item, RoleEntry{plugin.Scalar(), node, source}};

@@ -53,10 +53,10 @@ bench::Run measure(const bench::Setup& setup, const Scene& scene, Request reques
     run.iterations += phase.statistics.iterations;
     for (size_t k = 1; k < phase.path.size(); ++k) {
       run.joint_length += (phase.path[k] - phase.path[k - 1]).norm();
-      run.tool_length += (robot.arm().toolFrame(phase.path[k]).translation() -
-                          robot.arm().toolFrame(phase.path[k - 1]).translation())
-                             .head<2>()
-                             .norm();
+      // In the table plane for a planar arm (its tool's height never changes), in 3-D else.
+      const Eigen::Vector3d step = robot.arm().toolFrame(phase.path[k]).translation() -
+                                   robot.arm().toolFrame(phase.path[k - 1]).translation();
+      run.tool_length += robot.arm().planarChain() ? step.head<2>().norm() : step.norm();
     }
   }
   // The independent re-check: the unpadded scene, 10x the planner's resolution, every phase
@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
       "comma list of planner plugins, each NAME or NAME{YAML flow mapping of its parameters}; "
       "native = rrt_connect, ompl:NAME = ompl{planner: NAME}")(
       "collision", po::value<std::string>(),
-      "comma list of collision_world plugins, the same way (sat2d, bullet short forms); default: "
+      "comma list of collision_world plugins, the same way (sat2d, bullet, fcl short forms); "
+      "default: "
       "the config's")("runs", po::value<int>()->default_value(10), "runs per planner and scenario")(
       "seed", po::value<unsigned>()->default_value(1), "first seed")(
       "time-limit", po::value<double>()->default_value(10.0), "seconds per request")(

@@ -167,6 +167,51 @@ void BM_CollisionScaling_Bullet(benchmark::State& state) {
 BENCHMARK(BM_CollisionScaling_Sat)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_CollisionScaling_Bullet)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 
+// The six-axis arm (UR5 kinematics, seven cylinders) among ten boxes on the table in front of it,
+// the same configurations for each plugin: one inCollision each.
+const ArmModel& collisionSixAxisArm() {
+  static const auto arm = test::loadArm(
+      (test::sourceDir() / "robots/six_axis/six_axis.urdf").string(), "base_link", "tool0");
+  return *arm;
+}
+
+std::vector<ObjectSpec> sixAxisTableTop() {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<ObjectSpec> scene;
+  for (int i = 0; i < 10; ++i) {
+    const double reach = 0.3 + 0.5 * unit(rng), angle = (unit(rng) - 0.5) * M_PI;
+    scene.push_back({.name = "box" + std::to_string(i),
+                     .shape = Shape::box(
+                         {0.05 + 0.1 * unit(rng), 0.05 + 0.1 * unit(rng), 0.05 + 0.25 * unit(rng)}),
+                     .pose = {reach * std::cos(angle), reach * std::sin(angle), M_PI * unit(rng)}});
+  }
+  return scene;
+}
+
+void BM_CollisionCheck_SixAxis(benchmark::State& state, const std::string& plugin) {
+  static const std::vector<JointVector> qs = [] {
+    std::mt19937 rng(42);
+    std::vector<JointVector> all;
+    for (int i = 0; i < 1024; ++i) {
+      JointVector q(collisionSixAxisArm().dof());
+      for (int j = 0; j < q.size(); ++j)
+        q[j] = std::uniform_real_distribution<double>(collisionSixAxisArm().joints()[j].lower,
+                                                      collisionSixAxisArm().joints()[j].upper)(rng);
+      all.push_back(q);
+    }
+    return all;
+  }();
+  const auto w = test::makePlugin<CollisionWorld>(plugin, "{}", nullptr, &collisionSixAxisArm());
+  for (const auto& object : sixAxisTableTop()) w->addObject(object);
+  size_t i = 0, hits = 0;
+  for (auto _ : state) hits += w->inCollision(qs[i++ & 1023]);
+  state.counters["colliding"] =
+      benchmark::Counter(static_cast<double>(hits) / static_cast<double>(i));
+}
+BENCHMARK_CAPTURE(BM_CollisionCheck_SixAxis, bullet, std::string("bullet_collision"));
+BENCHMARK_CAPTURE(BM_CollisionCheck_SixAxis, fcl, std::string("fcl_collision"));
+
 // The c-bracket constraint: the continuous check of a 0.01 rad step, and steering.
 void BM_ConstraintCheck(benchmark::State& state) {
   const auto constraint =

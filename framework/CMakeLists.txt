@@ -10,6 +10,7 @@ add_library(manip SHARED
   src/core/planar_chain.cpp
   src/core/types.cpp
   src/grasper/execution.cpp
+  src/grasper/goals.cpp
   src/grasper/grasper.cpp
   src/grasper/grasper_options.cpp
   src/grasper/holds.cpp

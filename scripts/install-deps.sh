@@ -9,6 +9,7 @@ packages=(
   libtinyxml-dev libconsole-bridge-dev nlohmann-json3-dev chromium ompl-demos ccache parallel
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libopencv-calib3d-dev libelf-dev clang libclang-rt-14-dev
+  liborocos-kdl-dev libfcl-dev libjs-three
 )
 missing=()
 for p in "${packages[@]}"; do

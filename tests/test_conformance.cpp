@@ -25,6 +25,7 @@ const std::string kSim = config("config/handeye_sim.yaml");                 // s
 const std::string kBulletOmpl = config("config/handeye_bullet_ompl.yaml");  // bullet, ompl
 const std::string kBulletRrt = config("tests/config/handeye_bullet_rrt.yaml");  // bullet, rrt
 const std::string kLongArm = config("tests/config/long_arm.yaml");              // another 3R arm
+const std::string kFclRrt = config("tests/config/handeye_fcl_rrt.yaml");        // fcl, rrt
 
 // A collision world wrapping a real one, with one promise broken on request.
 class ToyWorld : public manip::CollisionWorld {
@@ -226,6 +227,12 @@ INSTANTIATE_TEST_SUITE_P(
                               return manip::test::makePlugin<manip::CollisionWorld>(
                                   "bullet_collision", "{}", nullptr, &robot.arm());
                             }},
+                      Setup{"fcl", kFclRrt},
+                      Setup{"fcl_long_arm", kLongArm,
+                            [](Robot& robot) {
+                              return manip::test::makePlugin<manip::CollisionWorld>(
+                                  "fcl_collision", "{}", nullptr, &robot.arm());
+                            }},
                       Setup{"honest_toy_world", kBulletOmpl, toyWorld(ToyWorld::Flaw::none)}),
     SetupName());
 
@@ -244,6 +251,7 @@ using manip::testing::PlannerConformance;
 INSTANTIATE_TEST_SUITE_P(conformance, PlannerConformance,
                          ::testing::Values(Setup{"rrt_connect_sat2d", kSim},
                                            Setup{"rrt_connect_bullet", kBulletRrt},
+                                           Setup{"rrt_connect_fcl", kFclRrt},
                                            // OMPL's simplifier seeds itself once per process.
                                            Setup{"ompl_bullet", kBulletOmpl, nullptr, false},
                                            Setup{"rrt_connect_no_restarts", kSim,

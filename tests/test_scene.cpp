@@ -108,9 +108,9 @@ TEST_F(SceneTest, WrongType) {
   expectError(replaced("height: 0.030", "height: tall"), 6,
               "object 'blue1' height must be a number");
 }
-TEST_F(SceneTest, PositionNeedsTwoNumbers) {
+TEST_F(SceneTest, PositionNeedsTwoOrThreeNumbers) {
   expectError(replaced("position: [0.200, 0.200]", "position: [0.2]"), 7,
-              "object 'blue1' position must have 2 numbers (got 1)");
+              "object 'blue1' position must be [x, y] or [x, y, z] (got 1 number)");
 }
 TEST_F(SceneTest, BoxNeedsThreeSizes) {
   expectError(replaced("size: [0.04, 0.2, 0.05]", "size: [0.04, 0.2]"), 8,

@@ -22,7 +22,7 @@ TEST(Viewer, ShowsARecordedGameInTheBrowser) {
   ASSERT_EQ(test::runCommand("command -v chromium").status, 0)
       << "chromium is missing: run scripts/install-deps.sh";
   test::TempDir dir;
-  for (const char* file : {"index.html", "viewer.js", "viewer.css"})
+  for (const char* file : {"index.html", "viewer.js", "viewer3d.js", "viewer.css"})
     std::filesystem::copy_file(test::sourceDir() / "apps/viewer" / file, dir.path() / file);
   const std::string replay_file = (dir.path() / "game.json").string();
   const auto game = test::runCommand((test::binaryDir() / "bin/tictactoe").string() + " --config " +
@@ -128,7 +128,7 @@ TEST(Viewer, ADamagedOrForeignReplayIsNamedAsSuchInRed) {
   ASSERT_EQ(test::runCommand("command -v chromium").status, 0)
       << "chromium is missing: run scripts/install-deps.sh";
   test::TempDir dir;
-  for (const char* file : {"index.html", "viewer.js", "viewer.css"})
+  for (const char* file : {"index.html", "viewer.js", "viewer3d.js", "viewer.css"})
     std::filesystem::copy_file(test::sourceDir() / "apps/viewer" / file, dir.path() / file);
   const nlohmann::json good = {
       {"format", "manip-replay-1"},

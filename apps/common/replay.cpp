@@ -1,5 +1,6 @@
 #include "replay.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -17,6 +18,64 @@ nlohmann::json joints(const JointVector& q) {
 nlohmann::json planarFrame(const Eigen::Isometry3d& t) {
   const PlanarPose pose = planarPose(t);
   return {pose.x, pose.y, pose.heading};
+}
+
+// The 3D fields are rounded, positions to 0.1 um and quaternions to 1e-8, far below what a
+// viewer shows: the shortest decimal of a rounded number is short, which keeps a long
+// replay's frames (a pose per link) about a third smaller than at full precision.
+// Dividing by the scale (not multiplying by its inverse) gives the double nearest the decimal.
+double rounded(double value, double scale) { return std::round(value * scale) / scale; }
+
+nlohmann::json point3d(const Eigen::Vector3d& p) {
+  return {rounded(p.x(), 1e7), rounded(p.y(), 1e7), rounded(p.z(), 1e7)};
+}
+
+// A pose in 3D for the viewer's 3D view: [x, y, z, qx, qy, qz, qw].
+nlohmann::json pose3d(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.rotation());
+  nlohmann::json pose = point3d(t.translation());
+  for (const double c : {q.x(), q.y(), q.z(), q.w()}) pose.push_back(rounded(c, 1e8));
+  return pose;
+}
+
+// Meshes with more triangles or vertices than this are described by their bounding box only,
+// so that a replay of an arm with detailed meshes stays small.
+constexpr std::size_t kMaxMeshTriangles = 2000;
+constexpr std::size_t kMaxMeshVertices = 2000;
+
+// A shape's full 3D form in its own frame (a cylinder's length is along its z axis).
+nlohmann::json solidJson(const Shape& shape) {
+  nlohmann::json solid = {{"shape", toString(shape.kind)}};
+  switch (shape.kind) {
+    case Shape::Kind::box:
+      solid["size"] = point3d(shape.box_size);
+      break;
+    case Shape::Kind::cylinder:
+      solid["radius"] = shape.radius;
+      solid["length"] = shape.height;
+      break;
+    case Shape::Kind::sphere:
+      solid["radius"] = shape.radius;
+      break;
+    case Shape::Kind::mesh:
+      if (!shape.hull_points.empty() && shape.triangles.size() <= kMaxMeshTriangles &&
+          shape.hull_points.size() <= kMaxMeshVertices) {
+        nlohmann::json vertices = nlohmann::json::array(), triangles = nlohmann::json::array();
+        for (const auto& p : shape.hull_points) vertices.push_back(point3d(p));
+        for (const auto& t : shape.triangles) triangles.push_back({t[0], t[1], t[2]});
+        solid["vertices"] = vertices;
+        solid["triangles"] = triangles;  // empty: draw the hull of the vertices
+      } else if (!shape.hull_points.empty()) {
+        Eigen::Vector3d low = shape.hull_points.front(), high = low;
+        for (const auto& p : shape.hull_points) {
+          low = low.cwiseMin(p);
+          high = high.cwiseMax(p);
+        }
+        solid["bounds"] = {point3d(low), point3d(high)};
+      }
+      break;
+  }
+  return solid;
 }
 
 nlohmann::json objectsJson(const std::vector<ObjectState>& objects) {
@@ -88,7 +147,9 @@ Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
     nlohmann::json bodies = nlohmann::json::array();
     for (const CollisionBody& body : link.bodies) {
       nlohmann::json b = {{"shape", toString(body.shape.kind)},
-                          {"origin", planarFrame(body.origin)}};
+                          {"origin", planarFrame(body.origin)},
+                          {"origin3d", pose3d(body.origin)},
+                          {"solid", solidJson(body.shape)}};
       if (body.shape.kind == Shape::Kind::box)
         b["size"] = {body.shape.box_size.x(), body.shape.box_size.y()};
       else
@@ -98,7 +159,9 @@ Replay::Replay(const ArmModel& arm, const Scene& scene) : arm_(arm) {
     links.push_back({{"name", link.name}, {"bodies", bodies}});
   }
   json_ = {{"format", "manip-replay-1"},
+           {"spatial", arm.planarChain() == nullptr},  // the viewer opens in 3D
            {"links", links},
+           {"tool_offset", pose3d(arm.toolOffset())},
            {"objects", nlohmann::json::array()},
            {"frames", nlohmann::json::array()},
            {"events", nlohmann::json::array()}};
@@ -112,7 +175,10 @@ void Replay::addObjects(const Scene& scene) {
                         {"shape", toString(object.spec.shape.kind)},
                         {"movable", object.movable},
                         {"position", {object.spec.pose.x, object.spec.pose.y}},
-                        {"yaw", object.spec.pose.heading}};
+                        {"yaw", object.spec.pose.heading},
+                        {"elevation", object.spec.elevation},
+                        {"z", object.spec.elevation - lowestPoint(object.spec.shape)},
+                        {"solid", solidJson(object.spec.shape)}};
     if (object.spec.shape.kind == Shape::Kind::box)
       o["size"] = {object.spec.shape.box_size.x(), object.spec.shape.box_size.y()};
     else
@@ -137,25 +203,34 @@ void Replay::addMessage(const std::string& message) {
 void Replay::addFrame(double time, const JointVector& q, const std::vector<ObjectState>& objects) {
   std::vector<Eigen::Isometry3d> frames;
   arm_.linkFrames(q, frames);
-  nlohmann::json links = nlohmann::json::array();
-  for (const auto& frame : frames) links.push_back(planarFrame(frame));
+  nlohmann::json links = nlohmann::json::array(), links3d = nlohmann::json::array();
+  for (const auto& frame : frames) {
+    links.push_back(planarFrame(frame));
+    links3d.push_back(pose3d(frame));
+  }
+  const Eigen::Isometry3d tool = arm_.toolFrame(q);
   json_["frames"].push_back({{"t", time},
                              {"q", joints(q)},
                              {"links", links},
-                             {"tool", planarFrame(arm_.toolFrame(q))},
+                             {"links3d", links3d},
+                             {"tool", planarFrame(tool)},
+                             {"tool3d", pose3d(tool)},
                              {"objects", objectsJson(objects)}});
 }
 
 void Replay::addResult(const GraspResult& result) {
   nlohmann::json tool_paths = nlohmann::json::array();
   for (const Phase& phase : result.phases) {
-    nlohmann::json points = nlohmann::json::array();
+    nlohmann::json points = nlohmann::json::array(), points3d = nlohmann::json::array();
     for (const auto& q : phase.path) {
       const Eigen::Vector3d p = arm_.toolFrame(q).translation();
       points.push_back({p.x(), p.y()});
+      points3d.push_back(point3d(p));
     }
-    tool_paths.push_back(
-        {{"name", toString(phase.kind)}, {"object", phase.object}, {"points", points}});
+    tool_paths.push_back({{"name", toString(phase.kind)},
+                          {"object", phase.object},
+                          {"points", points},
+                          {"points3d", points3d}});
   }
   json_["events"].push_back(
       {{"t", lastTime()},

@@ -1,10 +1,16 @@
 // The replay viewer. A replay (apps/common/replay.hpp) holds the arm's bodies in their link
 // frames, frames of link poses and object poses over time, and events (messages and the
 // tool paths of each planned request). Everything is drawn in table coordinates (metres).
+// Two views of the same frame: the top view (SVG, below) and the 3D view (viewer3d.js, on
+// three.js); the timeline controls drive whichever is shown.
 "use strict";
 
 const SVG = "http://www.w3.org/2000/svg";
-const state = { replay: null, frame: 0, playing: false, speed: 1, last: null };
+// view: "top" or "3d", the one asked for; picked: the one the user chose, if any; three:
+// whether three.js is "loading", "ready" or "missing"; scene3d: the 3D view of the loaded
+// replay, made the first time it is shown.
+const state = { replay: null, frame: 0, playing: false, speed: 1, last: null,
+                view: "top", picked: null, three: "loading", scene3d: null };
 const $ = (id) => document.getElementById(id);
 
 function element(name, attributes, parent) {
@@ -99,6 +105,54 @@ function render() {
                           x2: r.from[0], y2: r.from[1] }, paths);
     }
   }
+  if (state.view === "3d" && state.scene3d) state.scene3d.update(frame, event);
+}
+
+// three.js is loaded from Debian's libjs-three, not from this repository (see index.html):
+// from disk, its files under /usr/share/javascript; over http, the server's /javascript/
+// (Debian's javascript-common alias); or the folder ?three= names. It is asked for at once, so
+// that a page loaded headless has it before its load event, but only a 3D view needs it.
+function loadThree() {
+  const given = new URLSearchParams(location.search).get("three");
+  const base = given ? given.replace(/\/$/, "")
+                     : location.protocol === "file:" ? "file:///usr/share/javascript/three" : "/javascript/three";
+  const script = (src) => new Promise((resolve, reject) => {
+    const s = document.createElement("script");
+    s.src = src;
+    s.onload = resolve;
+    s.onerror = () => reject(new Error(src));
+    document.head.appendChild(s);
+  });
+  script(`${base}/build/three.min.js`)
+    .then(() => script(`${base}/examples/js/controls/OrbitControls.js`))
+    .then(() => { state.three = window.Viewer3d ? "ready" : "missing"; },
+          (e) => { state.three = "missing"; state.threeMissing = e.message; })
+    .then(() => {
+      $("view").querySelector("option[value='3d']").disabled = state.three !== "ready";
+      if (state.replay) setView(state.view);
+    });
+}
+
+// Shows `view` ("top" or "3d"). The 3D view falls back to the top view, saying why, while
+// three.js is missing; while it is still loading, it is shown once it arrives.
+function setView(view) {
+  state.view = view;
+  $("view").value = view;
+  let shown = view;
+  $("note").textContent = "";
+  if (view === "3d" && state.three !== "ready") {
+    shown = "top";
+    if (state.three === "missing")
+      $("note").textContent = `The 3D view needs three.js (apt install libjs-three; or ?three=URL): ` +
+                              `cannot load ${state.threeMissing || "viewer3d.js"}. Showing the top view.`;
+  }
+  $("table").toggleAttribute("hidden", shown !== "top");  // an SVG element has no .hidden
+  $("scene3d").hidden = shown !== "3d";
+  document.body.dataset.view = shown;
+  if (shown === "3d" && state.replay && !state.scene3d)
+    state.scene3d = Viewer3d.create($("scene3d"), state.replay, colourOf);
+  if (shown === "3d" && state.scene3d) state.scene3d.resize();  // the window may have changed
+  render();
 }
 
 function showError(text) {
@@ -145,13 +199,19 @@ function load(replay) {
   }
   state.replay = replay;
   state.frame = 0;
+  if (state.scene3d) state.scene3d.dispose();
+  state.scene3d = null;  // a new replay: a new 3D scene, when it is shown
+  $("scene3d").innerHTML = "";
   $("scrub").max = Math.max(0, replay.frames.length - 1);
   drawBoard(replay.board);
   const time = new URLSearchParams(location.search).get("time");
   if (time === "end") state.frame = replay.frames.length - 1;
   else if (time !== null) seek(parseFloat(time));
   document.body.dataset.loaded = "true";
-  render();
+  // The top view stays the default for a planar arm; a spatial arm cannot be seen from above.
+  const view = new URLSearchParams(location.search).get("view");
+  // A view the user picked wins over ?view=, which wins over the default.
+  setView(state.picked || (view === "3d" || view === "top" ? view : replay.spatial ? "3d" : "top"));
 }
 
 function seek(time) {
@@ -192,6 +252,11 @@ $("back").addEventListener("click", () => step(-1));
 $("forward").addEventListener("click", () => step(1));
 $("scrub").addEventListener("input", (e) => { state.frame = parseInt(e.target.value, 10); render(); });
 $("speed").addEventListener("change", (e) => { state.speed = parseFloat(e.target.value); });
+// A view the user picked is kept for the replays loaded after it.
+$("view").addEventListener("change", (e) => {
+  state.picked = e.target.value;
+  if (state.replay) setView(state.picked);
+});
 $("file").addEventListener("change", (e) => {
   const file = e.target.files[0];
   if (file) file.text().then(loadText, (e) => showError(`Cannot read ${file.name}: ${e}`));
@@ -202,6 +267,7 @@ document.addEventListener("keydown", (e) => {
   if (e.key === "ArrowLeft") step(-1);
 });
 
+loadThree();
 const params = new URLSearchParams(location.search);
 // A replay given by a script (for file:// pages, which cannot fetch): as data in
 // window.REPLAY_DATA, or as the file's text in window.REPLAY_TEXT.

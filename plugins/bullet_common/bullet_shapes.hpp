@@ -16,29 +16,9 @@ inline btTransform toBullet(const Eigen::Isometry3d& t) {
       btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
-// The lowest point of a shape in its own frame.
-inline double lowestPoint(const Shape& shape) {
-  switch (shape.kind) {
-    case Shape::Kind::box:
-      return -shape.box_size.z() / 2;
-    case Shape::Kind::cylinder:
-      return -shape.height / 2;
-    case Shape::Kind::sphere:
-      return -shape.radius;
-    case Shape::Kind::mesh:
-      break;
-  }
-  double lowest = 0.0;
-  for (const auto& point : shape.hull_points) lowest = std::min(lowest, point.z());
-  return lowest;
-}
-
-// An object resting on the table (its lowest point at z = 0) at a planar pose.
-inline btTransform restingPose(const Shape& shape, const PlanarPose& pose) {
-  Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
-  placed.translation() = Eigen::Vector3d(pose.x, pose.y, -lowestPoint(shape));
-  placed.rotate(Eigen::AngleAxisd(pose.heading, Eigen::Vector3d::UnitZ()));
-  return toBullet(placed);
+// An object at a planar pose, its lowest point `elevation` above the table (z = 0).
+inline btTransform restingPose(const Shape& shape, const PlanarPose& pose, double elevation = 0.0) {
+  return toBullet(manip::restingPose(shape, pose, elevation));
 }
 
 // The Bullet shape, grown by `padding` in the plane, its rounding margin at most `margin`

@@ -14,8 +14,9 @@ namespace manip {
 struct ObjectSpec {
   std::string name;
   Shape shape;
-  PlanarPose pose;       // it rests on the table (z = 0 at its bottom)
-  double padding = 0.0;  // inflation in metres
+  PlanarPose pose;         // where it stands, turned by pose.heading about +z
+  double padding = 0.0;    // inflation in metres
+  double elevation = 0.0;  // m, its bottom above the table (0: it rests on the table)
 };
 
 // How an object takes part in checks. An attached object moves rigidly with the tool frame

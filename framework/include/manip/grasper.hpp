@@ -38,7 +38,9 @@ enum class ErrorKind {
   start_in_collision,
   timeout,
   actuator_fault,
-  interrupted  // the run was asked to stop (Actuator::requestStop: Ctrl-C, SIGTERM)
+  interrupted,    // the run was asked to stop (Actuator::requestStop: Ctrl-C, SIGTERM)
+  no_goal_state,  // move_joints, move_pose: the goal collides, or IK found no pose there
+  no_path         // move_joints, move_pose: no collision-free path to the goal
 };
 const char* toString(ErrorKind kind);
 
@@ -93,7 +95,7 @@ struct GrasperOptions {
 };
 
 // What a phase of a plan does; the JSON result and replays write it as its name (toString).
-enum class PhaseKind { grasp, deliver, disengage, rest, approach, sweep };
+enum class PhaseKind { grasp, deliver, disengage, rest, approach, sweep, move };
 const char* toString(PhaseKind kind);
 
 struct Phase {

@@ -1,4 +1,5 @@
-// Role `ik_solver`: tool pose in the table plane -> every joint solution inside the limits.
+// Role `ik_solver`: a tool pose -> every joint solution inside the limits it finds. Planar
+// solvers answer poses in the table plane (solve); spatial ones poses in 3-D (solvePose).
 #pragma once
 
 #include <array>
@@ -9,7 +10,15 @@
 
 namespace manip {
 
-enum class IkFailure { none, too_far, too_close, joint_limits, invalid_target };
+enum class IkFailure {
+  none,
+  too_far,
+  too_close,
+  joint_limits,
+  invalid_target,
+  unsupported_goal,  // a planar pose for a spatial solver, or a 3-D pose a planar one cannot take
+  not_converged      // a numeric solver found no solution within its budget
+};
 const char* toString(IkFailure failure);
 
 // A fixed-capacity answer, so that solving in a planner's loop allocates nothing.
@@ -25,11 +34,31 @@ struct IkSolutions {
   bool empty() const { return count == 0; }
 };
 
+// Reorders `solutions` so the one nearest `seed` (smallest largest joint change) comes first,
+// and so on outwards; branches move with their solutions.
+MANIP_API void sortNearest(IkSolutions& solutions, const JointVector& seed);
+
+// A goal for the tool frame in the base frame: a position, and an orientation unless
+// `position_only` (the tool may then point any way).
+struct PoseGoal {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  bool position_only = false;
+};
+
 class MANIP_API IkSolver : public Plugin {
  public:
   static constexpr const char* kRole = "ik_solver";
 
+  // Every solution for a tool pose in the table plane. A spatial solver answers
+  // unsupported_goal.
   virtual void solve(const PlanarPose& tool, IkSolutions& out) const = 0;
+
+  // Solutions for a tool pose in 3-D, the one nearest `seed` (largest joint change) first, so
+  // a caller that takes the first stays on the seed's branch where it can. A planar solver
+  // takes goals at its tool's height turned only about +z; the default answers
+  // unsupported_goal.
+  virtual void solvePose(const PoseGoal& goal, const JointVector& seed, IkSolutions& out) const;
 
   // The heading nearest to tool.heading (searching outwards in `step` increments, up to
   // `max_offset` either way) for which solutions exist; the solutions are left in `out`.

@@ -21,7 +21,7 @@
 namespace manip {
 
 // Raised whenever an interface header changes in a way that breaks plugins built before.
-inline constexpr int kPluginApiVersion = 8;
+inline constexpr int kPluginApiVersion = 9;
 
 class Actuator;
 class ArmModel;

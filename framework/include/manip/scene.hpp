@@ -8,11 +8,23 @@
 #include <vector>
 
 #include "manip/collision_world.hpp"
+#include "manip/ik_solver.hpp"
 #include "manip/types.hpp"
 
 namespace manip {
 
-enum class RequestType { move_to, grasp, rest, sweep, check_graspable, check_movable };
+// move_to, grasp, sweep and the checks push pieces in the table plane (planar arms);
+// move_joints and move_pose take any arm to a joint goal or a tool pose.
+enum class RequestType {
+  move_to,
+  grasp,
+  rest,
+  sweep,
+  check_graspable,
+  check_movable,
+  move_joints,
+  move_pose
+};
 const char* toString(RequestType type);
 
 enum class RestType { stay, settle };
@@ -30,6 +42,8 @@ struct Request {
   RestType rest = RestType::settle;
   Relocate relocate = Relocate::never;      // move_to, check_movable
   std::optional<JointVector> rest_state;    // default: all joints 0
+  std::optional<JointVector> joint_goal;    // move_joints
+  std::optional<PoseGoal> pose_goal;        // move_pose: the tool frame, in the base frame
   double sweep_start = 1.5707963267948966;  // sweep: shoulder angle to start from (elbow 0)
   double sweep_angle = -3.141592653589793;  // sweep: signed swing of the shoulder
   unsigned seed = 1;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,8 +42,11 @@ struct Shape {
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
   double radius = 0.0;
   double height = 0.0;
-  std::vector<Eigen::Vector3d> hull_points;  // mesh only, in the shape's frame
-  std::string source;                        // mesh file, for messages
+  std::vector<Eigen::Vector3d> hull_points;  // mesh only, in the shape's frame: every vertex
+  // Mesh only: its triangles, as indices into hull_points (a plugin may use the hull of the
+  // points, as Bullet does, or the triangles themselves, as FCL does).
+  std::vector<std::array<int, 3>> triangles;
+  std::string source;  // mesh file, for messages
 
   static Shape box(const Eigen::Vector3d& size);
   static Shape cylinder(double radius, double height);
@@ -51,6 +55,13 @@ struct Shape {
 const char* toString(Shape::Kind kind);
 // The farthest any point of `shape` is from its own origin.
 MANIP_API double boundingRadius(const Shape& shape);
+// The height of the lowest point of `shape` in its own frame (a mesh's lowest vertex): an
+// object whose bottom is at `elevation` has its origin at elevation - lowestPoint(shape).
+MANIP_API double lowestPoint(const Shape& shape);
+// Where an object of `shape` stands: at `pose` in the plane, turned about +z, its bottom
+// `elevation` above the table (z = 0).
+MANIP_API Eigen::Isometry3d restingPose(const Shape& shape, const PlanarPose& pose,
+                                        double elevation);
 
 // Every failure the framework reports is an Error with a message a user can act on.
 class MANIP_API Error : public std::runtime_error {

@@ -36,6 +36,8 @@ void validateObject(const ObjectSpec& object) {
     throw Error("object '" + object.name + "': the pose must be finite (got x=" +
                 std::to_string(object.pose.x) + ", y=" + std::to_string(object.pose.y) +
                 ", yaw=" + std::to_string(object.pose.heading) + ")");
+  if (!std::isfinite(object.elevation))
+    throw Error("object '" + object.name + "': the elevation must be finite");
   if (!(std::isfinite(object.padding) && object.padding >= 0.0))
     throw Error("object '" + object.name + "': padding must be zero or positive");
 }

@@ -33,6 +33,10 @@ const char* toString(IkFailure failure) {
       return "every solution violates the joint limits";
     case IkFailure::invalid_target:
       return "target is not a finite pose";
+    case IkFailure::unsupported_goal:
+      return "the IK solver does not take this kind of goal";
+    case IkFailure::not_converged:
+      return "no solution found within the solver's budget";
   }
   return "?";
 }
@@ -53,6 +57,26 @@ const char* toString(PlanStatus status) {
       return "cancelled";
   }
   return "?";
+}
+
+void sortNearest(IkSolutions& solutions, const JointVector& seed) {
+  std::array<double, IkSolutions::kCapacity> jump{};
+  for (int s = 0; s < solutions.count; ++s)
+    jump[s] =
+        seed.size() == solutions.q[s].size() ? (solutions.q[s] - seed).cwiseAbs().maxCoeff() : 0.0;
+  // Insertion sort: at most 16 entries, and it keeps equally near ones in their order.
+  for (int i = 1; i < solutions.count; ++i)
+    for (int k = i; k > 0 && jump[k] < jump[k - 1]; --k) {
+      std::swap(jump[k], jump[k - 1]);
+      std::swap(solutions.q[k], solutions.q[k - 1]);
+      std::swap(solutions.branch[k], solutions.branch[k - 1]);
+    }
+}
+
+void IkSolver::solvePose(const PoseGoal& goal, const JointVector& seed, IkSolutions& out) const {
+  (void)goal, (void)seed;
+  out.count = 0;
+  out.failure = IkFailure::unsupported_goal;
 }
 
 double IkSolver::solveRelaxedHeading(const PlanarPose& tool, double step, double max_offset,

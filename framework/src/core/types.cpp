@@ -1,5 +1,6 @@
 #include "manip/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -76,5 +77,28 @@ ConfigError::ConfigError(const std::string& file, int line, int column, const st
 // exceptions cross library boundaries safely.
 Error::~Error() = default;
 ConfigError::~ConfigError() = default;
+
+double lowestPoint(const Shape& shape) {
+  switch (shape.kind) {
+    case Shape::Kind::box:
+      return -shape.box_size.z() / 2;
+    case Shape::Kind::cylinder:
+      return -shape.height / 2;
+    case Shape::Kind::sphere:
+      return -shape.radius;
+    case Shape::Kind::mesh:
+      break;
+  }
+  double lowest = shape.hull_points.empty() ? 0.0 : shape.hull_points.front().z();
+  for (const auto& point : shape.hull_points) lowest = std::min(lowest, point.z());
+  return lowest;
+}
+
+Eigen::Isometry3d restingPose(const Shape& shape, const PlanarPose& pose, double elevation) {
+  Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+  placed.translation() = Eigen::Vector3d(pose.x, pose.y, elevation - lowestPoint(shape));
+  placed.rotate(Eigen::AngleAxisd(pose.heading, Eigen::Vector3d::UnitZ()));
+  return placed;
+}
 
 }  // namespace manip

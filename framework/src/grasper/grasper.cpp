@@ -20,6 +20,8 @@ const char* toString(PhaseKind kind) {
       return "approach";
     case PhaseKind::sweep:
       return "sweep";
+    case PhaseKind::move:
+      return "move";
   }
   return "unknown";
 }
@@ -54,6 +56,10 @@ const char* toString(ErrorKind kind) {
       return "actuator_fault";
     case ErrorKind::interrupted:
       return "interrupted";
+    case ErrorKind::no_goal_state:
+      return "no_goal_state";
+    case ErrorKind::no_path:
+      return "no_path";
   }
   return "?";
 }

@@ -23,6 +23,12 @@ bool Session::validate() {
                       " is outside its limits");
   if (!(request_.time_limit > 0.0))
     return fail(ErrorKind::invalid_request, step, "time_limit must be positive");
+  const bool any_arm = request_.type == RequestType::rest ||
+                       request_.type == RequestType::move_joints ||
+                       request_.type == RequestType::move_pose;
+  if (!any_arm && !validatePlanar(step)) return false;
+  if (request_.type == RequestType::move_joints || request_.type == RequestType::move_pose)
+    return validateGoal(step);
   if (request_.type != RequestType::rest && request_.type != RequestType::sweep &&
       !validateObject(step))
     return false;

@@ -62,6 +62,12 @@ GraspResult Session::run() {
       case RequestType::sweep:
         sweep();
         break;
+      case RequestType::move_joints:
+        moveJoints();
+        break;
+      case RequestType::move_pose:
+        movePose();
+        break;
     }
   }
   result_.ok = result_.error == ErrorKind::none;

@@ -69,6 +69,12 @@ class Session {
   bool validateSweep(const std::string& step);
   bool startFree();
 
+  // --- joint and pose goals, for any arm (goals.cpp)
+  bool validateGoal(const std::string& step);
+  bool validatePlanar(const std::string& step);
+  void moveJoints();
+  void movePose();
+
   // --- holds (holds.cpp)
   // IK at `point` for each heading; a solution is kept when `contactOf` finds no contact.
   HoldSample sampleHolds(

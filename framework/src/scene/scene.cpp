@@ -87,6 +87,22 @@ planar::Shape2 footprint(const ObjectSpec& o) {
   return planar::Shape2::circle(o.shape.radius, pose);
 }
 
+// Whether two objects share some height above the table: footprints that overlap only
+// collide if they do (a box on a shelf above another).
+bool shareHeight(const ObjectSpec& a, const ObjectSpec& b) {
+  const auto height = [](const ObjectSpec& o) {
+    switch (o.shape.kind) {
+      case Shape::Kind::box:
+        return o.shape.box_size.z();
+      case Shape::Kind::cylinder:
+        return o.shape.height;
+      default:
+        return 2.0 * o.shape.radius;
+    }
+  };
+  return a.elevation < b.elevation + height(b) && b.elevation < a.elevation + height(a);
+}
+
 SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
   r.rejectUnknownKeys(node,
                       {"name", "shape", "radius", "height", "size", "position", "yaw", "movable"},
@@ -119,8 +135,15 @@ SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
   } else {
     r.fail(shape, what + ": unknown shape '" + kind + "' (expected cylinder, box or sphere)");
   }
-  const auto position = r.numbers(r.required(node, "position", what), what + " position", 2);
+  // [x, y] stands on the table; [x, y, z] is raised, its bottom z above it (a shelf).
+  const YAML::Node position_node = r.required(node, "position", what);
+  const auto position = r.numbers(position_node, what + " position");
+  if (position.size() != 2 && position.size() != 3)
+    r.fail(position_node, what + " position must be [x, y] or [x, y, z] (got " +
+                              std::to_string(position.size()) +
+                              (position.size() == 1 ? " number)" : " numbers)"));
   spec.pose = {position[0], position[1], node["yaw"] ? r.number(node["yaw"], what + " yaw") : 0.0};
+  if (position.size() == 3) spec.elevation = position[2];
   if (const YAML::Node movable = node["movable"])
     object.movable = r.flag(movable, what + ": 'movable'");
   return object;
@@ -138,24 +161,57 @@ double readTimeLimit(const YamlReader& r, const YAML::Node& node) {
   return limit;
 }
 
+// move_joints' `joints`, move_pose's `position` and `orientation` (a quaternion [x, y, z, w],
+// as ROS writes them; without it, any orientation will do). Each belongs to its type only, so
+// a goal meant for one is not silently ignored by another.
+void readGoals(const YamlReader& r, const YAML::Node& node, Request& request) {
+  const bool joints = request.type == RequestType::move_joints;
+  const bool pose = request.type == RequestType::move_pose;
+  for (const char* key : {"joints", "position", "orientation"})
+    if (node[key] && (std::string(key) == "joints" ? !joints : !pose))
+      r.fail(node[key], std::string("request ") + key + " does not apply to " +
+                            toString(request.type) + " (it belongs to " +
+                            (std::string(key) == "joints" ? "move_joints" : "move_pose") + ")");
+  if (joints) request.joint_goal = toJoints(r, r.required(node, "joints", "move_joints"), "joints");
+  if (!pose) return;
+  PoseGoal goal;
+  const auto position = r.numbers(r.required(node, "position", "move_pose"), "request position", 3);
+  goal.position = {position[0], position[1], position[2]};
+  goal.position_only = !node["orientation"];
+  if (const YAML::Node orientation = node["orientation"]) {
+    const auto q = r.numbers(orientation, "request orientation [x, y, z, w]", 4);
+    const Eigen::Quaterniond quaternion(q[3], q[0], q[1], q[2]);
+    if (std::abs(quaternion.norm() - 1.0) > 1e-3)
+      r.fail(orientation,
+             "request orientation must be a unit quaternion [x, y, z, w] (its norm is " +
+                 std::to_string(quaternion.norm()) + ")");
+    goal.orientation = quaternion.normalized();
+  }
+  request.pose_goal = goal;
+}
+
 Request readRequest(const YamlReader& r, const YAML::Node& node) {
-  r.rejectUnknownKeys(node,
-                      {"type", "object", "target", "target_heading", "rest", "rest_state",
-                       "relocate", "sweep_start", "sweep_angle", "seed", "time_limit"},
-                      "the request");
+  r.rejectUnknownKeys(
+      node,
+      {"type", "object", "target", "target_heading", "rest", "rest_state", "relocate",
+       "sweep_start", "sweep_angle", "seed", "time_limit", "joints", "position", "orientation"},
+      "the request");
   static const std::map<std::string, RequestType> types = {
       {"move_to", RequestType::move_to},
       {"grasp", RequestType::grasp},
       {"rest", RequestType::rest},
       {"sweep", RequestType::sweep},
       {"check_graspable", RequestType::check_graspable},
-      {"check_movable", RequestType::check_movable}};
+      {"check_movable", RequestType::check_movable},
+      {"move_joints", RequestType::move_joints},
+      {"move_pose", RequestType::move_pose}};
   Request request;
   const YAML::Node type = r.required(node, "type", "request");
   const auto found = types.find(r.text(type, "request type"));
   if (found == types.end())
     r.fail(type, "unknown request type '" + type.Scalar() +
-                     "' (expected move_to, grasp, rest, sweep, check_graspable or check_movable)");
+                     "' (expected move_to, grasp, rest, sweep, check_graspable, check_movable, "
+                     "move_joints or move_pose)");
   request.type = found->second;
   if (node["object"]) request.object = r.text(node["object"], "request object");
   if (node["target"]) {
@@ -192,6 +248,7 @@ Request readRequest(const YamlReader& r, const YAML::Node& node) {
     request.seed = static_cast<unsigned>(value);
   }
   if (const YAML::Node limit = node["time_limit"]) request.time_limit = readTimeLimit(r, limit);
+  readGoals(r, node, request);
   return request;
 }
 
@@ -211,6 +268,10 @@ const char* toString(RequestType type) {
       return "check_graspable";
     case RequestType::check_movable:
       return "check_movable";
+    case RequestType::move_joints:
+      return "move_joints";
+    case RequestType::move_pose:
+      return "move_pose";
   }
   return "?";
 }
@@ -268,7 +329,7 @@ Scene Scene::load(const std::string& path) {
       const planar::Shape2 shape = footprint(object.spec);
       for (const int k : grid.near(shape)) {
         const ObjectSpec& other = scene.objects[static_cast<size_t>(k)].spec;
-        if (planar::overlap(footprint(other), shape))
+        if (shareHeight(other, object.spec) && planar::overlap(footprint(other), shape))
           r.fail(node, "object '" + object.spec.name + "' overlaps object '" + other.name + "' (" +
                            r.where(nodes[static_cast<size_t>(k)]) + "is the other)");
       }

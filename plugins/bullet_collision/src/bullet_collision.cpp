@@ -45,15 +45,22 @@ struct Body {
     pose = t;
     shape->getAabb(pose, low, high);
   }
-  bool boundsOverlap(const Body& other) const {
-    return low.x() <= other.high.x() && other.low.x() <= high.x() && low.y() <= other.high.y() &&
-           other.low.y() <= high.y() && low.z() <= other.high.z() && other.low.z() <= high.z();
+  bool boundsOverlap(const Body& other, btScalar gap = 0) const {
+    return low.x() <= other.high.x() + gap && other.low.x() <= high.x() + gap &&
+           low.y() <= other.high.y() + gap && other.low.y() <= high.y() + gap &&
+           low.z() <= other.high.z() + gap && other.low.z() <= high.z() + gap;
   }
 };
 
 class BulletCollision : public TableWorld {
  public:
   explicit BulletCollision(PluginContext& context) : TableWorld(context.arm, "bullet_collision") {
+    // Links closer than this count as touching: a planner keeps the arm this far from itself,
+    // as the Grasper's padding keeps it from objects, so that a path does not graze and a
+    // finer re-check (by another checker) does not find the graze. 0 (the default) checks
+    // contact itself.
+    self_padding_ = context.params.number("self_padding", 0.0);
+    context.params.requireRange("self_padding", self_padding_, 0.0, 0.05, " m");
     const auto& links = arm().links();
     for (size_t link = 0; link < links.size(); ++link) {
       for (const CollisionBody& body : links[link].bodies) {
@@ -75,7 +82,7 @@ class BulletCollision : public TableWorld {
   int toolLink() const { return static_cast<int>(arm().links().size()) - 1; }
 
   static btTransform restingPose(const ObjectSpec& spec, const PlanarPose& pose) {
-    return bullet_common::restingPose(spec.shape, pose);
+    return bullet_common::restingPose(spec.shape, pose, spec.elevation);
   }
 
   void appendGeometry(const ObjectSpec& object) override {
@@ -100,15 +107,15 @@ class BulletCollision : public TableWorld {
   // Bullet's GJK pair detector measures the distance between the shapes, margins included.
   // (btGjkEpaSolver2::Distance alone was tried first: from a fixed first direction it reports
   // some overlapping thin boxes as apart.)
-  bool touching(const Body& a, const Body& b) const {
-    if (!a.boundsOverlap(b)) return false;
+  bool touching(const Body& a, const Body& b, btScalar gap = 0) const {
+    if (!a.boundsOverlap(b, gap)) return false;
     btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex_, &penetration_);
     btGjkPairDetector::ClosestPointInput input;
     input.m_transformA = a.pose;
     input.m_transformB = b.pose;
     btPointCollector result;
     detector.getClosestPoints(input, result, nullptr);
-    return result.m_hasResult && result.m_distance < 0;
+    return result.m_hasResult && result.m_distance < gap;
   }
 
   // Names are only built when a caller asked why: plain queries allocate nothing.
@@ -134,7 +141,8 @@ class BulletCollision : public TableWorld {
       for (size_t a = 0; a < arm_bodies_.size(); ++a)
         if (body_link_[a] == link_a)
           for (size_t b = 0; b < arm_bodies_.size(); ++b)
-            if (body_link_[b] == link_b && touching(arm_bodies_[a], arm_bodies_[b]))
+            if (body_link_[b] == link_b &&
+                touching(arm_bodies_[a], arm_bodies_[b], btScalar(self_padding_)))
               return report(contact, linkOf(a), linkOf(b));
 
     const auto& entries = table().entries();
@@ -163,6 +171,7 @@ class BulletCollision : public TableWorld {
     return false;
   }
 
+  double self_padding_ = 0.0;                   // m, see the constructor
   std::vector<int> body_link_;                  // for each arm body, its link
   std::vector<Eigen::Isometry3d> body_origin_;  // for each arm body, its pose in the link
   std::vector<Body> objects_;                   // parallel to table().entries()

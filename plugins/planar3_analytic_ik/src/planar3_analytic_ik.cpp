@@ -56,6 +56,28 @@ class Planar3AnalyticIk : public IkSolver {
       throw Error("planar3_analytic_ik: the first two links must have length (got " +
                   std::to_string(length_[0]) + " m and " + std::to_string(length_[1]) + " m)");
     heading_offset_ = std::atan2(tool.s, tool.c);
+    const Eigen::Isometry3d tool_at_zero = arm.toolFrame(zero);
+    tool_height_ = tool_at_zero.translation().z();
+    tool_rotation_at_zero_ = tool_at_zero.linear();
+  }
+
+  // A 3-D goal this arm can reach is at its tool's height, turned from the tool's orientation
+  // at q = 0 only about +z: its heading is the planar one.
+  void solvePose(const PoseGoal& goal, const JointVector& seed, IkSolutions& out) const override {
+    out.count = 0;
+    out.failure = IkFailure::unsupported_goal;
+    if (!goal.position.allFinite() || !goal.orientation.coeffs().allFinite()) {
+      out.failure = IkFailure::invalid_target;
+      return;
+    }
+    if (goal.position_only || std::abs(goal.position.z() - tool_height_) > 1e-6) return;
+    const Eigen::Matrix3d turn =
+        goal.orientation.normalized().toRotationMatrix() * tool_rotation_at_zero_.transpose();
+    if (std::abs(turn(2, 2) - 1.0) > 1e-9) return;
+    solve({goal.position.x(), goal.position.y(),
+           heading_offset_ + std::atan2(turn(1, 0), turn(0, 0))},
+          out);
+    sortNearest(out, seed);
   }
 
   void solve(const PlanarPose& target, IkSolutions& out) const override {
@@ -162,6 +184,8 @@ class Planar3AnalyticIk : public IkSolver {
   bool wraps_[3] = {};  // limits wider than (-pi, pi]: 2*pi-equivalents may fit
   bool any_wraps_ = false;
   double heading_offset_ = 0.0;  // tool heading at q = 0
+  double tool_height_ = 0.0;     // m, of the tool frame above the base frame, at every q
+  Eigen::Matrix3d tool_rotation_at_zero_ = Eigen::Matrix3d::Identity();
   Eigen::Vector2d base_ = Eigen::Vector2d::Zero();
 };
 

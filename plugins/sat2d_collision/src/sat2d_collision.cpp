@@ -79,6 +79,13 @@ class Sat2dCollision : public TableWorld {
   }
 
   void appendGeometry(const ObjectSpec& object) override {
+    // Footprints stand on the table, where the arm's plane meets them; a raised object might
+    // pass above or below it, which a plane cannot tell.
+    if (object.elevation != 0.0)
+      throw Error("sat2d_collision: object '" + object.name + "' is raised " +
+                  std::to_string(object.elevation) +
+                  " m off the table; the planar checker takes only objects standing on it "
+                  "(use bullet_collision or fcl_collision)");
     const Shape2 shape = toShape(object);
     local_shapes_.push_back(shape);
     world_shapes_.push_back(shape);

@@ -67,10 +67,12 @@ class Simulator : public Actuator, public ObjectObserver, public Simulation {
     object_names_.clear();
     object_bodies_.clear();
     for (const ObjectSpec& object : objects) {
-      const double mass = piece_density_ * volume(object.shape);
-      object_bodies_.push_back(addBody(bullet_common::makeConvexShape(object.shape, 0.0, 0.001),
-                                       bullet_common::restingPose(object.shape, object.pose), mass,
-                                       false));
+      // An object off the table's surface (a shelf's board, a table top under z = 0) is held
+      // by something the scene does not describe: it stays put.
+      const double mass = object.elevation != 0.0 ? 0.0 : piece_density_ * volume(object.shape);
+      object_bodies_.push_back(addBody(
+          bullet_common::makeConvexShape(object.shape, 0.0, 0.001),
+          bullet_common::restingPose(object.shape, object.pose, object.elevation), mass, false));
       object_names_.push_back(object.name);
     }
     // Let the pieces come to rest on the table before anything moves.

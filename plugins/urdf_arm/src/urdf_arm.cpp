@@ -30,14 +30,16 @@ Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
   return t;
 }
 
-std::vector<Eigen::Vector3d> loadMeshPoints(const std::string& file, const Eigen::Vector3d& scale,
-                                            const std::string& where) {
+// The mesh's vertices and triangles (for the collision plugins: Bullet takes the hull of the
+// vertices, FCL the triangles).
+void loadMesh(const std::string& file, const Eigen::Vector3d& scale, const std::string& where,
+              Shape& shape) {
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
   if (!scene || !scene->mRootNode)
     throw Error(where + "cannot read mesh " + file + ": " + importer.GetErrorString());
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d>& points = shape.hull_points;
   std::size_t faces = 0;
   // Meshes sit in a node hierarchy; each node's transform applies to the meshes below it.
   // Every point is checked here: the collision libraries spin forever on a hull with an
@@ -48,6 +50,14 @@ std::vector<Eigen::Vector3d> loadMeshPoints(const std::string& file, const Eigen
     for (unsigned m = 0; m < node->mNumMeshes; ++m) {
       const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
       faces += mesh->mNumFaces;
+      const int first = static_cast<int>(points.size());
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines: no area to collide with
+        shape.triangles.push_back({first + static_cast<int>(face.mIndices[0]),
+                                   first + static_cast<int>(face.mIndices[1]),
+                                   first + static_cast<int>(face.mIndices[2])});
+      }
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D p = transform * mesh->mVertices[v];
         const Eigen::Vector3d point(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
@@ -63,7 +73,6 @@ std::vector<Eigen::Vector3d> loadMeshPoints(const std::string& file, const Eigen
   visit(visit, scene->mRootNode, aiMatrix4x4(), 0);
   if (faces == 0) throw Error(where + "mesh " + file + " has no faces");
   if (points.size() < 4) throw Error(where + "mesh " + file + " has fewer than 4 vertices");
-  return points;
 }
 
 // A collision shape of zero, negative or non-finite size is a broken file, not a point.
@@ -219,7 +228,7 @@ class UrdfArm : public ArmModel {
         Shape shape;
         shape.kind = Shape::Kind::mesh;
         shape.source = file;
-        shape.hull_points = loadMeshPoints(file, {mesh.scale.x, mesh.scale.y, mesh.scale.z}, at);
+        loadMesh(file, {mesh.scale.x, mesh.scale.y, mesh.scale.z}, at, shape);
         return shape;
       }
     }
