@@ -89,6 +89,7 @@ manip_add_test(test_push_rule SOURCES test_push_rule.cpp)
 manip_add_test(test_planners SOURCES test_planners.cpp)
 # The role conformance kit (framework/include/manip/testing/) on the first-party plugins.
 manip_add_test(test_conformance SOURCES test_conformance.cpp)
+manip_add_test(test_conformance_pose_ik SOURCES test_conformance_pose_ik.cpp)
 # Replacing the global operator new does not mix with the sanitizers' allocator: this test
 # runs in the plain build only.
 if(NOT MANIP_SANITIZED)
