@@ -6,7 +6,7 @@ robot:
   tool_link: tool0
 plugins:
   arm_model:       { plugin: urdf_arm }
-  ik_solver:       { plugin: kdl_ik, max_solutions: 8, max_attempts: 60, timeout: 0.1 }
+  ik_solver:       { plugin: kdl_ik, max_solutions: 6, max_attempts: 30, timeout: 0.1 }
   collision_world: { plugin: fcl_collision, self_padding: 0.002 }
   planner:         { plugin: rrt_connect }
   actuator:        { plugin: sim }

@@ -91,19 +91,24 @@ TEST_F(FclCollision, ArmPassesUnderAnElevatedObject) {
   EXPECT_EQ(world->explain(kStretched)->second, "object:shelf");
 }
 
-TEST_F(FclCollision, PaddingGrowsTheFootprintOnly) {
+TEST_F(FclCollision, PaddingGrowsEverySide) {
   world->addObject(cubeBesideForearm(0.002, 0.003));  // 2 mm away, padded by 3 mm
   EXPECT_TRUE(world->inCollision(kStretched));
   world->removeObject("cube");
   world->addObject(cubeBesideForearm(0.002, 0.001));
   EXPECT_FALSE(world->inCollision(kStretched));
-  // Padding does not raise or lower an object: 1 mm above the arm, padded by 10 mm, still free.
-  world->addObject({.name = "above",
-                    .shape = Shape::cylinder(0.01, 0.02),
-                    .pose = {0.311, 0.0, 0.0},
-                    .padding = 0.01,
-                    .elevation = kArmTop + 0.001});
+  // Up and down too: 2 mm above the arm, free unpadded and with 1 mm; 3 mm reaches down to it.
+  ObjectSpec above{.name = "above",
+                   .shape = Shape::cylinder(0.01, 0.02),
+                   .pose = {0.311, 0.0, 0.0},
+                   .padding = 0.001,
+                   .elevation = kArmTop + 0.002};
+  world->addObject(above);
   EXPECT_FALSE(world->inCollision(kStretched)) << world->explain(kStretched)->describe();
+  world->removeObject("above");
+  above.padding = 0.003;
+  world->addObject(above);
+  EXPECT_TRUE(world->inCollision(kStretched));
 }
 
 TEST_F(FclCollision, PaddedMeshBoxGrowsLikeAPaddedBox) {

@@ -57,7 +57,7 @@ Scene sceneWith(const std::string& text) {
 const char* kTable =
     "arm: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]\n"
     "objects:\n"
-    "  - { name: table, shape: box, size: [1.6, 1.6, 0.029], position: [0.0, 0.0, -0.030], "
+    "  - { name: table, shape: box, size: [1.6, 1.6, 0.026], position: [0.0, 0.0, -0.030], "
     "movable: false }\n";
 
 class SpatialSuite : public ::testing::TestWithParam<std::string> {};

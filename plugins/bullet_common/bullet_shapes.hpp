@@ -21,7 +21,7 @@ inline btTransform restingPose(const Shape& shape, const PlanarPose& pose, doubl
   return toBullet(manip::restingPose(shape, pose, elevation));
 }
 
-// The Bullet shape, grown by `padding` in the plane, its rounding margin at most `margin`
+// The Bullet shape, grown by `padding` on every side, its rounding margin at most `margin`
 // (a sphere's margin is its radius; a hull's margin is added outside it).
 inline std::unique_ptr<btConvexShape> makeConvexShape(const Shape& shape, double padding,
                                                       double margin) {
@@ -30,11 +30,11 @@ inline std::unique_ptr<btConvexShape> makeConvexShape(const Shape& shape, double
     case Shape::Kind::box:
       convex = std::make_unique<btBoxShape>(btVector3(shape.box_size.x() / 2 + padding,
                                                       shape.box_size.y() / 2 + padding,
-                                                      shape.box_size.z() / 2));
+                                                      shape.box_size.z() / 2 + padding));
       break;
     case Shape::Kind::cylinder:
       convex = std::make_unique<btCylinderShapeZ>(
-          btVector3(shape.radius + padding, shape.radius + padding, shape.height / 2));
+          btVector3(shape.radius + padding, shape.radius + padding, shape.height / 2 + padding));
       break;
     case Shape::Kind::sphere:
       return std::make_unique<btSphereShape>(shape.radius + padding);

@@ -2,7 +2,7 @@
 # into it, pointing down.
 arm: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
 objects:
-  - { name: table, shape: box, size: [1.6, 1.6, 0.029], position: [0.0, 0.0, -0.030], movable: false }
+  - { name: table, shape: box, size: [1.6, 1.6, 0.026], position: [0.0, 0.0, -0.030], movable: false }
   - { name: bin_near, shape: box, size: [0.02, 0.34, 0.20], position: [0.29, -0.35], movable: false }
   - { name: bin_far, shape: box, size: [0.02, 0.34, 0.20], position: [0.61, -0.35], movable: false }
   - { name: bin_left, shape: box, size: [0.28, 0.02, 0.20], position: [0.45, -0.19], movable: false }

@@ -2,7 +2,7 @@
 # boards, pointing into the shelf (+x).
 arm: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
 objects:
-  - { name: table, shape: box, size: [1.6, 1.6, 0.029], position: [0.0, 0.0, -0.030], movable: false }
+  - { name: table, shape: box, size: [1.6, 1.6, 0.026], position: [0.0, 0.0, -0.030], movable: false }
   - { name: side_left, shape: box, size: [0.30, 0.02, 0.80], position: [0.60, 0.26], movable: false }
   - { name: side_right, shape: box, size: [0.30, 0.02, 0.80], position: [0.60, -0.26], movable: false }
   - { name: back, shape: box, size: [0.02, 0.54, 0.80], position: [0.76, 0.0], movable: false }

@@ -2,7 +2,7 @@
 # it; the goal is under the roof, pointing away from the arm.
 arm: [1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
 objects:
-  - { name: table, shape: box, size: [1.6, 1.6, 0.029], position: [0.0, 0.0, -0.030], movable: false }
+  - { name: table, shape: box, size: [1.6, 1.6, 0.026], position: [0.0, 0.0, -0.030], movable: false }
   - { name: post_left, shape: box, size: [0.04, 0.04, 0.40], position: [0.45, 0.40], movable: false }
   - { name: post_right, shape: box, size: [0.04, 0.04, 0.40], position: [0.45, -0.40], movable: false }
   - { name: bar, shape: box, size: [0.04, 0.84, 0.04], position: [0.45, 0.0, 0.40], movable: false }

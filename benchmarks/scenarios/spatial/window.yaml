@@ -2,7 +2,7 @@
 # through the window.
 arm: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
 objects:
-  - { name: table, shape: box, size: [1.6, 1.6, 0.029], position: [0.0, 0.0, -0.030], movable: false }
+  - { name: table, shape: box, size: [1.6, 1.6, 0.026], position: [0.0, 0.0, -0.030], movable: false }
   - { name: wall_left, shape: box, size: [0.03, 0.48, 0.90], position: [0.62, 0.36], movable: false }
   - { name: wall_right, shape: box, size: [0.03, 0.48, 0.90], position: [0.62, -0.36], movable: false }
   - { name: wall_below, shape: box, size: [0.03, 0.23, 0.30], position: [0.62, 0.0], movable: false }

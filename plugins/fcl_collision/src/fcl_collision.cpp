@@ -13,7 +13,7 @@
 //
 // A mesh is its surface to FCL: a primitive wholly inside a mesh, touching no triangle, is not
 // a collision (MoveIt has the same limit). Everything else follows bullet_collision: padding
-// grows shapes in the plane, objects rest at their elevation, carried objects move with the
+// grows shapes on every side, objects rest at their elevation, carried objects move with the
 // tool, the fixed base is checked against an object once per placement.
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_request.h>

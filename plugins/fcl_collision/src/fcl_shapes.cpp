@@ -42,24 +42,24 @@ std::vector<fcl::Triangle> checkedTriangles(const Shape& shape, const std::strin
   return triangles;
 }
 
-// Padding a mesh: the vertices are scaled in x and y about the centre of the footprint's
-// bounding box, each axis by the factor that moves that box's sides out by `padding`. That is
-// exact for a mesh of an upright box (the common case: a crate, a shelf) and grows the
-// footprint's extreme points by `padding`; a vertex at a fraction f of the half width from the
-// centre moves by f * padding, so slanted or concave parts grow by less. An offset surface
-// would be exact but needs a mesh library FCL does not have; Bullet's hull margin differs too
-// (it also grows the mesh in z). Shapes for exact padding: box, cylinder, sphere.
+// Padding a mesh: the vertices are scaled about the centre of its bounding box, each axis by
+// the factor that moves that box's sides out by `padding`. That is exact for a mesh of a box
+// (the common case: a crate, a shelf) and grows the extreme points by `padding`; a vertex at a
+// fraction f of the half width from the centre moves by f * padding, so slanted or concave
+// parts grow by less. An offset surface would be exact but needs a mesh library FCL does not
+// have; Bullet's hull margin differs too (it rounds the hull). Shapes for exact padding: box,
+// cylinder, sphere.
 std::vector<fcl::Vector3d> paddedVertices(const Shape& shape, double padding,
                                           const std::string& what) {
   std::vector<fcl::Vector3d> vertices(shape.hull_points.begin(), shape.hull_points.end());
   if (padding <= 0.0) return vertices;
   const LocalBox box = boxOfPoints(shape.hull_points);
-  const Eigen::Vector2d center = (box.low + box.high).head<2>() / 2;
-  const Eigen::Vector2d half = (box.high - box.low).head<2>() / 2;
+  const Eigen::Vector3d center = (box.low + box.high) / 2;
+  const Eigen::Vector3d half = (box.high - box.low) / 2;
   if ((half.array() <= 0.0).any())
-    throw Error(what + ": mesh " + shape.source + " is flat in x or y and cannot be padded");
-  const Eigen::Vector2d scale = (half.array() + padding) / half.array();
-  for (auto& v : vertices) v.head<2>() = center + scale.cwiseProduct(v.head<2>() - center);
+    throw Error(what + ": mesh " + shape.source + " is flat in x, y or z and cannot be padded");
+  const Eigen::Vector3d scale = (half.array() + padding) / half.array();
+  for (auto& v : vertices) v = center + scale.cwiseProduct(v - center);
   return vertices;
 }
 
@@ -92,18 +92,17 @@ std::shared_ptr<const Geometry> makeGeometry(const Shape& shape, double padding,
   geometry->kind = shape.kind;
   switch (shape.kind) {
     case Shape::Kind::box: {
-      const Eigen::Vector3d size = shape.box_size + Eigen::Vector3d(2 * padding, 2 * padding, 0);
+      const Eigen::Vector3d size = shape.box_size + Eigen::Vector3d::Constant(2 * padding);
       geometry->half = size / 2;
       geometry->fcl = std::make_shared<fcl::Boxd>(size);
       break;
     }
     case Shape::Kind::cylinder:
       geometry->radius = shape.radius + padding;
-      geometry->half_height = shape.height / 2;
-      geometry->fcl = std::make_shared<fcl::Cylinderd>(geometry->radius, shape.height);
+      geometry->half_height = shape.height / 2 + padding;
+      geometry->fcl = std::make_shared<fcl::Cylinderd>(geometry->radius, 2 * geometry->half_height);
       break;
     case Shape::Kind::sphere:
-      // A sphere grows in z too: a sphere grown in the plane only is no longer a sphere.
       geometry->radius = shape.radius + padding;
       geometry->fcl = std::make_shared<fcl::Sphered>(geometry->radius);
       break;
