@@ -43,12 +43,14 @@ std::string shortName(const std::string& plugin) {
 // checker are re-checked by the other, Bullet's by FCL and everyone else's by Bullet.
 std::unique_ptr<CollisionWorld> recheckWorld(const Robot& robot) {
   const std::string used = robot.pluginName("collision_world");
-  if (robot.arm().planarChain()) try {
+  if (robot.arm().planarChain()) {
+    try {
       return test::makePlugin<CollisionWorld>("sat2d_collision", "{}", nullptr, &robot.arm());
     } catch (const Error& e) {
       std::cerr << "manip-bench: re-checking with bullet_collision (" << e.what() << ")\n";
       return test::makePlugin<CollisionWorld>("bullet_collision", "{}", nullptr, &robot.arm());
     }
+  }
   const std::string other = used == "bullet_collision" ? "fcl_collision" : "bullet_collision";
   return test::makePlugin<CollisionWorld>(other, "{}", nullptr, &robot.arm());
 }

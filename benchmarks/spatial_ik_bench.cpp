@@ -1,4 +1,4 @@
-// Spatial IK: the kdl_ik plugin (its defaults, as config/six_axis_sim.yaml uses it) on the
+// Spatial IK: the kdl_ik plugin with its defaults (config/six_axis_sim.yaml asks for more) on the
 // six-axis arm (robots/six_axis, UR5 kinematics), per call on 1024 reachable poses made by
 // forward kinematics of random configurations within the limits. Each call is seeded with an
 // unrelated random configuration, as when the arm is elsewhere; `solved` is the fraction of

@@ -20,9 +20,9 @@ using manip::testing::SetupName;
 std::string config(const std::string& relative) {
   return (manip::test::sourceDir() / relative).string();
 }
-const std::string kSim = config("config/handeye_sim.yaml");         // planar3_analytic_ik
-const std::string kSixAxis = config("config/six_axis_sim.yaml");    // kdl_ik
-const std::string kLongArm = config("tests/config/long_arm.yaml");  // another 3R arm
+const std::string kSim = config("config/handeye_sim.yaml");  // planar3_analytic_ik
+const std::string kSixAxis = config("tests/config/six_axis_counted_ik.yaml");  // kdl_ik
+const std::string kLongArm = config("tests/config/long_arm.yaml");             // another 3R arm
 
 // An IK solver wrapping a real one, its 3-D goals with one promise broken on request.
 class ToyPoseIk : public manip::IkSolver {

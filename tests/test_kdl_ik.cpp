@@ -115,7 +115,7 @@ TEST(KdlIk, PositionOnlyGoalsLeaveTheOrientationFree) {
   const auto arm = sixAxis();
   const auto ik = test::makePlugin<IkSolver>("kdl_ik", kCountedSearch, nullptr, arm.get());
   EXPECT_GE(roundTrip(*arm, *ik, 300, 12, true), 297);
-  // A goal that keeps only the position of a pose turned half a turn is reached turned anyhow.
+  // A position-only goal whose orientation is not even a rotation (a zero quaternion) is reached.
   std::mt19937 rng(3);
   const JointVector q = randomConfiguration(*arm, rng);
   PoseGoal goal = poseOf(arm->toolFrame(q), true);

@@ -159,6 +159,40 @@ TEST(SpatialRequests, PushingRequestsRefuseASpatialArm) {
     EXPECT_THAT(result.message, HasSubstr("needs a planar arm")) << toString(type);
     EXPECT_THAT(result.message, HasSubstr("move_joints, move_pose or rest"));
   }
+  // Through the relocation planner too, which plans sub-moves of its own.
+  Request aside = Request::moveTo("piece", {0.4, -0.1});
+  aside.relocate = Relocate::aside;
+  const GraspResult result = grasper.plan(scene, aside);
+  EXPECT_EQ(result.error, ErrorKind::invalid_request);
+  EXPECT_THAT(result.message, HasSubstr("needs a planar arm"));
+}
+
+// A piece raised off the table cannot be pushed, whatever the checker takes.
+TEST(SpatialRequests, ARaisedPieceIsNotPushed) {
+  RobotConfig config = RobotConfig::load((test::sourceDir() / "config/handeye_sim.yaml").string());
+  YAML::Node entry;
+  entry["plugin"] = "bullet_collision";
+  config.roles["collision_world"] = RoleEntry{"bullet_collision", entry, "test"};
+  auto robot = Robot::create(std::move(config), RobotUse::planning);
+  Grasper grasper(*robot);
+  const Scene scene = sceneWith(
+      "objects:\n"
+      "  - { name: piece, shape: cylinder, radius: 0.0185, height: 0.03, position: [0.2, 0.2, "
+      "0.5] }\n");
+  const GraspResult result = grasper.plan(scene, Request::moveTo("piece", {0.23, -0.23}));
+  EXPECT_EQ(result.error, ErrorKind::invalid_request);
+  EXPECT_THAT(result.message, HasSubstr("'piece' is raised"));
+}
+
+TEST(SpatialRequests, AnOrientationThatIsNoRotationIsAnInvalidRequest) {
+  auto robot = sixAxis("fcl_collision");
+  Grasper grasper(*robot);
+  Request request;
+  request.type = RequestType::move_pose;
+  request.pose_goal = PoseGoal{{0.4, 0.1, 0.3}, Eigen::Quaterniond(0, 0, 0, 0), false};
+  const GraspResult result = grasper.plan(sceneWith(kTable), request);
+  EXPECT_EQ(result.error, ErrorKind::invalid_request);
+  EXPECT_THAT(result.message, HasSubstr("unit quaternion"));
 }
 
 // The planar arm takes pose goals too, through its closed form: at its tool's height and
@@ -246,6 +280,9 @@ TEST(SpatialScenes, BadGoalsAndPositionsSayWhere) {
   expectSceneError(
       "objects:\n  - { name: a, shape: sphere, radius: 0.1, position: [0, 0, 0, 1] }\n", 2,
       "must be [x, y] or [x, y, z]");
+  expectSceneError(
+      "objects:\n  - { name: a, shape: sphere, radius: 0.1, position: [0, 0, 1e300] }\n", 2,
+      "at most 10 m either way");
   // Footprints that overlap at one height are still an error; one above the other is not.
   expectSceneError(
       "objects:\n"

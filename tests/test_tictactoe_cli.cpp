@@ -19,6 +19,7 @@ namespace {
 
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string game(const std::string& arguments) {
   return (manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
@@ -103,6 +104,17 @@ TEST(TicTacToeCli, AFailingWorkerStopsTheSessionWithItsMessage) {
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_THAT(run.output, ContainsRegex("game worker [12]: "));
   EXPECT_THAT(run.output, HasSubstr("--board camera needs a camera in the config"));
+}
+
+// The game pushes pieces: a spatial arm is refused at start, not square by square.
+TEST(TicTacToeCli, RefusesASpatialArm) {
+  const auto run = manip::test::runCommand(
+      (manip::test::binaryDir() / "bin/tictactoe").string() + " --config " +
+      (manip::test::sourceDir() / "config/six_axis_sim.yaml").string() + " --board world");
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("six_axis_sim.yaml: the game pushes pieces in the table "
+                                    "plane and needs a planar arm"));
+  EXPECT_THAT(run.output, Not(HasSubstr("Next move")));
 }
 
 TEST(TicTacToeCli, RefusesWorkersWhereOneProcessIsNeeded) {

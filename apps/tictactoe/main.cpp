@@ -120,6 +120,12 @@ int main(int argc, char** argv) {
       const std::unique_ptr<manip::Robot> session_robot = manip::Robot::create(config);
       if (!session_robot->actuator())
         throw manip::Error(vm["config"].as<std::string>() + ": the game needs an actuator");
+      // The game pushes pieces in the table plane: a spatial arm is refused before any move,
+      // not square by square.
+      if (!session_robot->arm().planarChain())
+        throw manip::Error(vm["config"].as<std::string>() +
+                           ": the game pushes pieces in the table plane and needs a planar arm "
+                           "(every joint about the base z axis); this config's arm is not one");
       const bool simulated = session_robot->actuator()->simulation() != nullptr;
       std::unique_ptr<manip::Robot> game_robot;
       const Layout layout =

@@ -12,7 +12,7 @@
 
 window.Viewer3d = (() => {
   const PATH_COLOURS = { grasp: 0x888888, deliver: 0xd9480f, disengage: 0x1c7ed6, approach: 0x888888,
-                         sweep: 0xd9480f, rest: 0x1c7ed6 };
+                         sweep: 0xd9480f, rest: 0x1c7ed6, move: 0x2f9e44 };
   const PIECE_COLOURS = { blue: 0x2b6cd6, green: 0x2f9e44, other: 0xb08040 };
 
   // [x, y, heading] (planar) as [x, y, z, qx, qy, qz, qw].

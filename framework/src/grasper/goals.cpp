@@ -2,6 +2,7 @@
 // unconstrained `move` phase, as MoveIt's joint and pose goals are. A pose goal becomes a goal
 // set: every collision-free IK solution, the one nearest the start first, and the planner
 // takes whichever it reaches.
+#include <cmath>
 #include <sstream>
 
 #include "session.hpp"
@@ -41,8 +42,12 @@ bool Session::validateGoal(const std::string& step) {
   if (!request_.pose_goal)
     return fail(ErrorKind::invalid_request, step, "move_pose needs 'position'");
   const PoseGoal& goal = *request_.pose_goal;
-  if (!goal.position.allFinite() || !goal.orientation.coeffs().allFinite())
+  if (!goal.position.allFinite() || (!goal.position_only && !goal.orientation.coeffs().allFinite()))
     return fail(ErrorKind::invalid_request, step, "move_pose: the pose must be finite");
+  if (!goal.position_only && std::abs(goal.orientation.norm() - 1.0) > 1e-3)
+    return fail(ErrorKind::invalid_request, step,
+                "move_pose: the orientation must be a unit quaternion (its norm is " +
+                    std::to_string(goal.orientation.norm()) + ")");
   return true;
 }
 

@@ -66,6 +66,11 @@ bool Session::validateObject(const std::string& step) {
   if (!object_->movable)
     return fail(ErrorKind::invalid_request, step,
                 "object: '" + request_.object + "' is a fixed obstacle (movable: false)");
+  if (object_->spec.elevation != 0.0)  // the bracket pushes at the table's surface
+    return fail(ErrorKind::invalid_request, step,
+                "object: '" + request_.object + "' is raised " +
+                    std::to_string(object_->spec.elevation) +
+                    " m off the table; pushing needs it standing on the table");
   return true;
 }
 

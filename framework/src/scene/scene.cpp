@@ -15,6 +15,7 @@ namespace manip {
 namespace {
 
 constexpr double kMaxTimeLimit = 3600.0;  // s, a request's time_limit
+constexpr double kMaxElevation = 10.0;    // m, an object's bottom above or below the table
 
 // A JointVector holds at most kMaxJoints values in place: more would be written past its end.
 JointVector toJoints(const YamlReader& r, const YAML::Node& node, const std::string& what) {
@@ -143,7 +144,14 @@ SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
                               std::to_string(position.size()) +
                               (position.size() == 1 ? " number)" : " numbers)"));
   spec.pose = {position[0], position[1], node["yaw"] ? r.number(node["yaw"], what + " yaw") : 0.0};
-  if (position.size() == 3) spec.elevation = position[2];
+  if (position.size() == 3) {
+    // Ten metres either way is far past any arm; beyond, heights lose their millimetres.
+    if (std::abs(position[2]) > kMaxElevation)
+      r.fail(position_node, what + " is " + std::to_string(position[2]) +
+                                " m above the table; at most " +
+                                std::to_string(static_cast<int>(kMaxElevation)) + " m either way");
+    spec.elevation = position[2];
+  }
   if (const YAML::Node movable = node["movable"])
     object.movable = r.flag(movable, what + ": 'movable'");
   return object;

@@ -29,15 +29,6 @@
 namespace manip::fcl_plugin {
 namespace {
 
-// `shape` grown by `gap` on every side (a mesh is left as it is: its vertices cannot be moved
-// out by a fixed distance without knowing its faces' normals).
-Shape grown(Shape shape, double gap) {
-  shape.box_size += Eigen::Vector3d::Constant(2 * gap);
-  shape.radius += gap;
-  shape.height += 2 * gap;
-  return shape;
-}
-
 // A geometry placed in the world, with its bounds.
 struct Body {
   explicit Body(std::shared_ptr<const Geometry> shape) : geometry(std::move(shape)) {}
@@ -58,7 +49,8 @@ class FclCollision : public TableWorld {
     // Links closer than this count as touching: a planner keeps the arm this far from itself,
     // as the Grasper's padding keeps it from objects, so that a path does not graze and a
     // finer re-check (by another checker) does not find the graze. 0 (the default) checks
-    // contact itself. Each body of a self-collision pair is grown by half of it.
+    // contact itself. Each body of a self-collision pair is grown by half of it on every side
+    // (as padding grows objects: a box's corners a little more, a mesh about its box).
     const double self_padding = context.params.number("self_padding", 0.0);
     context.params.requireRange("self_padding", self_padding, 0.0, 0.05, " m");
     pads_self_ = self_padding > 0;
@@ -68,7 +60,7 @@ class FclCollision : public TableWorld {
         const std::string what = "link '" + links[link].name + "'";
         arm_bodies_.emplace_back(makeGeometry(body.shape, 0.0, what));
         self_bodies_.emplace_back(self_padding > 0
-                                      ? makeGeometry(grown(body.shape, self_padding / 2), 0.0, what)
+                                      ? makeGeometry(body.shape, self_padding / 2, what)
                                       : arm_bodies_.back().geometry);
         body_link_.push_back(static_cast<int>(link));
         body_origin_.push_back(body.origin);

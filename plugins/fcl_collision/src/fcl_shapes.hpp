@@ -22,7 +22,7 @@ struct Geometry {
   double half_height = 0.0;                          // cylinder
 };
 
-// The geometry of `shape` grown by `padding` in the table plane. `what` names the body in
+// The geometry of `shape` grown by `padding` on every side. `what` names the body in
 // messages ("object 'cup'", "link 'hand'"). Throws Error for a mesh without usable triangles.
 std::shared_ptr<const Geometry> makeGeometry(const Shape& shape, double padding,
                                              const std::string& what);
