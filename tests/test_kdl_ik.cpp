@@ -9,6 +9,7 @@
 
 #include "kdl_chain.hpp"
 #include "manip/robot.hpp"
+#include "manip/testing/setup.hpp"
 #include "random_serial_arm.hpp"
 #include "test_support.hpp"
 
@@ -26,13 +27,7 @@ std::string sixAxisUrdf() { return (test::sourceDir() / "robots/six_axis/six_axi
 
 std::unique_ptr<ArmModel> sixAxis() { return test::loadArm(sixAxisUrdf(), "base_link", "tool0"); }
 
-JointVector randomConfiguration(const ArmModel& arm, std::mt19937& rng) {
-  JointVector q(arm.dof());
-  for (int j = 0; j < arm.dof(); ++j)
-    q[j] =
-        std::uniform_real_distribution<double>(arm.joints()[j].lower, arm.joints()[j].upper)(rng);
-  return q;
-}
+using testing::randomConfiguration;
 
 PoseGoal poseOf(const Eigen::Isometry3d& tool, bool position_only = false) {
   return {tool.translation(), Eigen::Quaterniond(tool.linear()), position_only};

@@ -21,14 +21,18 @@ namespace fs = std::filesystem;
 const fs::path kSixAxis = test::sourceDir() / "config/six_axis_sim.yaml";
 const fs::path kSpatialSuite = test::sourceDir() / "benchmarks/scenarios/spatial";
 
-// The six-axis robot with `collision` as its checker (with the config's parameters), for
-// planning.
-std::unique_ptr<Robot> sixAxis(const std::string& collision) {
-  RobotConfig config = RobotConfig::load(kSixAxis.string());
+// The robot of `config_file` with `collision` as its checker (with the parameters the config
+// gives its own), for planning.
+std::unique_ptr<Robot> withChecker(const fs::path& config_file, const std::string& collision) {
+  RobotConfig config = RobotConfig::load(config_file.string());
   YAML::Node entry = YAML::Clone(config.roles.at("collision_world").node);
   entry["plugin"] = collision;
   config.roles["collision_world"] = RoleEntry{collision, entry, "test"};
   return Robot::create(std::move(config), RobotUse::planning);
+}
+
+std::unique_ptr<Robot> sixAxis(const std::string& collision) {
+  return withChecker(kSixAxis, collision);
 }
 
 std::string other(const std::string& collision) {
@@ -43,10 +47,6 @@ std::vector<std::string> recheck(const Robot& robot, const std::string& checker,
   const auto world = test::makePlugin<CollisionWorld>(checker, "{}", nullptr, &robot.arm());
   return check::recheckResult(robot.arm(), *world, scene, request, result,
                               grasper.options().planning.check_resolution / 10, std::nullopt);
-}
-
-double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
 }
 
 Scene sceneWith(const std::string& text) {
@@ -87,7 +87,7 @@ TEST_P(SpatialSuite, EverySceneIsSolvedAndHoldsUnderTheOtherChecker) {
       const Eigen::Isometry3d tool = robot->arm().toolFrame(end);
       EXPECT_LT((tool.translation() - request.pose_goal->position).norm(), 1e-6);
       if (!request.pose_goal->position_only) {
-        EXPECT_LT(angleBetween(Eigen::Quaterniond(tool.linear()), request.pose_goal->orientation),
+        EXPECT_LT(Eigen::Quaterniond(tool.linear()).angularDistance(request.pose_goal->orientation),
                   1e-5);
       }
     }
@@ -169,11 +169,7 @@ TEST(SpatialRequests, PushingRequestsRefuseASpatialArm) {
 
 // A piece raised off the table cannot be pushed, whatever the checker takes.
 TEST(SpatialRequests, ARaisedPieceIsNotPushed) {
-  RobotConfig config = RobotConfig::load((test::sourceDir() / "config/handeye_sim.yaml").string());
-  YAML::Node entry;
-  entry["plugin"] = "bullet_collision";
-  config.roles["collision_world"] = RoleEntry{"bullet_collision", entry, "test"};
-  auto robot = Robot::create(std::move(config), RobotUse::planning);
+  auto robot = withChecker(test::sourceDir() / "config/handeye_sim.yaml", "bullet_collision");
   Grasper grasper(*robot);
   const Scene scene = sceneWith(
       "objects:\n"
@@ -212,7 +208,7 @@ TEST(SpatialRequests, ThePlanarArmTakesAPoseGoalInItsPlane) {
   ASSERT_TRUE(result.ok) << result.message;
   const Eigen::Isometry3d tool = robot->arm().toolFrame(result.phases.back().path.back());
   EXPECT_LT((tool.translation() - request.pose_goal->position).norm(), 1e-6);
-  EXPECT_LT(angleBetween(Eigen::Quaterniond(tool.linear()), turned), 1e-6);
+  EXPECT_LT(Eigen::Quaterniond(tool.linear()).angularDistance(turned), 1e-6);
 
   request.pose_goal->position.z() += 0.05;  // above the arm's plane: no answer, and why
   const GraspResult above = grasper.plan(scene, request);

@@ -91,17 +91,10 @@ planar::Shape2 footprint(const ObjectSpec& o) {
 // Whether two objects share some height above the table: footprints that overlap only
 // collide if they do (a box on a shelf above another).
 bool shareHeight(const ObjectSpec& a, const ObjectSpec& b) {
-  const auto height = [](const ObjectSpec& o) {
-    switch (o.shape.kind) {
-      case Shape::Kind::box:
-        return o.shape.box_size.z();
-      case Shape::Kind::cylinder:
-        return o.shape.height;
-      default:
-        return 2.0 * o.shape.radius;
-    }
-  };
-  return a.elevation < b.elevation + height(b) && b.elevation < a.elevation + height(a);
+  // A scene's shapes (box, cylinder, sphere) are centred on their origin: the top is as far
+  // above it as the bottom is below.
+  const auto top = [](const ObjectSpec& o) { return o.elevation - 2.0 * lowestPoint(o.shape); };
+  return a.elevation < top(b) && b.elevation < top(a);
 }
 
 SceneObject readObject(const YamlReader& r, const YAML::Node& node) {
